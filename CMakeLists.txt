@@ -1,0 +1,38 @@
+cmake_minimum_required(VERSION 3.22)
+project(starfish_c2 VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release)
+endif()
+
+option(STARFISH_WERROR "Treat compiler warnings as errors" OFF)
+add_compile_options(-Wall -Wextra)
+if(STARFISH_WERROR)
+  add_compile_options(-Werror)
+endif()
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake /usr/share/cmake/geographiclib)
+include(FindLcm)
+
+find_package(Eigen3 REQUIRED NO_MODULE)
+find_package(tinyxml2 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(nlohmann_json REQUIRED)
+find_package(spdlog REQUIRED)
+find_package(GeographicLib REQUIRED)
+find_package(doctest REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
+find_package(Threads REQUIRED)
+
+enable_testing()
+
+add_subdirectory(lcmtypes)
+add_subdirectory(common)
+add_subdirectory(vehicle)
+add_subdirectory(sim)
+add_subdirectory(tools)
+add_subdirectory(tests)

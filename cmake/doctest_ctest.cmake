@@ -1,0 +1,11 @@
+# Registers each doctest test suite as its own CTest test, so ctest -j spreads them over cores.
+function(starfish_add_doctests target)
+  get_target_property(sources ${target} SOURCES)
+  foreach(source ${sources})
+    get_filename_component(suite ${source} NAME_WE)
+    if(suite STREQUAL "test_main")
+      continue()
+    endif()
+    add_test(NAME ${suite} COMMAND ${target} --test-suite=${suite} --force-colors=false)
+  endforeach()
+endfunction()

@@ -1,0 +1,27 @@
+#include "common/diagnostics.hpp"
+
+#include <algorithm>
+
+namespace starfish {
+
+std::string Diagnostic::str() const {
+  std::string text = file + ":" + std::to_string(line) + ": ";
+  if (level == Level::Warning) text += "warning: ";
+  return text + message;
+}
+
+void Diagnostics::error(const std::string& file, int line, std::string message) {
+  items_.push_back({file, line, std::move(message), Diagnostic::Level::Error});
+}
+
+void Diagnostics::warning(const std::string& file, int line, std::string message) {
+  items_.push_back({file, line, std::move(message), Diagnostic::Level::Warning});
+}
+
+bool Diagnostics::hasErrors() const {
+  return std::any_of(items_.begin(), items_.end(), [](const Diagnostic& d) { return d.level == Diagnostic::Level::Error; });
+}
+
+void Diagnostics::append(const Diagnostics& other) { items_.insert(items_.end(), other.items_.begin(), other.items_.end()); }
+
+}  // namespace starfish

@@ -1,0 +1,29 @@
+#pragma once
+#include <string>
+#include <vector>
+
+namespace starfish {
+
+// One finding about an input file, printed as `FILE:LINE: message`.
+struct Diagnostic {
+  enum class Level { Warning, Error };
+  std::string file;
+  int line = 0;
+  std::string message;
+  Level level = Level::Error;
+  std::string str() const;
+};
+
+class Diagnostics {
+ public:
+  void error(const std::string& file, int line, std::string message);
+  void warning(const std::string& file, int line, std::string message);
+  bool hasErrors() const;
+  const std::vector<Diagnostic>& all() const { return items_; }
+  void append(const Diagnostics& other);
+
+ private:
+  std::vector<Diagnostic> items_;
+};
+
+}  // namespace starfish

@@ -1,0 +1,272 @@
+#include "common/mission_script.hpp"
+
+#include <map>
+
+#include "common/xml_input.hpp"
+
+namespace starfish {
+namespace {
+
+using tinyxml2::XMLElement;
+
+constexpr long kMaxMissionNumber = 255;  // carried in one CCL byte
+
+void warnUnknownChildren(const XMLElement& parent, std::initializer_list<std::string_view> known,
+                         const std::string& file, Diagnostics& out) {
+  for (const XMLElement* child = parent.FirstChildElement(); child; child = child->NextSiblingElement()) {
+    bool is_known = false;
+    for (auto name : known) is_known = is_known || name == child->Name();
+    if (!is_known)
+      out.warning(file, child->GetLineNum(),
+                  std::string("unknown element <") + child->Name() + "> in <" + parent.Name() + "> ignored");
+  }
+}
+
+// Reads the five parameters; `base` given means overrides (all optional), else all are required.
+std::optional<MissionParameters> readParameters(const XMLElement& element, const MissionParameters* base,
+                                                const std::string& file, Diagnostics& out) {
+  XmlElementReader reader(element, file, out);
+  MissionParameters p = base ? *base : MissionParameters{};
+  bool ok = true;
+  auto read = [&](const char* name, double& field, bool allow_zero) {
+    auto value = reader.number(name, base == nullptr);
+    if (!value) {
+      ok = ok && (base != nullptr && element.Attribute(name) == nullptr);
+      return;
+    }
+    if (*value < 0 || (!allow_zero && *value == 0)) {
+      reader.error(std::string("attribute '") + name + "' must be " + (allow_zero ? "non-negative" : "positive") +
+                   ", got " + element.Attribute(name));
+      ok = false;
+      return;
+    }
+    field = *value;
+  };
+  read("CruisingSpeed", p.cruising_speed_m_s, false);
+  read("SafetyDistance", p.safety_distance_m, true);
+  read("WaypointRadius", p.waypoint_radius_m, false);
+  read("MaximumDepth", p.maximum_depth_m, false);
+  read("MinimumAltitude", p.minimum_altitude_m, true);
+  reader.warnUnknownAttributes();
+  if (!ok) return std::nullopt;
+  return p;
+}
+
+std::optional<Payload> readPayload(const XMLElement& element, const std::string& file, Diagnostics& out) {
+  XmlElementReader reader(element, file, out);
+  Payload payload;
+  payload.line = element.GetLineNum();
+  auto device = reader.text("device", true);
+  auto duration = reader.number("duration", false);
+  bool ok = device.has_value() && (duration.has_value() || element.Attribute("duration") == nullptr);
+  if (device && device->empty()) {
+    reader.error("attribute 'device' is empty");
+    ok = false;
+  }
+  if (duration && *duration < 0) {
+    reader.error("attribute 'duration' must be non-negative seconds");
+    ok = false;
+  }
+  reader.warnUnknownAttributes();
+  if (!ok) return std::nullopt;
+  payload.device = *device;
+  payload.duration_s = duration;
+  return payload;
+}
+
+std::optional<Leg> readLeg(const XMLElement& element, const MissionParameters& defaults, const std::string& file,
+                           Diagnostics& out) {
+  XmlElementReader reader(element, file, out);
+  Leg leg;
+  leg.line = element.GetLineNum();
+  bool ok = true;
+  auto type = reader.text("type", true);
+  if (!type) {
+    ok = false;
+  } else if (*type == "STEER") {
+    leg.type = LegType::Steer;
+  } else if (*type == "STATIONKEEPING") {
+    leg.type = LegType::StationKeeping;
+  } else {
+    reader.error("unknown leg type '" + *type + "' (expected STEER or STATIONKEEPING)");
+    ok = false;
+  }
+  auto x = reader.number("x", true), y = reader.number("y", true), z = reader.number("z", true);
+  ok = ok && x && y && z;
+  auto duration = reader.number("duration", false);
+  if (element.Attribute("duration") != nullptr) {
+    if (!duration) {
+      ok = false;
+    } else if (*duration < 0) {
+      reader.error("attribute 'duration' must be non-negative seconds");
+      ok = false;
+    } else if (type && *type == "STEER") {
+      reader.error("attribute 'duration' only applies to STATIONKEEPING legs");
+      ok = false;
+    }
+  }
+  reader.warnUnknownAttributes();
+
+  leg.parameters = defaults;
+  int overrides = 0;
+  for (const XMLElement* child = element.FirstChildElement(); child; child = child->NextSiblingElement()) {
+    const std::string name = child->Name();
+    if (name == "parameter") {
+      if (++overrides > 1) out.error(file, child->GetLineNum(), "<leg>: more than one <parameter> override");
+      auto p = readParameters(*child, &defaults, file, out);
+      if (p) leg.parameters = *p;
+      ok = ok && p && overrides == 1;
+    } else if (name == "payload") {
+      auto payload = readPayload(*child, file, out);
+      if (payload) leg.payloads.push_back(*payload);
+      ok = ok && payload;
+    }
+  }
+  warnUnknownChildren(element, {"parameter", "payload"}, file, out);
+  if (!ok) return std::nullopt;
+  leg.x = *x;
+  leg.y = *y;
+  leg.z = *z;
+  leg.duration_s = duration;
+  if (leg.z > 0) {
+    reader.error("z = " + std::to_string(leg.z) + " is above the surface (z is up, z = -depth)");
+    return std::nullopt;
+  }
+  if (-leg.z > leg.parameters.maximum_depth_m) {
+    reader.error("leg depth " + std::to_string(-leg.z) + " m is deeper than MaximumDepth " +
+                 std::to_string(leg.parameters.maximum_depth_m) + " m");
+    return std::nullopt;
+  }
+  return leg;
+}
+
+std::optional<Mission> readMission(const XMLElement& element, const std::string& file, Diagnostics& out) {
+  XmlElementReader reader(element, file, out);
+  Mission mission;
+  mission.line = element.GetLineNum();
+  auto number = reader.integer("no", true);
+  auto timeout = reader.number("TimeOut", true);
+  reader.warnUnknownAttributes();
+  bool ok = number && timeout;
+  if (number && (*number < 1 || *number > kMaxMissionNumber)) {
+    reader.error("attribute 'no' must be 1.." + std::to_string(kMaxMissionNumber) + ", got " + std::to_string(*number));
+    ok = false;
+  }
+  if (timeout && *timeout <= 0) {
+    reader.error("attribute 'TimeOut' must be positive minutes");
+    ok = false;
+  }
+  const XMLElement* parameters = element.FirstChildElement("parameters");
+  if (parameters == nullptr) {
+    reader.error("missing <parameters>");
+    return std::nullopt;
+  }
+  if (parameters->NextSiblingElement("parameters") != nullptr)
+    out.error(file, parameters->NextSiblingElement("parameters")->GetLineNum(), "<mission>: more than one <parameters>");
+  auto defaults = readParameters(*parameters, nullptr, file, out);
+  if (!defaults) return std::nullopt;
+  mission.defaults = *defaults;
+  for (const XMLElement* leg = element.FirstChildElement("leg"); leg; leg = leg->NextSiblingElement("leg")) {
+    auto parsed = readLeg(*leg, mission.defaults, file, out);
+    if (parsed) mission.legs.push_back(*parsed);
+    ok = ok && parsed;
+  }
+  warnUnknownChildren(element, {"parameters", "leg"}, file, out);
+  if (element.FirstChildElement("leg") == nullptr) {
+    reader.error("mission has no <leg>");
+    ok = false;
+  }
+  if (!ok) return std::nullopt;
+  mission.number = static_cast<int>(*number);
+  mission.timeout_min = *timeout;
+  return mission;
+}
+
+}  // namespace
+
+const Mission* MissionScript::find(int number) const {
+  for (const Mission& m : missions)
+    if (m.number == number) return &m;
+  return nullptr;
+}
+
+std::optional<MissionScript> parseMissionScript(const std::string& text, const std::string& file, Diagnostics& out) {
+  tinyxml2::XMLDocument doc;
+  if (!parseXml(doc, text, file, out)) return std::nullopt;
+  const XMLElement* root = doc.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "missions") {
+    out.error(file, root ? root->GetLineNum() : 1, "root element must be <missions>");
+    return std::nullopt;
+  }
+  MissionScript script;
+  script.file = file;
+  std::map<int, int> first_line;
+  const std::size_t errors_before = out.all().size();
+  for (const XMLElement* m = root->FirstChildElement("mission"); m; m = m->NextSiblingElement("mission")) {
+    auto mission = readMission(*m, file, out);
+    if (!mission) continue;
+    if (auto [it, inserted] = first_line.emplace(mission->number, mission->line); !inserted) {
+      out.error(file, mission->line,
+                "<mission>: duplicate mission number " + std::to_string(mission->number) + " (first on line " +
+                    std::to_string(it->second) + ")");
+      continue;
+    }
+    script.missions.push_back(std::move(*mission));
+  }
+  warnUnknownChildren(*root, {"mission"}, file, out);
+  if (root->FirstChildElement("mission") == nullptr) out.error(file, root->GetLineNum(), "<missions>: no <mission>");
+  for (std::size_t i = errors_before; i < out.all().size(); ++i)
+    if (out.all()[i].level == Diagnostic::Level::Error) return std::nullopt;
+  return script;
+}
+
+std::optional<MissionScript> loadMissionScript(const std::string& path, Diagnostics& out) {
+  auto text = readInputFile(path, out);
+  if (!text) return std::nullopt;
+  return parseMissionScript(*text, path, out);
+}
+
+std::vector<MissionTask> toTaskSequence(const Mission& mission) {
+  std::vector<MissionTask> tasks;
+  for (std::size_t i = 0; i < mission.legs.size(); ++i) {
+    const Leg& leg = mission.legs[i];
+    MissionTask base;
+    base.leg = static_cast<int>(i);
+    base.x = leg.x;
+    base.y = leg.y;
+    base.z = leg.z;
+    base.parameters = leg.parameters;
+    for (const Payload& payload : leg.payloads) {
+      MissionTask on = base;
+      on.type = MissionTask::Type::PayloadOn;
+      on.device = payload.device;
+      on.duration_s = payload.duration_s.value_or(-1);
+      tasks.push_back(on);
+    }
+    MissionTask nav = base;
+    nav.type = leg.type == LegType::Steer ? MissionTask::Type::Steer : MissionTask::Type::StationKeeping;
+    nav.duration_s = leg.duration_s.value_or(-1);
+    tasks.push_back(nav);
+    for (const Payload& payload : leg.payloads) {
+      MissionTask off = base;
+      off.type = MissionTask::Type::PayloadOff;
+      off.device = payload.device;
+      tasks.push_back(off);
+    }
+  }
+  return tasks;
+}
+
+const char* nameOf(MissionTask::Type type) {
+  switch (type) {
+    case MissionTask::Type::Steer: return "STEER";
+    case MissionTask::Type::StationKeeping: return "STATIONKEEPING";
+    case MissionTask::Type::PayloadOn: return "PAYLOAD_ON";
+    case MissionTask::Type::PayloadOff: return "PAYLOAD_OFF";
+  }
+  return "?";
+}
+
+const char* nameOf(LegType type) { return type == LegType::Steer ? "STEER" : "STATIONKEEPING"; }
+
+}  // namespace starfish

@@ -1,0 +1,68 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/diagnostics.hpp"
+
+namespace starfish {
+
+// Mission script model (thesis 3.4.1, Tables 3.1-3.2). Frame: x north, y east, z up, metres.
+struct MissionParameters {
+  double cruising_speed_m_s = 0;
+  double safety_distance_m = 0;
+  double waypoint_radius_m = 0;
+  double maximum_depth_m = 0;
+  double minimum_altitude_m = 0;
+};
+
+struct Payload {
+  std::string device;
+  std::optional<double> duration_s;  // absent: on for the whole leg
+  int line = 0;
+};
+
+enum class LegType { Steer, StationKeeping };
+
+struct Leg {
+  LegType type = LegType::Steer;
+  double x = 0, y = 0, z = 0;
+  std::optional<double> duration_s;  // STATIONKEEPING only; absent: keep until CONTINUE
+  MissionParameters parameters;      // effective: mission defaults with this leg's overrides
+  std::vector<Payload> payloads;
+  int line = 0;
+};
+
+struct Mission {
+  int number = 0;
+  double timeout_min = 0;
+  MissionParameters defaults;
+  std::vector<Leg> legs;
+  int line = 0;
+};
+
+struct MissionScript {
+  std::string file;
+  std::vector<Mission> missions;
+  const Mission* find(int number) const;
+};
+
+std::optional<MissionScript> parseMissionScript(const std::string& text, const std::string& file, Diagnostics& out);
+std::optional<MissionScript> loadMissionScript(const std::string& path, Diagnostics& out);
+
+// One step of the translated task sequence (thesis Fig. 3.2).
+struct MissionTask {
+  enum class Type { Steer, StationKeeping, PayloadOn, PayloadOff };
+  Type type = Type::Steer;
+  int leg = 0;
+  double x = 0, y = 0, z = 0;
+  double duration_s = -1;  // STATIONKEEPING/PAYLOAD_ON duration; < 0 open-ended
+  std::string device;
+  MissionParameters parameters;
+};
+
+std::vector<MissionTask> toTaskSequence(const Mission& mission);
+const char* nameOf(MissionTask::Type type);
+const char* nameOf(LegType type);
+
+}  // namespace starfish

@@ -1,0 +1,16 @@
+#pragma once
+#include <atomic>
+#include <thread>
+#include <vector>
+
+#include "common/clock.hpp"
+#include "common/container.hpp"
+
+namespace starfish {
+
+// Starts one thread per member, each ticking at its heartbeat on `clock` until `stop` is raised.
+// The returned threads join when destroyed.
+std::vector<std::jthread> startThreaded(const std::vector<Tickable*>& members, Clock& clock,
+                                        const std::atomic<bool>& stop);
+
+}  // namespace starfish

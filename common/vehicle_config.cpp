@@ -1,0 +1,173 @@
+#include "common/vehicle_config.hpp"
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+
+#include "common/channels.hpp"
+#include "common/xml_input.hpp"
+
+namespace starfish {
+namespace {
+
+using tinyxml2::XMLElement;
+
+void readLimits(const XMLElement& element, VehicleLimits& limits, const std::string& file, Diagnostics& out) {
+  XmlElementReader reader(element, file, out);
+  auto read = [&](const char* name, double& field) {
+    if (auto v = reader.number(name, false)) {
+      if (*v < 0) reader.error(std::string("attribute '") + name + "' must be non-negative");
+      else field = *v;
+    }
+  };
+  read("maximum_depth_m", limits.maximum_depth_m);
+  read("minimum_altitude_m", limits.minimum_altitude_m);
+  read("maximum_pitch_deg", limits.maximum_pitch_deg);
+  read("maximum_roll_deg", limits.maximum_roll_deg);
+  read("maximum_speed_m_s", limits.maximum_speed_m_s);
+  read("maximum_turn_rate_deg_s", limits.maximum_turn_rate_deg_s);
+  read("maximum_fin_deg", limits.maximum_fin_deg);
+  read("maximum_temperature_c", limits.maximum_temperature_c);
+  read("minimum_battery_fraction", limits.minimum_battery_fraction);
+  reader.warnUnknownAttributes();
+}
+
+std::optional<ContainerConfig> readContainer(const XMLElement& element, const std::string& file, Diagnostics& out) {
+  XmlElementReader reader(element, file, out);
+  ContainerConfig container;
+  container.line = element.GetLineNum();
+  auto name = reader.text("name", true);
+  auto rate = reader.number("rate_hz", true);
+  reader.warnUnknownAttributes();
+  if (rate && (*rate <= 0 || *rate > 1000)) reader.error("attribute 'rate_hz' must be in (0, 1000]");
+  if (!name || !rate || *rate <= 0 || *rate > 1000) return std::nullopt;
+  container.name = *name;
+  container.rate_hz = *rate;
+  for (const XMLElement* c = element.FirstChildElement(); c; c = c->NextSiblingElement()) {
+    if (std::string(c->Name()) != "component") {
+      out.warning(file, c->GetLineNum(), std::string("unknown element <") + c->Name() + "> in <container> ignored");
+      continue;
+    }
+    const char* type = c->Attribute("type");
+    if (type == nullptr || *type == '\0') {
+      out.error(file, c->GetLineNum(), "<component>: missing attribute 'type'");
+      continue;
+    }
+    ComponentConfig component;
+    component.type = type;
+    component.name = c->Attribute("name") ? c->Attribute("name") : type;
+    component.line = c->GetLineNum();
+    std::map<std::string, std::string> values;
+    for (const tinyxml2::XMLAttribute* a = c->FirstAttribute(); a; a = a->Next()) {
+      const std::string key = a->Name();
+      if (key != "type" && key != "name") values[key] = a->Value();
+    }
+    component.settings = ComponentSettings(file, component.line, std::move(values));
+    container.components.push_back(std::move(component));
+  }
+  return container;
+}
+
+}  // namespace
+
+ComponentSettings::ComponentSettings(std::string file, int line, std::map<std::string, std::string> values)
+    : file_(std::move(file)), line_(line), values_(std::move(values)) {}
+
+double ComponentSettings::number(const std::string& key, double fallback) const {
+  read_.insert(key);
+  auto it = values_.find(key);
+  if (it == values_.end()) return fallback;
+  char* end = nullptr;
+  const double value = std::strtod(it->second.c_str(), &end);
+  if (it->second.empty() || *end != '\0' || !std::isfinite(value)) {
+    bad_.push_back(key + "='" + it->second + "' is not a finite number");
+    return fallback;
+  }
+  return value;
+}
+
+std::string ComponentSettings::text(const std::string& key, const std::string& fallback) const {
+  read_.insert(key);
+  auto it = values_.find(key);
+  return it == values_.end() ? fallback : it->second;
+}
+
+void ComponentSettings::report(const std::string& component, Diagnostics& out) const {
+  for (const auto& [key, value] : values_)
+    if (!read_.contains(key)) out.warning(file_, line_, component + ": unknown setting '" + key + "' ignored");
+  for (const std::string& bad : bad_) out.error(file_, line_, component + ": " + bad);
+}
+
+const ContainerConfig* VehicleConfig::findContainer(const std::string& container_name) const {
+  for (const auto& c : containers)
+    if (c.name == container_name) return &c;
+  return nullptr;
+}
+
+std::vector<std::string> VehicleConfig::componentNames() const {
+  std::vector<std::string> names;
+  for (const auto& c : containers)
+    for (const auto& component : c.components) names.push_back(component.name);
+  return names;
+}
+
+std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const std::string& file, Diagnostics& out) {
+  tinyxml2::XMLDocument doc;
+  if (!parseXml(doc, text, file, out)) return std::nullopt;
+  const XMLElement* root = doc.RootElement();
+  if (root == nullptr || std::string(root->Name()) != "vehicle") {
+    out.error(file, root ? root->GetLineNum() : 1, "root element must be <vehicle>");
+    return std::nullopt;
+  }
+  const std::size_t errors_before = out.all().size();
+  VehicleConfig config;
+  config.file = file;
+  XmlElementReader reader(*root, file, out);
+  config.name = reader.text("name", false).value_or(config.name);
+  config.lcm_url = reader.text("lcm_url", false).value_or(config.lcm_url);
+  config.channel_prefix = reader.text("channel_prefix", false).value_or("");
+  config.mission_script = reader.text("mission_script", false).value_or("");
+  if (auto address = reader.integer("modem_address", false)) {
+    if (*address < 0 || *address > 254) reader.error("attribute 'modem_address' must be 0..254");
+    else config.modem_address = static_cast<int>(*address);
+  }
+  reader.warnUnknownAttributes();
+  if (!config.channel_prefix.empty() && !isValidChannelName(config.channel_prefix))
+    reader.error("attribute 'channel_prefix' must use only A-Z, 0-9 and _");
+  if (!config.mission_script.empty()) {
+    std::filesystem::path script(config.mission_script);
+    if (script.is_relative()) config.mission_script = (std::filesystem::path(file).parent_path() / script).string();
+  }
+  for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
+    const std::string name = e->Name();
+    if (name == "limits") {
+      readLimits(*e, config.limits, file, out);
+    } else if (name == "container") {
+      if (auto container = readContainer(*e, file, out)) {
+        if (config.findContainer(container->name))
+          out.error(file, container->line, "<container>: duplicate container name '" + container->name + "'");
+        else
+          config.containers.push_back(std::move(*container));
+      }
+    } else {
+      out.warning(file, e->GetLineNum(), "unknown element <" + name + "> in <vehicle> ignored");
+    }
+  }
+  std::set<std::string> names;
+  for (const auto& c : config.containers)
+    for (const auto& component : c.components)
+      if (!names.insert(component.name).second)
+        out.error(file, component.line, "<component>: duplicate component name '" + component.name + "'");
+  if (config.containers.empty()) out.error(file, root->GetLineNum(), "<vehicle>: no <container>");
+  for (std::size_t i = errors_before; i < out.all().size(); ++i)
+    if (out.all()[i].level == Diagnostic::Level::Error) return std::nullopt;
+  return config;
+}
+
+std::optional<VehicleConfig> loadVehicleConfig(const std::string& path, Diagnostics& out) {
+  auto text = readInputFile(path, out);
+  if (!text) return std::nullopt;
+  return parseVehicleConfig(*text, path, out);
+}
+
+}  // namespace starfish

@@ -1,0 +1,75 @@
+#pragma once
+#include <map>
+#include <optional>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/diagnostics.hpp"
+
+namespace starfish {
+
+// Vehicle limits the Safety_Officer and the planners enforce (thesis 3.3.3).
+struct VehicleLimits {
+  double maximum_depth_m = 50;
+  double minimum_altitude_m = 1;
+  double maximum_pitch_deg = 40;
+  double maximum_roll_deg = 35;
+  double maximum_speed_m_s = 2;
+  double maximum_turn_rate_deg_s = 12;
+  double maximum_fin_deg = 25;
+  double maximum_temperature_c = 60;
+  double minimum_battery_fraction = 0.1;
+};
+
+// A component's own settings: XML attributes read on demand, so unread ones can be reported.
+class ComponentSettings {
+ public:
+  ComponentSettings() = default;
+  ComponentSettings(std::string file, int line, std::map<std::string, std::string> values);
+  double number(const std::string& key, double fallback) const;
+  std::string text(const std::string& key, const std::string& fallback) const;
+  bool has(const std::string& key) const { return values_.contains(key); }
+  // FILE:LINE warnings for keys nobody read, errors for values that failed to parse.
+  void report(const std::string& component, Diagnostics& out) const;
+
+ private:
+  std::string file_;
+  int line_ = 0;
+  std::map<std::string, std::string> values_;
+  mutable std::set<std::string> read_;
+  mutable std::vector<std::string> bad_;
+};
+
+struct ComponentConfig {
+  std::string type;
+  std::string name;
+  ComponentSettings settings;
+  int line = 0;
+};
+
+struct ContainerConfig {
+  std::string name;
+  double rate_hz = 0;
+  std::vector<ComponentConfig> components;
+  int line = 0;
+};
+
+// The thesis's loadMissionCTN input: which containers hold which components, at what rate.
+struct VehicleConfig {
+  std::string file;
+  std::string name = "STARFISH";
+  std::string lcm_url = "udpm://239.255.76.67:7667?ttl=0";
+  std::string channel_prefix;
+  std::string mission_script;  // default mission script path, relative to the config file
+  int modem_address = 1;
+  VehicleLimits limits;
+  std::vector<ContainerConfig> containers;
+  const ContainerConfig* findContainer(const std::string& name) const;
+  std::vector<std::string> componentNames() const;
+};
+
+std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const std::string& file, Diagnostics& out);
+std::optional<VehicleConfig> loadVehicleConfig(const std::string& path, Diagnostics& out);
+
+}  // namespace starfish

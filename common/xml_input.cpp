@@ -1,0 +1,117 @@
+#include "common/xml_input.hpp"
+
+#include <algorithm>
+#include <cerrno>
+#include <cmath>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+
+namespace starfish {
+namespace {
+
+std::string trimmed(const char* value) {
+  std::string text(value);
+  const auto first = text.find_first_not_of(" \t\r\n");
+  if (first == std::string::npos) return "";
+  return text.substr(first, text.find_last_not_of(" \t\r\n") - first + 1);
+}
+
+}  // namespace
+
+std::optional<std::string> readInputFile(const std::string& path, Diagnostics& out, std::size_t max_bytes) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) {
+    out.error(path, 0, "cannot open file");
+    return std::nullopt;
+  }
+  in.seekg(0, std::ios::end);
+  const auto size = in.tellg();
+  if (size < 0 || static_cast<std::size_t>(size) > max_bytes) {
+    out.error(path, 0, "file is larger than " + std::to_string(max_bytes >> 20) + " MiB");
+    return std::nullopt;
+  }
+  in.seekg(0);
+  std::ostringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+bool parseXml(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& file, Diagnostics& out) {
+  if (text.find('\0') != std::string::npos) {
+    const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find('\0')), '\n');
+    out.error(file, static_cast<int>(line), "not an XML text file (NUL byte)");
+    return false;
+  }
+  if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
+    std::string message = doc.ErrorStr() ? doc.ErrorStr() : "parse error";
+    // tinyxml2 prefixes "Error=XML_ERROR_... ErrorID=N (0xN) Line number=N: "; keep the useful tail.
+    if (auto colon = message.find(": "); colon != std::string::npos) message = message.substr(colon + 2);
+    out.error(file, doc.ErrorLineNum(), "not well-formed XML: " + message);
+    return false;
+  }
+  return true;
+}
+
+XmlElementReader::XmlElementReader(const tinyxml2::XMLElement& element, const std::string& file, Diagnostics& out)
+    : element_(element), file_(file), out_(out) {}
+
+const char* XmlElementReader::raw(const char* name, bool required) {
+  asked_.insert(name);
+  const char* value = element_.Attribute(name);
+  if (value == nullptr && required) error(std::string("missing attribute '") + name + "'");
+  return value;
+}
+
+std::optional<double> XmlElementReader::number(const char* name, bool required) {
+  const char* value = raw(name, required);
+  if (value == nullptr) return std::nullopt;
+  const std::string text = trimmed(value);
+  char* end = nullptr;
+  errno = 0;
+  const double parsed = std::strtod(text.c_str(), &end);
+  if (text.empty() || end != text.c_str() + text.size()) {
+    error(std::string("attribute '") + name + "' is not a number: '" + value + "'");
+    return std::nullopt;
+  }
+  if (!std::isfinite(parsed) || errno == ERANGE) {
+    error(std::string("attribute '") + name + "' is not a finite number: '" + value + "'");
+    return std::nullopt;
+  }
+  return parsed;
+}
+
+std::optional<long> XmlElementReader::integer(const char* name, bool required) {
+  const char* value = raw(name, required);
+  if (value == nullptr) return std::nullopt;
+  const std::string text = trimmed(value);
+  char* end = nullptr;
+  errno = 0;
+  const long parsed = std::strtol(text.c_str(), &end, 10);
+  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
+    error(std::string("attribute '") + name + "' is not an integer: '" + value + "'");
+    return std::nullopt;
+  }
+  return parsed;
+}
+
+std::optional<std::string> XmlElementReader::text(const char* name, bool required) {
+  const char* value = raw(name, required);
+  if (value == nullptr) return std::nullopt;
+  return trimmed(value);
+}
+
+void XmlElementReader::warnUnknownAttributes() {
+  for (const tinyxml2::XMLAttribute* a = element_.FirstAttribute(); a != nullptr; a = a->Next())
+    if (!asked_.contains(a->Name())) warning(std::string("unknown attribute '") + a->Name() + "' ignored");
+}
+
+void XmlElementReader::error(const std::string& message) {
+  out_.error(file_, line(), std::string("<") + element_.Name() + ">: " + message);
+}
+
+void XmlElementReader::warning(const std::string& message) {
+  out_.warning(file_, line(), std::string("<") + element_.Name() + ">: " + message);
+}
+
+}  // namespace starfish

@@ -1,0 +1,1 @@
+# Simulator targets are added by the simulator issue.

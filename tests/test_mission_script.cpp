@@ -1,0 +1,258 @@
+#include <doctest/doctest.h>
+
+#include <chrono>
+#include <random>
+
+#include "common/mission_script.hpp"
+#include "test_support.hpp"
+
+using namespace starfish;
+
+namespace {
+
+std::string wrap(const std::string& legs, const std::string& parameters =
+                     R"(<parameters CruisingSpeed="1" SafetyDistance="2" WaypointRadius="10" MaximumDepth="50" MinimumAltitude="1"/>)") {
+  return "<missions>\n<mission no=\"1\" TimeOut=\"10\">\n" + parameters + "\n" + legs + "\n</mission>\n</missions>\n";
+}
+
+// Parses and returns the first error; the line must be the one named.
+Diagnostic firstError(const std::string& text) {
+  Diagnostics d;
+  auto script = parseMissionScript(text, "m.xml", d);
+  CHECK_FALSE(script.has_value());
+  for (const auto& item : d.all())
+    if (item.level == Diagnostic::Level::Error) return item;
+  FAIL("no error reported");
+  return {};
+}
+
+}  // namespace
+
+TEST_SUITE("test_mission_script") {
+  TEST_CASE("the corrected Table 3.1 parses into both missions with effective parameters") {
+    Diagnostics d;
+    auto script = loadMissionScript(test::sourcePath("missions/thesis-table-3-1.xml"), d);
+    REQUIRE(script.has_value());
+    CHECK(d.all().empty());
+    REQUIRE(script->missions.size() == 2);
+    const Mission& m1 = *script->find(1);
+    CHECK(m1.timeout_min == 60);
+    REQUIRE(m1.legs.size() == 5);
+    CHECK(m1.legs[1].type == LegType::StationKeeping);
+    CHECK(m1.legs[1].duration_s == 100);
+    CHECK(m1.legs[0].x == -399);
+    CHECK(m1.legs[0].y == 947);
+    CHECK(m1.legs[0].z == -5);
+    const Mission& m2 = *script->find(2);
+    CHECK(m2.defaults.minimum_altitude_m == 4);
+    CHECK_FALSE(m2.legs[2].duration_s.has_value());
+    REQUIRE(m2.legs[1].payloads.size() == 1);
+    CHECK(m2.legs[1].payloads[0].device == "SIDESONARSCAN");
+    CHECK(m2.legs[1].payloads[0].duration_s == 10);
+  }
+
+  TEST_CASE("mission 2 translates into the task sequence of Fig. 3.2") {
+    Diagnostics d;
+    auto script = loadMissionScript(test::sourcePath("missions/thesis-table-3-1.xml"), d);
+    REQUIRE(script);
+    auto tasks = toTaskSequence(*script->find(2));
+    using T = MissionTask::Type;
+    REQUIRE(tasks.size() == 6);
+    CHECK(tasks[0].type == T::Steer);
+    CHECK(tasks[0].x == 200);
+    CHECK(tasks[1].type == T::PayloadOn);
+    CHECK(tasks[1].device == "SIDESONARSCAN");
+    CHECK(tasks[1].duration_s == 10);
+    CHECK(tasks[2].type == T::Steer);
+    CHECK(tasks[2].leg == 1);
+    CHECK(tasks[3].type == T::PayloadOff);
+    CHECK(tasks[4].type == T::StationKeeping);
+    CHECK(tasks[4].duration_s < 0);  // open-ended: until CONTINUE
+    CHECK(tasks[5].type == T::Steer);
+    CHECK(tasks[5].z == 0);
+    for (const auto& t : tasks) CHECK(t.parameters.minimum_altitude_m == 4);
+  }
+
+  TEST_CASE("leg overrides change only that leg's effective parameters") {
+    Diagnostics d;
+    auto script = loadMissionScript(test::sourcePath("tests/data/missions/good.xml"), d);
+    REQUIRE(script);
+    const Mission& m = script->missions.at(0);
+    CHECK(m.legs[0].parameters.waypoint_radius_m == 5);
+    CHECK(m.legs[0].parameters.maximum_depth_m == 30);
+    CHECK(m.legs[0].parameters.cruising_speed_m_s == 1.2);
+    CHECK(m.legs[1].parameters.waypoint_radius_m == 8);
+    CHECK(m.legs[1].duration_s == 0);
+    CHECK(m.legs[0].payloads.size() == 2);
+    CHECK_FALSE(m.legs[0].payloads[0].duration_s.has_value());
+  }
+
+  TEST_CASE("the thesis's DTD (Table 3.2) in the document is accepted") {
+    const std::string text = R"(<?xml version="1.0"?>
+<!DOCTYPE missions [
+  <!ELEMENT missions (mission*)>
+  <!ATTLIST mission no ID #REQUIRED>
+]>
+)" + wrap(R"(<leg type="STEER" x="1" y="2" z="-3"/>)");
+    Diagnostics d;
+    CHECK(parseMissionScript(text, "m.xml", d).has_value());
+  }
+
+  TEST_CASE("each class of bad input names the file, line and field") {
+    SUBCASE("not well-formed: the thesis's Table 3.1 as printed") {
+      auto e = firstError(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\" >\n<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\"/>"));
+      CHECK(e.message.find("not well-formed") != std::string::npos);
+      CHECK(e.file == "m.xml");
+      CHECK(e.line > 0);
+    }
+    SUBCASE("unknown leg type") {
+      auto e = firstError(wrap("<leg type=\"HOVER\" x=\"1\" y=\"2\" z=\"-3\"/>"));
+      CHECK(e.line == 4);
+      CHECK(e.message.find("unknown leg type 'HOVER'") != std::string::npos);
+    }
+    SUBCASE("missing attribute") {
+      auto e = firstError(wrap("<leg type=\"STEER\" x=\"1\" z=\"-3\"/>"));
+      CHECK(e.line == 4);
+      CHECK(e.message.find("missing attribute 'y'") != std::string::npos);
+    }
+    SUBCASE("non-numeric attribute") {
+      auto e = firstError(wrap("<leg type=\"STEER\" x=\"ten\" y=\"2\" z=\"-3\"/>"));
+      CHECK(e.message.find("'x' is not a number") != std::string::npos);
+    }
+    SUBCASE("non-finite attribute") {
+      auto e = firstError(wrap("<leg type=\"STEER\" x=\"1\" y=\"nan\" z=\"-3\"/>"));
+      CHECK(e.message.find("'y' is not a finite number") != std::string::npos);
+      auto e2 = firstError(wrap("<leg type=\"STEER\" x=\"1e999\" y=\"1\" z=\"-3\"/>"));
+      CHECK(e2.message.find("'x' is not a finite number") != std::string::npos);
+    }
+    SUBCASE("z above the surface") {
+      auto e = firstError(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"3\"/>"));
+      CHECK(e.message.find("above the surface") != std::string::npos);
+    }
+    SUBCASE("deeper than MaximumDepth, unless the leg overrides it") {
+      auto e = firstError(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-60\"/>"));
+      CHECK(e.message.find("deeper than MaximumDepth") != std::string::npos);
+      Diagnostics d;
+      CHECK(parseMissionScript(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-60\"><parameter MaximumDepth=\"70\"/></leg>"),
+                               "m.xml", d));
+    }
+    SUBCASE("negative speed, radius and duration") {
+      auto e = firstError(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\"/>",
+                               R"(<parameters CruisingSpeed="-1" SafetyDistance="2" WaypointRadius="10" MaximumDepth="50" MinimumAltitude="1"/>)"));
+      CHECK(e.line == 3);
+      CHECK(e.message.find("'CruisingSpeed' must be positive") != std::string::npos);
+      auto r = firstError(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\"><parameter WaypointRadius=\"-2\"/></leg>"));
+      CHECK(r.message.find("'WaypointRadius' must be positive") != std::string::npos);
+      auto t = firstError(wrap("<leg type=\"STATIONKEEPING\" duration=\"-5\" x=\"1\" y=\"2\" z=\"-3\"/>"));
+      CHECK(t.message.find("'duration' must be non-negative") != std::string::npos);
+      auto p = firstError(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\">\n<payload device=\"X\" duration=\"-1\"/></leg>"));
+      CHECK(p.line == 5);
+    }
+    SUBCASE("missing parameters") {
+      auto e = firstError(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\"/>",
+                               R"(<parameters CruisingSpeed="1" SafetyDistance="2" WaypointRadius="10" MaximumDepth="50"/>)"));
+      CHECK(e.message.find("missing attribute 'MinimumAltitude'") != std::string::npos);
+      auto none = firstError("<missions><mission no=\"1\" TimeOut=\"5\"><leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\"/></mission></missions>");
+      CHECK(none.message.find("missing <parameters>") != std::string::npos);
+    }
+    SUBCASE("duplicate mission numbers") {
+      const std::string m = "<mission no=\"3\" TimeOut=\"5\"><parameters CruisingSpeed=\"1\" SafetyDistance=\"2\" WaypointRadius=\"10\" MaximumDepth=\"50\" MinimumAltitude=\"1\"/><leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\"/></mission>\n";
+      auto e = firstError("<missions>\n" + m + m + "</missions>");
+      CHECK(e.line == 3);
+      CHECK(e.message.find("duplicate mission number 3 (first on line 2)") != std::string::npos);
+    }
+    SUBCASE("a mission without legs") {
+      auto e = firstError(wrap(""));
+      CHECK(e.line == 2);
+      CHECK(e.message.find("no <leg>") != std::string::npos);
+    }
+    SUBCASE("duration on a STEER leg") {
+      auto e = firstError(wrap("<leg type=\"STEER\" duration=\"5\" x=\"1\" y=\"2\" z=\"-3\"/>"));
+      CHECK(e.message.find("only applies to STATIONKEEPING") != std::string::npos);
+    }
+    SUBCASE("wrong root, empty input, garbage") {
+      CHECK(firstError("<mission/>").message.find("root element must be <missions>") != std::string::npos);
+      CHECK(firstError("").message.find("not well-formed") != std::string::npos);
+      CHECK(firstError(std::string("\x89PNG\r\n\x1a\n\0\0\0", 11)).message.find("NUL byte") != std::string::npos);
+    }
+  }
+
+  TEST_CASE("unknown elements and attributes warn with their line but do not fail") {
+    Diagnostics d;
+    auto script = parseMissionScript(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\" colour=\"red\"/>\n<waypoint/>"), "m.xml", d);
+    REQUIRE(script);
+    REQUIRE(d.all().size() == 2);
+    CHECK(d.all()[0].str() == "m.xml:4: warning: <leg>: unknown attribute 'colour' ignored");
+    CHECK(d.all()[1].line == 5);
+  }
+
+  TEST_CASE("hostile input returns quickly with an error or a result, never a crash") {
+    const auto start = std::chrono::steady_clock::now();
+    SUBCASE("entity expansion tricks") {
+      const std::string laughs = R"(<?xml version="1.0"?>
+<!DOCTYPE lolz [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;">
+<!ENTITY lol3 "&lol2;&lol2;&lol2;&lol2;&lol2;&lol2;&lol2;&lol2;">]>
+<missions><mission no="1" TimeOut="5"><parameters CruisingSpeed="&lol3;" SafetyDistance="2" WaypointRadius="10" MaximumDepth="50" MinimumAltitude="1"/>
+<leg type="STEER" x="1" y="2" z="-3"/></mission></missions>)";
+      Diagnostics d;
+      CHECK_FALSE(parseMissionScript(laughs, "m.xml", d));
+    }
+    SUBCASE("deep nesting") {
+      std::string deep;
+      for (int i = 0; i < 100000; ++i) deep += "<a>";
+      Diagnostics d;
+      CHECK_FALSE(parseMissionScript(deep, "m.xml", d));
+    }
+    SUBCASE("many legs") {
+      std::string legs;
+      for (int i = 0; i < 50000; ++i) legs += "<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\"/>\n";
+      Diagnostics d;
+      auto script = parseMissionScript(wrap(legs), "m.xml", d);
+      REQUIRE(script);
+      CHECK(script->missions[0].legs.size() == 50000);
+    }
+    SUBCASE("random bytes") {
+      std::mt19937 rng(1234);
+      for (int round = 0; round < 200; ++round) {
+        std::string junk(static_cast<std::size_t>(rng() % 2000), ' ');
+        for (auto& c : junk) c = static_cast<char>(rng() % 256);
+        if (round % 2 == 0) junk = wrap(junk);
+        Diagnostics d;
+        parseMissionScript(junk, "m.xml", d);
+      }
+    }
+    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
+  }
+
+  TEST_CASE("starfish mission check: exit 0 and both sequences for the thesis file; FILE:LINE and exit 2 otherwise") {
+    auto ok = test::runCommand(test::starfishBinary() + " mission check " + test::sourcePath("missions/thesis-table-3-1.xml"));
+    CHECK(ok.exit_code == 0);
+    CHECK(ok.output.find("mission 1") != std::string::npos);
+    CHECK(ok.output.find("PAYLOAD_ON      SIDESONARSCAN for 10.0 s") != std::string::npos);
+    CHECK(ok.output.find("keep until CONTINUE") != std::string::npos);
+
+    auto json = test::runCommand(test::starfishBinary() + " mission check --json --mission 2 " +
+                                 test::sourcePath("missions/thesis-table-3-1.xml"));
+    CHECK(json.exit_code == 0);
+    CHECK(json.output.find("\"device\": \"SIDESONARSCAN\"") != std::string::npos);
+    CHECK(json.output.find("\"duration_s\": null") != std::string::npos);
+
+    auto missing = test::runCommand(test::starfishBinary() + " mission check --mission 9 " +
+                                    test::sourcePath("missions/thesis-table-3-1.xml"));
+    CHECK(missing.exit_code == 2);
+    CHECK(missing.output.find("no mission number 9") != std::string::npos);
+
+    auto bad = test::runCommand("printf '<missions>\\n<mission no=\"1\" TimeOut=\"5\">\\n</missions>' > /tmp/starfish_bad_mission.xml && " +
+                                test::starfishBinary() + " mission check /tmp/starfish_bad_mission.xml");
+    CHECK(bad.exit_code == 2);
+    CHECK(bad.output.find("/tmp/starfish_bad_mission.xml:") == 0);
+
+    auto no_file = test::runCommand(test::starfishBinary() + " mission check /nonexistent.xml");
+    CHECK(no_file.exit_code == 2);
+    CHECK(no_file.output.find("/nonexistent.xml:0: cannot open file") != std::string::npos);
+
+    auto bad_arg = test::runCommand(test::starfishBinary() + " mission check --mission abc x.xml");
+    CHECK(bad_arg.exit_code == 2);
+    CHECK(bad_arg.output.rfind("starfish: ", 0) == 0);
+  }
+}

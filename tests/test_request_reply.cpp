@@ -1,0 +1,69 @@
+#include <doctest/doctest.h>
+
+#include <starfish/depth_t.hpp>
+
+#include "common/request_reply.hpp"
+
+using namespace starfish;
+
+TEST_SUITE("test_request_reply") {
+  TEST_CASE("request gets the server's GET answer, decoded, exactly once") {
+    InMemoryBus bus;
+    Inbox client_inbox(bus), server_inbox(bus);
+    ComponentContext client{bus, client_inbox, Channels()}, server{bus, server_inbox, Channels()};
+    Requester requester("Safety_Officer", client);
+    Responder responder("Depth_Server", server);
+    responder.serve<depth_t>("depth", [] {
+      depth_t d{};
+      d.depth_m = 7.5;
+      return std::optional(d);
+    });
+    int calls = 0;
+    depth_t answer{};
+    requester.ask("Depth_Server", "depth", 0, kMicrosPerSecond, [&](const Reply& r) {
+      ++calls;
+      CHECK(r.status == Reply::Status::Ok);
+      CHECK(r.decode(answer));
+    });
+    server_inbox.drain();
+    client_inbox.drain();
+    requester.expire(2 * kMicrosPerSecond);
+    CHECK(calls == 1);
+    CHECK(answer.depth_m == 7.5);
+    CHECK(requester.pending() == 0);
+  }
+
+  TEST_CASE("no reply before the deadline gives a timeout result, and a late reply is ignored") {
+    InMemoryBus bus;
+    Inbox client_inbox(bus), server_inbox(bus);
+    ComponentContext client{bus, client_inbox, Channels()}, server{bus, server_inbox, Channels()};
+    Requester requester("Captain", client);
+    Responder responder("Slow", server);
+    responder.serve<depth_t>("depth", [] { return std::optional(depth_t{}); });
+    std::vector<Reply::Status> results;
+    requester.ask("Slow", "depth", 0, 500'000, [&](const Reply& r) { results.push_back(r.status); });
+    requester.expire(499'999);
+    CHECK(results.empty());
+    requester.expire(500'000);
+    REQUIRE(results.size() == 1);
+    CHECK(results[0] == Reply::Status::Timeout);
+    server_inbox.drain();  // the server answers late
+    client_inbox.drain();
+    CHECK(results.size() == 1);
+  }
+
+  TEST_CASE("unknown topics and unavailable answers are reported as such") {
+    InMemoryBus bus;
+    Inbox client_inbox(bus), server_inbox(bus);
+    ComponentContext client{bus, client_inbox, Channels()}, server{bus, server_inbox, Channels()};
+    Requester requester("Captain", client);
+    Responder responder("Server", server);
+    responder.serve<depth_t>("empty", [] { return std::optional<depth_t>(); });
+    std::vector<Reply::Status> results;
+    requester.ask("Server", "nope", 0, kMicrosPerSecond, [&](const Reply& r) { results.push_back(r.status); });
+    requester.ask("Server", "empty", 0, kMicrosPerSecond, [&](const Reply& r) { results.push_back(r.status); });
+    server_inbox.drain();
+    client_inbox.drain();
+    CHECK(results == std::vector{Reply::Status::UnknownTopic, Reply::Status::Unavailable});
+  }
+}

@@ -1,0 +1,106 @@
+#include <doctest/doctest.h>
+
+#include "common/component_registry.hpp"
+#include "common/vehicle_config.hpp"
+#include "test_support.hpp"
+#include "vehicle/components.hpp"
+
+using namespace starfish;
+
+TEST_SUITE("test_vehicle_config") {
+  TEST_CASE("the shipped STARFISH configuration loads and builds without findings") {
+    Diagnostics d;
+    auto config = loadVehicleConfig(test::sourcePath("vehicle/config/starfish.xml"), d);
+    REQUIRE(config);
+    for (const auto& item : d.all()) MESSAGE(item.str());
+    CHECK(d.all().empty());
+    CHECK(config->name == "STARFISH");
+    CHECK(config->limits.maximum_depth_m == 50);
+    CHECK_FALSE(config->containers.empty());
+    InMemoryBus bus;
+    ComponentRegistry registry;
+    registerVehicleComponents(registry);
+    auto containers = registry.build(*config, bus, d);
+    CHECK_FALSE(d.hasErrors());
+    CHECK(containers.size() == config->containers.size());
+  }
+
+  TEST_CASE("unknown keys warn with FILE:LINE; bad values are errors") {
+    const std::string text = R"(<vehicle name="T" channel_prefix="SF2_" wheels="4">
+  <limits maximum_depth_m="30" maximum_pitch_deg="abc"/>
+  <container name="health" rate_hz="2">
+    <component type="Health_Monitor" publish_period_s="1" colour="blue"/>
+  </container>
+</vehicle>)";
+    Diagnostics d;
+    auto config = parseVehicleConfig(text, "v.xml", d);
+    CHECK_FALSE(config);
+    std::vector<std::string> lines;
+    for (const auto& item : d.all()) lines.push_back(item.str());
+    REQUIRE(lines.size() == 2);
+    CHECK(lines[0] == "v.xml:1: warning: <vehicle>: unknown attribute 'wheels' ignored");
+    CHECK(lines[1] == "v.xml:2: <limits>: attribute 'maximum_pitch_deg' is not a number: 'abc'");
+  }
+
+  TEST_CASE("component settings nobody reads are reported at the component's line") {
+    const std::string text = R"(<vehicle>
+  <container name="health" rate_hz="2">
+    <component type="Health_Monitor" colour="blue" publish_period_s="x"/>
+  </container>
+</vehicle>)";
+    Diagnostics d;
+    auto config = parseVehicleConfig(text, "v.xml", d);
+    REQUIRE(config);
+    InMemoryBus bus;
+    ComponentRegistry registry;
+    registerVehicleComponents(registry);
+    registry.build(*config, bus, d);
+    std::vector<std::string> lines;
+    for (const auto& item : d.all()) lines.push_back(item.str());
+    REQUIRE(lines.size() == 2);
+    CHECK(lines[0] == "v.xml:3: warning: Health_Monitor: unknown setting 'colour' ignored");
+    CHECK(lines[1] == "v.xml:3: Health_Monitor: publish_period_s='x' is not a finite number");
+  }
+
+  TEST_CASE("structural errors") {
+    auto error_of = [](const std::string& text) {
+      Diagnostics d;
+      CHECK_FALSE(parseVehicleConfig(text, "v.xml", d));
+      for (const auto& item : d.all())
+        if (item.level == Diagnostic::Level::Error) return item.str();
+      return std::string("none");
+    };
+    CHECK(error_of("<vehicle/>") == "v.xml:1: <vehicle>: no <container>");
+    CHECK(error_of("<vehicle><container name=\"a\" rate_hz=\"0\"/></vehicle>") ==
+          "v.xml:1: <container>: attribute 'rate_hz' must be in (0, 1000]");
+    CHECK(error_of("<vehicle channel_prefix=\"bad.prefix\"><container name=\"a\" rate_hz=\"1\"/></vehicle>") ==
+          "v.xml:1: <vehicle>: attribute 'channel_prefix' must use only A-Z, 0-9 and _");
+    CHECK(error_of("<vehicle>\n<container name=\"a\" rate_hz=\"1\"/>\n<container name=\"a\" rate_hz=\"1\"/></vehicle>") ==
+          "v.xml:3: <container>: duplicate container name 'a'");
+    CHECK(error_of("<vehicle><container name=\"a\" rate_hz=\"1\"><component/></container></vehicle>") ==
+          "v.xml:1: <component>: missing attribute 'type'");
+    CHECK(error_of("<vehicle>") .find("not well-formed") != std::string::npos);
+  }
+
+  TEST_CASE("an unknown component type is an error naming the line and the known types") {
+    const std::string text = "<vehicle>\n<container name=\"a\" rate_hz=\"1\">\n<component type=\"Navigatorr\"/>\n</container></vehicle>";
+    Diagnostics d;
+    auto config = parseVehicleConfig(text, "v.xml", d);
+    REQUIRE(config);
+    InMemoryBus bus;
+    ComponentRegistry registry;
+    registerVehicleComponents(registry);
+    registry.build(*config, bus, d);
+    REQUIRE(d.hasErrors());
+    CHECK(d.all()[0].str().rfind("v.xml:3: unknown component type 'Navigatorr' (known: ", 0) == 0);
+  }
+
+  TEST_CASE("runner commands reject bad arguments and bad configurations with exit 2") {
+    auto no_config = test::runCommand(test::starfishBinary() + " vehicle --config /nonexistent.xml");
+    CHECK(no_config.exit_code == 2);
+    CHECK(no_config.output.find("/nonexistent.xml") != std::string::npos);
+    auto bad_clock = test::runCommand(test::starfishBinary() + " vehicle --config " +
+                                      test::sourcePath("vehicle/config/starfish.xml") + " --clock sundial");
+    CHECK(bad_clock.exit_code == 2);
+  }
+}

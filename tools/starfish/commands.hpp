@@ -1,0 +1,15 @@
+#pragma once
+#include <CLI/CLI.hpp>
+#include <functional>
+
+namespace starfish::cli {
+
+// Each sub-command adds itself to the app and sets `run` to what executes it; run returns the exit code.
+using Runner = std::function<int()>;
+
+void addMissionCommand(CLI::App& app, Runner& run);
+void addRunnerCommands(CLI::App& app, Runner& run);
+
+constexpr int kExitBadInput = 2;
+
+}  // namespace starfish::cli

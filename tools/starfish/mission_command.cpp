@@ -1,0 +1,116 @@
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "commands.hpp"
+#include "common/mission_script.hpp"
+
+namespace starfish::cli {
+namespace {
+
+struct MissionCheckOptions {
+  std::string file;
+  int mission = 0;
+  bool json = false;
+};
+
+nlohmann::json toJson(const MissionParameters& p) {
+  return {{"CruisingSpeed", p.cruising_speed_m_s}, {"SafetyDistance", p.safety_distance_m},
+          {"WaypointRadius", p.waypoint_radius_m}, {"MaximumDepth", p.maximum_depth_m},
+          {"MinimumAltitude", p.minimum_altitude_m}};
+}
+
+nlohmann::json toJson(const Mission& mission) {
+  nlohmann::json tasks = nlohmann::json::array();
+  for (const MissionTask& t : toTaskSequence(mission)) {
+    nlohmann::json task = {{"type", nameOf(t.type)}, {"leg", t.leg}, {"x", t.x}, {"y", t.y}, {"z", t.z}};
+    if (t.type == MissionTask::Type::PayloadOn || t.type == MissionTask::Type::PayloadOff) task["device"] = t.device;
+    if (t.type == MissionTask::Type::StationKeeping || t.type == MissionTask::Type::PayloadOn)
+      task["duration_s"] = t.duration_s < 0 ? nlohmann::json(nullptr) : nlohmann::json(t.duration_s);
+    if (t.type == MissionTask::Type::Steer || t.type == MissionTask::Type::StationKeeping)
+      task["parameters"] = toJson(t.parameters);
+    tasks.push_back(task);
+  }
+  return {{"number", mission.number}, {"timeout_min", mission.timeout_min}, {"legs", mission.legs.size()},
+          {"parameters", toJson(mission.defaults)}, {"tasks", tasks}};
+}
+
+std::string describe(const MissionTask& t) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(1);
+  switch (t.type) {
+    case MissionTask::Type::Steer:
+    case MissionTask::Type::StationKeeping:
+      s << std::left << std::setw(15) << nameOf(t.type) << " to x=" << t.x << " y=" << t.y << " z=" << t.z;
+      if (t.z == 0) s << " (surface)";
+      else s << " (" << -t.z << " m deep)";
+      if (t.type == MissionTask::Type::StationKeeping) {
+        if (t.duration_s < 0) s << ", keep until CONTINUE";
+        else s << ", keep " << t.duration_s << " s";
+      }
+      s << ", speed " << t.parameters.cruising_speed_m_s << " m/s, radius " << t.parameters.waypoint_radius_m << " m";
+      break;
+    case MissionTask::Type::PayloadOn:
+      s << std::left << std::setw(15) << "PAYLOAD_ON" << " " << t.device;
+      if (t.duration_s < 0) s << " for the whole leg";
+      else s << " for " << t.duration_s << " s";
+      break;
+    case MissionTask::Type::PayloadOff:
+      s << std::left << std::setw(15) << "PAYLOAD_OFF" << " " << t.device;
+      break;
+  }
+  return s.str();
+}
+
+void printHuman(const MissionScript& script, const std::vector<const Mission*>& missions) {
+  std::cout << script.file << ": " << script.missions.size() << " mission(s), valid\n";
+  for (const Mission* m : missions) {
+    const MissionParameters& p = m->defaults;
+    std::cout << "\nmission " << m->number << ": TimeOut " << m->timeout_min << " min, " << m->legs.size()
+              << " legs\n  limits: MaximumDepth " << p.maximum_depth_m << " m, MinimumAltitude "
+              << p.minimum_altitude_m << " m, SafetyDistance " << p.safety_distance_m << " m\n";
+    int index = 0;
+    for (const MissionTask& t : toTaskSequence(*m))
+      std::cout << "  " << std::setw(2) << index++ << "  leg " << t.leg << "  " << describe(t) << "\n";
+  }
+}
+
+int runMissionCheck(const MissionCheckOptions& options) {
+  Diagnostics diagnostics;
+  auto script = loadMissionScript(options.file, diagnostics);
+  std::vector<const Mission*> selected;
+  if (script) {
+    if (options.mission != 0) {
+      if (const Mission* m = script->find(options.mission)) selected.push_back(m);
+      else diagnostics.error(options.file, 0, "no mission number " + std::to_string(options.mission) + " in the script");
+    } else {
+      for (const Mission& m : script->missions) selected.push_back(&m);
+    }
+  }
+  for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
+  if (diagnostics.hasErrors()) return kExitBadInput;
+  if (options.json) {
+    nlohmann::json missions = nlohmann::json::array();
+    for (const Mission* m : selected) missions.push_back(toJson(*m));
+    std::cout << nlohmann::json{{"file", options.file}, {"missions", missions}}.dump(2) << "\n";
+  } else {
+    printHuman(*script, selected);
+  }
+  return 0;
+}
+
+}  // namespace
+
+void addMissionCommand(CLI::App& app, Runner& run) {
+  auto options = std::make_shared<MissionCheckOptions>();
+  CLI::App* mission = app.add_subcommand("mission", "mission script tools");
+  mission->require_subcommand(1);
+  CLI::App* check = mission->add_subcommand("check", "validate a mission script and print its task sequences");
+  check->add_option("FILE", options->file, "mission script (XML)")->required();
+  check->add_option("--mission", options->mission, "only this mission number")->check(CLI::Range(1, 255));
+  check->add_flag("--json", options->json, "print the task sequences as JSON");
+  check->callback([&run, options] { run = [options] { return runMissionCheck(*options); }; });
+}
+
+}  // namespace starfish::cli

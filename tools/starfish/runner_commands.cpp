@@ -1,0 +1,160 @@
+#include <spdlog/spdlog.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+#include <csignal>
+#include <iostream>
+#include <map>
+#include <thread>
+
+#include "commands.hpp"
+#include "common/channels.hpp"
+#include "common/lcm_bus.hpp"
+#include "common/threaded_runner.hpp"
+#include "signals.hpp"
+#include "vehicle/components.hpp"
+
+namespace starfish::cli {
+namespace {
+
+struct RunnerOptions {
+  std::string config;
+  std::string container;   // `container` only
+  std::string clock = "wall";
+  double warp = 1.0;
+  double duration_s = 0;   // 0 = until SIGINT/SIGTERM
+  std::string lcm_url;     // overrides the configuration's
+};
+
+std::optional<VehicleConfig> loadConfigOrReport(const RunnerOptions& options) {
+  Diagnostics diagnostics;
+  auto config = loadVehicleConfig(options.config, diagnostics);
+  for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
+  if (config && !options.lcm_url.empty()) config->lcm_url = options.lcm_url;
+  return config;
+}
+
+// Runs the configured containers (or just one) as threads of this process on one LcmBus.
+int runContainers(const RunnerOptions& options, const std::string& only) {
+  auto config = loadConfigOrReport(options);
+  if (!config) return kExitBadInput;
+  LcmBus bus(config->lcm_url);
+  ComponentRegistry registry;
+  registerVehicleComponents(registry);
+  Diagnostics diagnostics;
+  auto containers = registry.build(*config, bus, diagnostics, only);
+  for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
+  if (diagnostics.hasErrors()) return kExitBadInput;
+
+  std::unique_ptr<Clock> clock;
+  if (options.clock == "sim") clock = std::make_unique<SimClockFollower>(bus, Channels(config->channel_prefix)(channel::kSimClock));
+  else clock = std::make_unique<WallClock>(options.warp);
+  installStopSignalHandlers();
+  bus.start();
+  std::vector<Tickable*> members;
+  for (auto& c : containers) members.push_back(c.get());
+  std::atomic<bool>& stop = stopRequested();
+  {
+    auto threads = startThreaded(members, *clock, stop);
+    const TimeUs end = options.duration_s > 0 ? fromSeconds(options.duration_s) : 0;
+    while (!stop.load()) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      if (end > 0 && clock->now() >= end) stop.store(true);
+    }
+  }
+  bus.stop();
+  spdlog::info("{}: stopped cleanly", only.empty() ? config->name : only);
+  return 0;
+}
+
+std::vector<std::string> childArguments(const RunnerOptions& options, const std::string& container) {
+  std::vector<std::string> args{"starfish", "container", "--config", options.config, "--name", container,
+                                "--clock", options.clock, "--warp", std::to_string(options.warp)};
+  if (options.duration_s > 0) args.insert(args.end(), {"--duration", std::to_string(options.duration_s)});
+  if (!options.lcm_url.empty()) args.insert(args.end(), {"--lcm-url", options.lcm_url});
+  return args;
+}
+
+pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t pid = fork();
+  if (pid != 0) return pid;
+  std::vector<char*> argv;
+  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
+  argv.push_back(nullptr);
+  execv("/proc/self/exe", argv.data());
+  std::perror("starfish launch: exec");
+  _exit(127);
+}
+
+// Starts every container as its own process, forwards SIGINT/SIGTERM, and stops them all when
+// one dies unexpectedly.
+int runLaunch(const RunnerOptions& options) {
+  auto config = loadConfigOrReport(options);
+  if (!config) return kExitBadInput;
+  installStopSignalHandlers();
+  std::map<pid_t, std::string> children;
+  for (const ContainerConfig& c : config->containers) {
+    const pid_t pid = spawn(childArguments(options, c.name));
+    if (pid < 0) {
+      std::cerr << "starfish launch: cannot fork for container " << c.name << "\n";
+      stopRequested().store(true);
+      break;
+    }
+    children[pid] = c.name;
+  }
+  bool forwarded = false;
+  int exit_code = 0;
+  while (!children.empty()) {
+    if (stopRequested().load() && !forwarded) {
+      for (const auto& [pid, name] : children) kill(pid, SIGTERM);
+      forwarded = true;
+    }
+    int status = 0;
+    const pid_t pid = waitpid(-1, &status, WNOHANG);
+    if (pid <= 0) {
+      std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      continue;
+    }
+    const std::string name = children[pid];
+    children.erase(pid);
+    const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
+    if (!clean) {
+      if (WIFSIGNALED(status)) std::cerr << "starfish launch: container " << name << " killed by signal " << WTERMSIG(status) << "\n";
+      else std::cerr << "starfish launch: container " << name << " exited with status " << WEXITSTATUS(status) << "\n";
+      exit_code = 1;
+      stopRequested().store(true);
+    }
+  }
+  return exit_code;
+}
+
+void addCommonOptions(CLI::App* command, RunnerOptions& options) {
+  command->add_option("--config", options.config, "vehicle configuration (XML)")->required()->check(CLI::ExistingFile);
+  command->add_option("--clock", options.clock, "wall time or the simulator's SIM_CLOCK")
+      ->check(CLI::IsMember({"wall", "sim"}));
+  command->add_option("--warp", options.warp, "wall clock speed-up")->check(CLI::PositiveNumber);
+  command->add_option("--duration", options.duration_s, "stop after this many clock seconds (0 = on SIGINT/SIGTERM)")
+      ->check(CLI::NonNegativeNumber);
+  command->add_option("--lcm-url", options.lcm_url, "LCM URL, overrides the configuration");
+}
+
+}  // namespace
+
+void addRunnerCommands(CLI::App& app, Runner& run) {
+  auto options = std::make_shared<RunnerOptions>();
+  CLI::App* vehicle = app.add_subcommand("vehicle", "run every configured container as threads of one process");
+  addCommonOptions(vehicle, *options);
+  vehicle->callback([&run, options] { run = [options] { return runContainers(*options, ""); }; });
+
+  CLI::App* container = app.add_subcommand("container", "run one configured container (used by launch)");
+  addCommonOptions(container, *options);
+  container->add_option("--name", options->container, "container name")->required();
+  container->callback([&run, options] { run = [options] { return runContainers(*options, options->container); }; });
+
+  CLI::App* launch = app.add_subcommand("launch", "start every configured container as its own process");
+  addCommonOptions(launch, *options);
+  launch->callback([&run, options] { run = [options] { return runLaunch(*options); }; });
+}
+
+}  // namespace starfish::cli
