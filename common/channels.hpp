@@ -19,6 +19,7 @@ inline constexpr std::string_view kTemperature = "TEMPERATURE";
 inline constexpr std::string_view kBattery = "BATTERY";
 inline constexpr std::string_view kThrusterCmd = "THRUSTER_CMD";
 inline constexpr std::string_view kFinCmd = "FIN_CMD";
+inline constexpr std::string_view kActuators = "ACTUATORS";
 inline constexpr std::string_view kBallastRelease = "BALLAST_RELEASE";
 inline constexpr std::string_view kPowerCut = "POWER_CUT";
 inline constexpr std::string_view kNavState = "NAV_STATE";

@@ -2,14 +2,13 @@
 
 namespace starfish {
 
-std::vector<std::jthread> startThreaded(const std::vector<Tickable*>& members, Clock& clock,
-                                        const std::atomic<bool>& stop) {
+std::vector<std::jthread> startThreaded(const std::vector<ClockedMember>& members, const std::atomic<bool>& stop) {
   std::vector<std::jthread> threads;
   threads.reserve(members.size());
-  for (Tickable* member : members) {
-    threads.emplace_back([member, &clock, &stop] {
-      TimeUs next = std::max<TimeUs>(clock.now(), 0);
-      while (clock.waitUntil(next, stop)) {
+  for (const auto& [member, clock] : members) {
+    threads.emplace_back([member = member, clock = clock, &stop] {
+      TimeUs next = std::max<TimeUs>(clock->now(), 0);
+      while (clock->waitUntil(next, stop)) {
         member->tick(next);
         next += member->period();
       }

@@ -8,9 +8,13 @@
 
 namespace starfish {
 
-// Starts one thread per member, each ticking at its heartbeat on `clock` until `stop` is raised.
+struct ClockedMember {
+  Tickable* member;
+  Clock* clock;
+};
+
+// Starts one thread per member, each ticking at its heartbeat on its clock until `stop` is raised.
 // The returned threads join when destroyed.
-std::vector<std::jthread> startThreaded(const std::vector<Tickable*>& members, Clock& clock,
-                                        const std::atomic<bool>& stop);
+std::vector<std::jthread> startThreaded(const std::vector<ClockedMember>& members, const std::atomic<bool>& stop);
 
 }  // namespace starfish

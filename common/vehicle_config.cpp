@@ -38,7 +38,10 @@ std::optional<ContainerConfig> readContainer(const XMLElement& element, const st
   container.line = element.GetLineNum();
   auto name = reader.text("name", true);
   auto rate = reader.number("rate_hz", true);
+  auto drives = reader.text("drives_clock", false);
   reader.warnUnknownAttributes();
+  if (drives && *drives != "true" && *drives != "false") reader.error("attribute 'drives_clock' must be true or false");
+  container.drives_clock = drives && *drives == "true";
   if (rate && (*rate <= 0 || *rate > 1000)) reader.error("attribute 'rate_hz' must be in (0, 1000]");
   if (!name || !rate || *rate <= 0 || *rate > 1000) return std::nullopt;
   container.name = *name;
@@ -80,7 +83,7 @@ double ComponentSettings::number(const std::string& key, double fallback) const 
   char* end = nullptr;
   const double value = std::strtod(it->second.c_str(), &end);
   if (it->second.empty() || *end != '\0' || !std::isfinite(value)) {
-    bad_.push_back(key + "='" + it->second + "' is not a finite number");
+    invalid(key + "='" + it->second + "' is not a finite number");
     return fallback;
   }
   return value;
@@ -109,6 +112,12 @@ std::vector<std::string> VehicleConfig::componentNames() const {
   for (const auto& c : containers)
     for (const auto& component : c.components) names.push_back(component.name);
   return names;
+}
+
+bool VehicleConfig::hasClockDriver() const {
+  for (const auto& c : containers)
+    if (c.drives_clock) return true;
+  return false;
 }
 
 std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const std::string& file, Diagnostics& out) {

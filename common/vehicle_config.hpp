@@ -30,6 +30,8 @@ class ComponentSettings {
   double number(const std::string& key, double fallback) const;
   std::string text(const std::string& key, const std::string& fallback) const;
   bool has(const std::string& key) const { return values_.contains(key); }
+  // A value that parsed but makes no sense; reported as an error at the component's line.
+  void invalid(const std::string& message) const { bad_.push_back(message); }
   // FILE:LINE warnings for keys nobody read, errors for values that failed to parse.
   void report(const std::string& component, Diagnostics& out) const;
 
@@ -51,6 +53,7 @@ struct ComponentConfig {
 struct ContainerConfig {
   std::string name;
   double rate_hz = 0;
+  bool drives_clock = false;  // ticks on wall time and publishes SIM_CLOCK (the simulator)
   std::vector<ComponentConfig> components;
   int line = 0;
 };
@@ -67,6 +70,7 @@ struct VehicleConfig {
   std::vector<ContainerConfig> containers;
   const ContainerConfig* findContainer(const std::string& name) const;
   std::vector<std::string> componentNames() const;
+  bool hasClockDriver() const;
 };
 
 std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const std::string& file, Diagnostics& out);

@@ -1,7 +1,8 @@
 add_executable(starfish_tests
   test_main.cpp test_support.cpp test_state_machine.cpp test_bus.cpp test_container.cpp test_request_reply.cpp
-  test_mission_script.cpp test_vehicle_config.cpp test_lcm.cpp test_health_monitor.cpp)
-target_link_libraries(starfish_tests PRIVATE starfish_vehicle starfish_common doctest::doctest)
+  test_mission_script.cpp test_vehicle_config.cpp test_lcm.cpp test_health_monitor.cpp
+  test_sim_dynamics.cpp test_sim_sensors.cpp test_chart.cpp)
+target_link_libraries(starfish_tests PRIVATE starfish_vehicle starfish_sim starfish_common doctest::doctest)
 target_compile_definitions(starfish_tests PRIVATE
   STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STARFISH_BINARY="$<TARGET_FILE:starfish>")
 add_dependencies(starfish_tests starfish)

@@ -27,6 +27,18 @@ TEST_SUITE("test_health_monitor") {
     CHECK(monitor.records(5 * kMicrosPerSecond)[0].health == +health_record_t::FAILED);
   }
 
+  TEST_CASE("an actuator that does not follow its command fails after the grace time") {
+    HealthMonitor monitor;
+    const TimeUs grace = 2 * kMicrosPerSecond;
+    monitor.reportActuator("thruster", 0, true, true, grace);
+    monitor.reportActuator("thruster", kMicrosPerSecond, true, false, grace);
+    CHECK(monitor.records(kMicrosPerSecond)[0].health == +health_record_t::HEALTHY);
+    monitor.reportActuator("thruster", 3 * kMicrosPerSecond, true, false, grace);
+    CHECK(monitor.records(3 * kMicrosPerSecond)[0].health == +health_record_t::FAILED);
+    monitor.reportActuator("thruster", 4 * kMicrosPerSecond, true, true, grace);
+    CHECK(monitor.records(4 * kMicrosPerSecond)[0].health == +health_record_t::HEALTHY);
+  }
+
   TEST_CASE("the component answers GET health with a leak as an EMERGENCY record") {
     InMemoryBus bus;
     Diagnostics d;

@@ -3,14 +3,19 @@
 #include "common/component_registry.hpp"
 #include "common/vehicle_config.hpp"
 #include "test_support.hpp"
+#include "sim/simulator_component.hpp"
 #include "vehicle/components.hpp"
 
 using namespace starfish;
 
 TEST_SUITE("test_vehicle_config") {
-  TEST_CASE("the shipped STARFISH configuration loads and builds without findings") {
+  TEST_CASE("the shipped STARFISH configurations load and build without findings") {
+    const char* file = "vehicle/config/starfish.xml";
+    SUBCASE("hardware") {}
+    SUBCASE("with the simulator") { file = "vehicle/config/starfish-sim.xml"; }
+    CAPTURE(file);
     Diagnostics d;
-    auto config = loadVehicleConfig(test::sourcePath("vehicle/config/starfish.xml"), d);
+    auto config = loadVehicleConfig(test::sourcePath(file), d);
     REQUIRE(config);
     for (const auto& item : d.all()) MESSAGE(item.str());
     CHECK(d.all().empty());
@@ -20,8 +25,10 @@ TEST_SUITE("test_vehicle_config") {
     InMemoryBus bus;
     ComponentRegistry registry;
     registerVehicleComponents(registry);
+    sim::registerSimComponents(registry);
     auto containers = registry.build(*config, bus, d);
-    CHECK_FALSE(d.hasErrors());
+    for (const auto& item : d.all()) MESSAGE(item.str());
+    CHECK(d.all().empty());
     CHECK(containers.size() == config->containers.size());
   }
 
@@ -93,6 +100,30 @@ TEST_SUITE("test_vehicle_config") {
     registry.build(*config, bus, d);
     REQUIRE(d.hasErrors());
     CHECK(d.all()[0].str().rfind("v.xml:3: unknown component type 'Navigatorr' (known: ", 0) == 0);
+  }
+
+  TEST_CASE("a bad simulator setting is a configuration error at its line") {
+    const std::string text = "<vehicle>\n<container name=\"sim\" rate_hz=\"50\" drives_clock=\"true\">\n"
+                             "<component type=\"Simulator\" current=\"fast@north\" chart=\"/nonexistent.grid\"/>\n</container></vehicle>";
+    Diagnostics d;
+    auto config = parseVehicleConfig(text, "v.xml", d);
+    REQUIRE(config);
+    CHECK(config->hasClockDriver());
+    InMemoryBus bus;
+    ComponentRegistry registry;
+    sim::registerSimComponents(registry);
+    registry.build(*config, bus, d);
+    std::vector<std::string> lines;
+    for (const auto& item : d.all()) lines.push_back(item.str());
+    REQUIRE(lines.size() == 2);
+    CHECK(lines[0] == "v.xml:3: Simulator: chart: /nonexistent.grid:0: cannot open file");
+    CHECK(lines[1].rfind("v.xml:3: Simulator: current 'fast@north': expected KNOTS@BEARING", 0) == 0);
+  }
+
+  TEST_CASE("the simulated vehicle runs as threads of one process on the simulator's clock") {
+    auto run = test::runCommand(test::starfishBinary() + " vehicle --config " + test::sourcePath("vehicle/config/starfish-sim.xml") +
+                                " --lcm-url 'udpm://239.255.76.67:7695?ttl=0' --warp 20 --duration 10");
+    CHECK(run.exit_code == 0);
   }
 
   TEST_CASE("runner commands reject bad arguments and bad configurations with exit 2") {

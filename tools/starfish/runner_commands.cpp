@@ -13,6 +13,7 @@
 #include "common/lcm_bus.hpp"
 #include "common/threaded_runner.hpp"
 #include "signals.hpp"
+#include "sim/simulator_component.hpp"
 #include "vehicle/components.hpp"
 
 namespace starfish::cli {
@@ -21,7 +22,7 @@ namespace {
 struct RunnerOptions {
   std::string config;
   std::string container;   // `container` only
-  std::string clock = "wall";
+  std::string clock = "auto";
   double warp = 1.0;
   double duration_s = 0;   // 0 = until SIGINT/SIGTERM
   std::string lcm_url;     // overrides the configuration's
@@ -42,25 +43,32 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   LcmBus bus(config->lcm_url);
   ComponentRegistry registry;
   registerVehicleComponents(registry);
+  sim::registerSimComponents(registry);
   Diagnostics diagnostics;
   auto containers = registry.build(*config, bus, diagnostics, only);
   for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
   if (diagnostics.hasErrors()) return kExitBadInput;
 
-  std::unique_ptr<Clock> clock;
-  if (options.clock == "sim") clock = std::make_unique<SimClockFollower>(bus, Channels(config->channel_prefix)(channel::kSimClock));
-  else clock = std::make_unique<WallClock>(options.warp);
+  // Containers that drive the clock tick on wall time; the rest follow their SIM_CLOCK.
+  const bool follow_sim = options.clock == "sim" || (options.clock == "auto" && config->hasClockDriver());
+  WallClock wall(options.warp);
+  std::unique_ptr<SimClockFollower> sim_clock;
+  if (follow_sim) sim_clock = std::make_unique<SimClockFollower>(bus, Channels(config->channel_prefix)(channel::kSimClock));
   installStopSignalHandlers();
   bus.start();
-  std::vector<Tickable*> members;
-  for (auto& c : containers) members.push_back(c.get());
+  std::vector<ClockedMember> members;
+  for (auto& c : containers) {
+    const ContainerConfig* cc = config->findContainer(c->name());
+    members.push_back({c.get(), follow_sim && !cc->drives_clock ? static_cast<Clock*>(sim_clock.get()) : &wall});
+  }
+  Clock& run_clock = sim_clock ? static_cast<Clock&>(*sim_clock) : wall;
   std::atomic<bool>& stop = stopRequested();
   {
-    auto threads = startThreaded(members, *clock, stop);
+    auto threads = startThreaded(members, stop);
     const TimeUs end = options.duration_s > 0 ? fromSeconds(options.duration_s) : 0;
     while (!stop.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (end > 0 && clock->now() >= end) stop.store(true);
+      if (end > 0 && run_clock.now() >= end) stop.store(true);
     }
   }
   bus.stop();
@@ -131,8 +139,9 @@ int runLaunch(const RunnerOptions& options) {
 
 void addCommonOptions(CLI::App* command, RunnerOptions& options) {
   command->add_option("--config", options.config, "vehicle configuration (XML)")->required()->check(CLI::ExistingFile);
-  command->add_option("--clock", options.clock, "wall time or the simulator's SIM_CLOCK")
-      ->check(CLI::IsMember({"wall", "sim"}));
+  command->add_option("--clock", options.clock,
+                      "wall time, the simulator's SIM_CLOCK, or auto (SIM_CLOCK when a container drives the clock)")
+      ->check(CLI::IsMember({"auto", "wall", "sim"}));
   command->add_option("--warp", options.warp, "wall clock speed-up")->check(CLI::PositiveNumber);
   command->add_option("--duration", options.duration_s, "stop after this many clock seconds (0 = on SIGINT/SIGTERM)")
       ->check(CLI::NonNegativeNumber);

@@ -26,6 +26,15 @@ void HealthMonitor::reportWithSeverity(const std::string& device, TimeUs t, std:
   d.detail = detail;
 }
 
+void HealthMonitor::reportActuator(const std::string& device, TimeUs t, bool valid, bool following, TimeUs grace) {
+  Device& d = devices_[device];
+  if (!valid) return report(device, t, false, "driver not answering");
+  if (following) d.disagreeing_since = -1;
+  else if (d.disagreeing_since < 0) d.disagreeing_since = t;
+  const bool failed = d.disagreeing_since >= 0 && t - d.disagreeing_since >= grace;
+  report(device, t, !failed, "not following its command");
+}
+
 std::vector<health_record_t> HealthMonitor::records(TimeUs now) const {
   std::vector<health_record_t> out;
   out.reserve(devices_.size());

@@ -25,6 +25,8 @@ class HealthMonitor {
   // Overrides the device's usual severity for this report (e.g. a leak is always EMERGENCY).
   void reportWithSeverity(const std::string& device, TimeUs t, std::int8_t health, std::int8_t severity,
                           const std::string& detail);
+  // An actuator is failed once its feedback has disagreed with its command for `grace`.
+  void reportActuator(const std::string& device, TimeUs t, bool valid, bool following, TimeUs grace);
   std::vector<health_record_t> records(TimeUs now) const;
 
  private:
@@ -35,6 +37,7 @@ class HealthMonitor {
     std::int8_t health = health_record_t::NO_DATA;
     std::int8_t severity = health_record_t::ABORT;
     std::string detail = "no report yet";
+    TimeUs disagreeing_since = -1;
   };
   std::map<std::string, Device> devices_;
 };

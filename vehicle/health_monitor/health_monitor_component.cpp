@@ -1,5 +1,7 @@
 #include "health_monitor_component.hpp"
 
+#include <cmath>
+#include <starfish/actuator_status_t.hpp>
 #include <starfish/altimeter_t.hpp>
 #include <starfish/attitude_t.hpp>
 #include <starfish/battery_t.hpp>
@@ -18,6 +20,8 @@
 namespace starfish {
 namespace {
 
+constexpr TimeUs kActuatorGrace = 2 * kMicrosPerSecond;  // longer than a thruster spin-up or a fin slew
+
 // Wiring only: sensor messages become device reports; records go out on HEALTH and to GET "health".
 class HealthMonitorComponent final : public C2Component {
  public:
@@ -29,7 +33,7 @@ class HealthMonitorComponent final : public C2Component {
         max_temperature_c_(config.limits.maximum_temperature_c),
         min_battery_fraction_(config.limits.minimum_battery_fraction) {
     const TimeUs timeout = fromSeconds(settings.number("device_timeout_s", 3.0));
-    for (const char* device : {"depth", "attitude", "imu", "battery", "fls"})
+    for (const char* device : {"depth", "attitude", "imu", "battery", "fls", "thruster", "rudder", "elevator"})
       monitor_.expect(device, {health_record_t::ABORT, timeout});
     for (const char* device : {"altimeter", "dvl", "gps"}) monitor_.expect(device, {health_record_t::INFO, timeout});
     subscribeSensors();
@@ -66,6 +70,13 @@ class HealthMonitorComponent final : public C2Component {
         monitor_.reportWithSeverity(device, m.utime, health_record_t::DEGRADED, health_record_t::ABORT,
                                     std::to_string(static_cast<int>(m.celsius)) + " C over limit");
       else monitor_.reportWithSeverity(device, m.utime, health_record_t::HEALTHY, health_record_t::ABORT, "ok");
+    });
+    subscribe<actuator_status_t>(channel::kActuators, [this](const actuator_status_t& m) {
+      const bool thruster = m.device == "thruster";
+      // A thruster must turn at a fifth of its command or more; a fin must be within 5 degrees.
+      const bool following = thruster ? std::abs(m.commanded) < 10 || std::abs(m.measured) >= 0.2 * std::abs(m.commanded)
+                                      : std::abs(m.commanded - m.measured) < 0.0873;
+      monitor_.reportActuator(m.device, m.utime, m.valid, following, kActuatorGrace);
     });
     subscribe<battery_t>(channel::kBattery, [this](const battery_t& m) {
       if (!m.valid) monitor_.report("battery", m.utime, false, "gauge unreadable");

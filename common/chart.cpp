@@ -1,0 +1,232 @@
+#include "common/chart.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <sstream>
+
+#include "common/xml_input.hpp"
+
+namespace starfish {
+namespace {
+
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
+
+// "key value key value" pairs of a `#` header line.
+std::vector<std::pair<std::string, std::string>> headerPairs(const std::string& line) {
+  std::istringstream in(line.substr(1));
+  std::vector<std::pair<std::string, std::string>> pairs;
+  std::string key, value;
+  while (in >> key >> value) pairs.emplace_back(key, value);
+  return pairs;
+}
+
+bool parseDouble(const std::string& text, double& out) {
+  char* end = nullptr;
+  out = std::strtod(text.c_str(), &end);
+  return !text.empty() && *end == '\0';
+}
+
+std::optional<ForbiddenZone> parseZone(const std::string& line, const std::string& file, int line_no, Diagnostics& out) {
+  std::istringstream in(line.substr(1));
+  std::string keyword;
+  ForbiddenZone zone;
+  in >> keyword >> zone.name;
+  std::string vertex;
+  while (in >> vertex) {
+    const auto comma = vertex.find(',');
+    double x = 0, y = 0;
+    if (comma == std::string::npos || !parseDouble(vertex.substr(0, comma), x) ||
+        !parseDouble(vertex.substr(comma + 1), y) || !std::isfinite(x) || !std::isfinite(y)) {
+      out.error(file, line_no, "forbidden zone '" + zone.name + "': bad vertex '" + vertex + "' (expected X,Y)");
+      return std::nullopt;
+    }
+    zone.polygon.push_back({x, y});
+  }
+  if (zone.polygon.size() < 3) {
+    out.error(file, line_no, "forbidden zone '" + zone.name + "' needs at least 3 vertices");
+    return std::nullopt;
+  }
+  return zone;
+}
+
+}  // namespace
+
+bool ForbiddenZone::contains(double x, double y) const {
+  bool inside = false;
+  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
+    const Point2& a = polygon[i];
+    const Point2& b = polygon[j];
+    if ((a.y > y) != (b.y > y) && x < (b.x - a.x) * (y - a.y) / (b.y - a.y) + a.x) inside = !inside;
+  }
+  return inside;
+}
+
+Chart::Chart(int rows, int cols, double cell, double origin_x, double origin_y, std::vector<float> depths)
+    : rows_(rows), cols_(cols), cell_(cell), origin_x_(origin_x), origin_y_(origin_y), depths_(std::move(depths)) {
+  for (float d : depths_)
+    if (std::isfinite(d)) deepest_ = std::max(deepest_, static_cast<double>(d));
+  computeSlopeBound();
+}
+
+Chart Chart::flat(double depth, double half_extent, double cell) {
+  const int n = static_cast<int>(std::ceil(2 * half_extent / cell)) + 1;
+  Chart chart(n, n, cell, -half_extent, -half_extent,
+              std::vector<float>(static_cast<std::size_t>(n) * n, static_cast<float>(depth)));
+  chart.setSource("flat seabed, " + std::to_string(depth) + " m");
+  return chart;
+}
+
+void Chart::computeSlopeBound() {
+  double steepest = 0;
+  for (int r = 0; r < rows_; ++r) {
+    for (int c = 0; c < cols_; ++c) {
+      const double d = cellDepth(r, c);
+      if (!std::isfinite(d)) continue;
+      if (r + 1 < rows_ && std::isfinite(cellDepth(r + 1, c))) steepest = std::max(steepest, std::abs(cellDepth(r + 1, c) - d));
+      if (c + 1 < cols_ && std::isfinite(cellDepth(r, c + 1))) steepest = std::max(steepest, std::abs(cellDepth(r, c + 1) - d));
+    }
+  }
+  // Bilinear interpolation is Lipschitz with at most sqrt(2) times the steepest cell-edge slope.
+  max_slope_ = std::sqrt(2.0) * steepest / cell_ + 1e-6;
+}
+
+double Chart::depthAt(double x, double y) const {
+  const double fr = (x - origin_x_) / cell_;
+  const double fc = (y - origin_y_) / cell_;
+  if (!(fr >= 0 && fc >= 0 && fr <= rows_ - 1 && fc <= cols_ - 1)) return kNaN;
+  const int r = std::min(static_cast<int>(fr), rows_ - 2 < 0 ? 0 : rows_ - 2);
+  const int c = std::min(static_cast<int>(fc), cols_ - 2 < 0 ? 0 : cols_ - 2);
+  const double tr = fr - r, tc = fc - c;
+  const int r1 = std::min(r + 1, rows_ - 1), c1 = std::min(c + 1, cols_ - 1);
+  // Corners with zero weight do not count, so a point on a known cell's edge stays known.
+  const double weights[4] = {(1 - tr) * (1 - tc), (1 - tr) * tc, tr * (1 - tc), tr * tc};
+  const double corners[4] = {cellDepth(r, c), cellDepth(r, c1), cellDepth(r1, c), cellDepth(r1, c1)};
+  double depth = 0;
+  for (int i = 0; i < 4; ++i) {
+    if (weights[i] <= 0) continue;
+    if (!std::isfinite(corners[i])) return kNaN;
+    depth += weights[i] * corners[i];
+  }
+  return depth;
+}
+
+bool Chart::isKnown(double x, double y) const { return std::isfinite(depthAt(x, y)); }
+
+bool Chart::inForbiddenZone(double x, double y) const {
+  return std::any_of(zones_.begin(), zones_.end(), [&](const ForbiddenZone& z) { return z.contains(x, y); });
+}
+
+std::optional<double> Chart::raySeabed(const double origin[3], const double direction[3], double max_range) const {
+  const double horizontal = std::hypot(direction[0], direction[1]);
+  const double min_step = 0.05 * cell_;
+  double s = 0;
+  double previous_s = 0;
+  bool have_previous = false;
+  while (s <= max_range) {
+    const double px = origin[0] + direction[0] * s, py = origin[1] + direction[1] * s, pz = origin[2] + direction[2] * s;
+    const double depth = depthAt(px, py);
+    const double gap = std::isfinite(depth) ? pz + depth : std::numeric_limits<double>::infinity();  // height above seabed
+    if (gap <= 0) {
+      if (!have_previous) return 0.0;
+      double lo = previous_s, hi = s;  // refine the crossing by bisection
+      for (int i = 0; i < 20; ++i) {
+        const double mid = 0.5 * (lo + hi);
+        const double d = depthAt(origin[0] + direction[0] * mid, origin[1] + direction[1] * mid);
+        (std::isfinite(d) && origin[2] + direction[2] * mid + d <= 0 ? hi : lo) = mid;
+      }
+      return hi;
+    }
+    previous_s = s;
+    have_previous = true;
+    // The gap can close at most at rate (descent rate + slope * horizontal rate) per metre of ray.
+    const double closing = std::max(0.0, -direction[2]) + max_slope_ * horizontal;
+    const double step = std::isfinite(gap) ? (closing > 1e-9 ? gap / closing : max_range) : cell_;
+    s += std::max(step, min_step);
+  }
+  return std::nullopt;
+}
+
+std::optional<Chart> Chart::load(const std::string& path, Diagnostics& out) {
+  auto text = readInputFile(path, out, 256u << 20);
+  if (!text) return std::nullopt;
+  return parse(*text, path, out);
+}
+
+std::optional<Chart> Chart::parse(const std::string& text, const std::string& file, Diagnostics& out) {
+  std::istringstream in(text);
+  std::string line;
+  int line_no = 0;
+  double lat = 1.3171, lon = 103.7482, cell = 0, origin_x = 0, origin_y = 0;
+  long rows = 0, cols = 0;
+  std::string source;
+  std::vector<ForbiddenZone> zones;
+  std::vector<float> depths;
+  long row = 0;
+  bool ok = true;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty()) continue;
+    if (line[0] == '#') {
+      if (line.rfind("# source", 0) == 0 || line.rfind("#source", 0) == 0) {
+        source = line.substr(line.find("source") + 7);
+        continue;
+      }
+      if (line.find("forbidden") != std::string::npos && line.find("forbidden") < 4) {
+        if (auto zone = parseZone(line, file, line_no, out)) zones.push_back(*zone);
+        else ok = false;
+        continue;
+      }
+      for (const auto& [key, value] : headerPairs(line)) {
+        double v = 0;
+        if (!parseDouble(value, v) || !std::isfinite(v)) continue;
+        if (key == "datum_lat") lat = v;
+        else if (key == "datum_lon") lon = v;
+        else if (key == "cell_m") cell = v;
+        else if (key == "rows") rows = static_cast<long>(v);
+        else if (key == "cols") cols = static_cast<long>(v);
+        else if (key == "origin_x_m") origin_x = v;
+        else if (key == "origin_y_m") origin_y = v;
+      }
+      continue;
+    }
+    if (cell <= 0 || rows <= 1 || cols <= 1 || rows * cols > 50'000'000) {
+      out.error(file, line_no, "grid data before a valid '# cell_m C rows R cols N' header");
+      return std::nullopt;
+    }
+    if (depths.empty()) depths.reserve(static_cast<std::size_t>(rows * cols));
+    if (row >= rows) {
+      out.error(file, line_no, "more than " + std::to_string(rows) + " grid rows");
+      return std::nullopt;
+    }
+    std::istringstream values(line);
+    std::string token;
+    long col = 0;
+    while (values >> token) {
+      double d = kNaN;
+      if (token != "nan" && token != "NaN" && (!parseDouble(token, d) || !std::isfinite(d) || d < -1000 || d > 12000)) {
+        out.error(file, line_no, "row " + std::to_string(row) + " column " + std::to_string(col) + ": bad depth '" + token + "'");
+        return std::nullopt;
+      }
+      if (col < cols) depths.push_back(static_cast<float>(d));
+      ++col;
+    }
+    if (col != cols) {
+      out.error(file, line_no, "row " + std::to_string(row) + " has " + std::to_string(col) + " values, expected " + std::to_string(cols));
+      return std::nullopt;
+    }
+    ++row;
+  }
+  if (row != rows || rows == 0) {
+    out.error(file, line_no, "expected " + std::to_string(rows) + " grid rows, found " + std::to_string(row));
+    return std::nullopt;
+  }
+  if (!ok) return std::nullopt;
+  Chart chart(static_cast<int>(rows), static_cast<int>(cols), cell, origin_x, origin_y, std::move(depths));
+  chart.setDatum(lat, lon);
+  chart.setSource(source);
+  for (auto& zone : zones) chart.addForbiddenZone(std::move(zone));
+  return chart;
+}
+
+}  // namespace starfish

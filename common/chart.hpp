@@ -1,0 +1,72 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/diagnostics.hpp"
+
+namespace starfish {
+
+struct Point2 {
+  double x = 0;  // north, metres
+  double y = 0;  // east, metres
+};
+
+struct ForbiddenZone {
+  std::string name;
+  std::vector<Point2> polygon;  // local frame, closed implicitly
+  bool contains(double x, double y) const;
+};
+
+// A Chart Room map (thesis 3.5.2): a regular grid of seabed depths plus forbidden-zone polygons.
+// Row r, column c is at x = origin_x + r*cell, y = origin_y + c*cell; depth positive down, NaN =
+// no data (unknown water: never plan or fly through it). File format: docs/charts.md.
+class Chart {
+ public:
+  static std::optional<Chart> load(const std::string& path, Diagnostics& out);
+  static std::optional<Chart> parse(const std::string& text, const std::string& file, Diagnostics& out);
+  // A flat seabed of `depth` over a square of side 2*half_extent centred on x = y = 0.
+  static Chart flat(double depth, double half_extent = 3000, double cell = 10);
+  Chart(int rows, int cols, double cell, double origin_x, double origin_y, std::vector<float> depths);
+
+  // Bilinear depth at (x, y); NaN outside the grid or next to a no-data cell.
+  double depthAt(double x, double y) const;
+  bool isKnown(double x, double y) const;
+  bool inForbiddenZone(double x, double y) const;
+  // First intersection of a ray with the seabed, marching the grid with a step bounded by the
+  // chart's steepest slope (no seabed can be skipped). Origin and direction: x north, y east, z up.
+  // Unknown cells count as water. Returns the range in metres, or nullopt within max_range.
+  std::optional<double> raySeabed(const double origin[3], const double direction[3], double max_range) const;
+
+  int rows() const { return rows_; }
+  int cols() const { return cols_; }
+  double cell() const { return cell_; }
+  double originX() const { return origin_x_; }
+  double originY() const { return origin_y_; }
+  double maxX() const { return origin_x_ + (rows_ - 1) * cell_; }
+  double maxY() const { return origin_y_ + (cols_ - 1) * cell_; }
+  double datumLatitude() const { return datum_lat_; }
+  double datumLongitude() const { return datum_lon_; }
+  double deepest() const { return deepest_; }
+  const std::string& source() const { return source_; }
+  float cellDepth(int row, int col) const { return depths_[static_cast<std::size_t>(row) * cols_ + col]; }
+  const std::vector<ForbiddenZone>& forbiddenZones() const { return zones_; }
+  void addForbiddenZone(ForbiddenZone zone) { zones_.push_back(std::move(zone)); }
+  void setDatum(double lat, double lon) { datum_lat_ = lat, datum_lon_ = lon; }
+  void setSource(std::string source) { source_ = std::move(source); }
+
+ private:
+  void computeSlopeBound();
+
+  int rows_ = 0, cols_ = 0;
+  double cell_ = 1;
+  double origin_x_ = 0, origin_y_ = 0;
+  double datum_lat_ = 1.3171, datum_lon_ = 103.7482;  // Pandan Reservoir (shared CCL.md default)
+  double deepest_ = 0;
+  double max_slope_ = 1;  // |d depth / d horizontal| bound for ray marching
+  std::string source_;
+  std::vector<float> depths_;
+  std::vector<ForbiddenZone> zones_;
+};
+
+}  // namespace starfish

@@ -1,0 +1,35 @@
+#pragma once
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "common/time.hpp"
+#include "environment.hpp"
+
+namespace starfish::sim {
+
+// A fault injected at a sim time (docs/simulator.md lists the kinds and how each shows).
+struct Fault {
+  enum class Kind { Leak, Stuck, Dropout, Noisy, ThrusterFailure, GpsLoss, BatteryDrain };
+  Kind kind = Kind::Leak;
+  std::string target;     // section (leak) or sensor name (stuck, dropout, noisy)
+  double factor = 1;      // noisy: noise multiplier; battery_drain: consumption multiplier
+  TimeUs at = 0;
+  TimeUs duration = -1;   // dropout only; < 0 = for the rest of the run
+  std::string text;       // as given, for events
+};
+
+struct StartPose {
+  double x = 0, y = 0, z = 0, heading_deg = 0;
+};
+
+// Each parser returns the value or sets `error` to a one-line reason naming the field.
+std::optional<CurrentSettings> parseCurrent(const std::string& text, std::string& error);       // KNOTS@BEARING
+std::optional<Obstacle> parseObstacle(const std::string& text, std::string& error);             // X,Y,RADIUS,HEIGHT
+std::optional<StartPose> parseStartPose(const std::string& text, std::string& error);           // X,Y,Z,HEADING
+std::optional<Fault> parseFault(const std::string& text, std::string& error);                   // KIND[:ARG[,F]]@T[+D]
+std::vector<std::string> splitList(const std::string& text, char separator);
+
+constexpr double kKnot = 1852.0 / 3600.0;  // m/s
+
+}  // namespace starfish::sim

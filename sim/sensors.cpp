@@ -1,0 +1,211 @@
+#include "sensors.hpp"
+
+#include <cmath>
+#include <numbers>
+#include <starfish/actuator_status_t.hpp>
+#include <starfish/altimeter_t.hpp>
+#include <starfish/attitude_t.hpp>
+#include <starfish/battery_t.hpp>
+#include <starfish/depth_t.hpp>
+#include <starfish/dvl_t.hpp>
+#include <starfish/gps_fix_t.hpp>
+#include <starfish/imu_t.hpp>
+#include <starfish/leak_t.hpp>
+#include <starfish/sonar_scan_t.hpp>
+#include <starfish/temperature_t.hpp>
+
+#include "common/channels.hpp"
+
+namespace starfish::sim {
+namespace {
+
+constexpr double kDeg = std::numbers::pi / 180;
+constexpr double kAltimeterMaxRange = 60;  // m
+constexpr double kDvlMaxRange = 80;        // m, bottom lock
+constexpr double kGpsAntennaDepth = 0.15;  // m: the tower clears the water only this shallow
+constexpr double kGpsDropProbability = 0.02;
+const std::vector<std::string> kSections{"nose", "c3", "tail", "payload"};
+
+// name, rate in Hz
+const std::vector<std::pair<std::string, double>> kRates{
+    {"depth", 10}, {"altimeter", 5}, {"compass", 10}, {"imu", 20}, {"dvl", 5}, {"gps", 1},
+    {"fls", 5},    {"leak", 1},      {"temperature", 0.2}, {"battery", 1}, {"actuators", 5}};
+
+Eigen::Vector3d nedToUp(const Eigen::Vector3d& ned) { return {ned.x(), ned.y(), -ned.z()}; }
+
+}  // namespace
+
+const std::vector<std::string>& SensorSuite::names() {
+  static const std::vector<std::string> names = [] {
+    std::vector<std::string> n;
+    for (const auto& [name, rate] : kRates) n.push_back(name);
+    return n;
+  }();
+  return names;
+}
+
+SensorSuite::SensorSuite(std::uint64_t seed, const LocalFrame& frame, SonarGeometry sonar)
+    : frame_(frame), sonar_(sonar) {
+  std::uint64_t index = 0;
+  for (const auto& [name, rate] : kRates) {
+    Sensor& s = sensors_[name];
+    s.period = fromSeconds(1.0 / (name == "fls" ? sonar_.rate_hz : rate));
+    s.rng.seed(seed * 1000003u + ++index);
+  }
+}
+
+void SensorSuite::setStuck(const std::string& sensor, bool stuck) { sensors_.at(sensor).stuck = stuck; }
+void SensorSuite::setDropout(const std::string& sensor, TimeUs until) { sensors_.at(sensor).dropout_until = until; }
+void SensorSuite::setNoiseFactor(const std::string& sensor, double factor) { sensors_.at(sensor).noise_factor = factor; }
+
+double SensorSuite::noise(Sensor& sensor, double sigma) { return sigma * sensor.noise_factor * normal_(sensor.rng); }
+
+template <class M>
+void SensorSuite::publish(Sensor& sensor, std::string_view channel, M message, TimeUs now, const Emit& emit) {
+  if (sensor.stuck && sensor.last.has_value()) message = std::any_cast<M>(sensor.last);
+  else sensor.last = message;
+  message.utime = now;
+  emit(channel, AnyMessage::of(std::move(message)));
+}
+
+void SensorSuite::sample(TimeUs now, const SensedWorld& w, const Environment& env, const Emit& emit) {
+  const HullState& h = w.hull;
+  const Eigen::Matrix3d& r = h.body_to_world;
+  const double depth = -h.position.z();
+  auto due = [&](const std::string& name) -> Sensor* {
+    Sensor& s = sensors_.at(name);
+    if (now < s.next_due) return nullptr;
+    s.next_due = now + s.period;
+    return now < s.dropout_until ? nullptr : &s;
+  };
+  const bool on = w.powered;
+  if (Sensor* s = due("depth")) {
+    depth_t m{};
+    m.depth_m = std::max(0.0, depth + noise(*s, 0.02));
+    m.valid = on;
+    publish(*s, channel::kDepth, m, now, emit);
+  }
+  if (Sensor* s = due("altimeter")) {
+    altimeter_t m{};
+    m.max_range_m = kAltimeterMaxRange;
+    const Eigen::Vector3d down_axis = nedToUp(r.col(2));
+    auto hit = env.castRay(h.position, down_axis, kAltimeterMaxRange);
+    m.echo = on && hit && hit->target != RayHit::Target::Surface;
+    m.range_m = m.echo ? std::max(0.0, hit->range + noise(*s, 0.05)) : kAltimeterMaxRange;
+    m.valid = on;
+    publish(*s, channel::kAltimeter, m, now, emit);
+  }
+  if (Sensor* s = due("compass")) {
+    attitude_t m{};
+    m.heading_rad = std::fmod(h.euler.z() + noise(*s, 0.5 * kDeg) + 2 * std::numbers::pi, 2 * std::numbers::pi);
+    m.pitch_rad = h.euler.y() + noise(*s, 0.2 * kDeg);
+    m.roll_rad = h.euler.x() + noise(*s, 0.2 * kDeg);
+    m.valid = on;
+    publish(*s, channel::kAttitude, m, now, emit);
+  }
+  if (Sensor* s = due("imu")) {
+    imu_t m{};
+    for (int i = 0; i < 3; ++i) {
+      m.rate_rad_s[i] = h.body_rates[i] + noise(*s, 0.002);
+      m.accel_m_s2[i] = h.body_acceleration[i] + noise(*s, 0.02);
+    }
+    m.valid = on;
+    publish(*s, channel::kImu, m, now, emit);
+  }
+  if (Sensor* s = due("dvl")) {
+    dvl_t m{};
+    const double altitude = env.seabedDepth(h.position.x(), h.position.y()) - depth;
+    m.bottom_lock = on && altitude < kDvlMaxRange && altitude > 0.3;
+    const Eigen::Vector3d ground_ned(h.velocity.x(), h.velocity.y(), -h.velocity.z());
+    const Eigen::Vector3d v_body = r.transpose() * ground_ned;
+    for (int i = 0; i < 3; ++i) m.velocity_m_s[i] = m.bottom_lock ? v_body[i] + noise(*s, 0.01) : 0.0;
+    m.altitude_m = m.bottom_lock ? altitude + noise(*s, 0.05) : 0.0;
+    m.valid = on;
+    publish(*s, channel::kDvl, m, now, emit);
+  }
+  if (Sensor* s = due("gps")) {
+    gps_fix_t m{};
+    m.fix = on && !w.gps_lost && depth < kGpsAntennaDepth && uniform_(s->rng) > kGpsDropProbability;
+    if (m.fix) {
+      m.x_m = h.position.x() + noise(*s, 1.5);
+      m.y_m = h.position.y() + noise(*s, 1.5);
+      frame_.toGeodetic(m.x_m, m.y_m, m.latitude_deg, m.longitude_deg);
+      m.hdop = 1.2f;
+      m.satellites = 9;
+    }
+    publish(*s, channel::kGps, m, now, emit);
+  }
+  if (Sensor* s = due("fls")) sampleFls(*s, now, w, env, emit);
+  if (Sensor* s = due("leak")) {
+    for (const std::string& section : kSections) {
+      leak_t m{};
+      m.section = section;
+      m.leak = w.leaking_sections.contains(section);
+      m.valid = on;
+      publish(*s, channel::kLeak, m, now, emit);
+    }
+  }
+  if (Sensor* s = due("temperature")) {
+    temperature_t m{};
+    m.section = "c3";
+    m.celsius = w.internal_temperature_c + noise(*s, 0.2);
+    m.valid = on;
+    publish(*s, channel::kTemperature, m, now, emit);
+  }
+  if (Sensor* s = due("battery")) {
+    battery_t m{};
+    m.capacity_wh = w.battery_capacity_wh;
+    m.remaining_wh = w.battery_remaining_wh;
+    m.remaining_fraction = w.battery_remaining_wh / w.battery_capacity_wh;
+    m.current_a = w.battery_current_a + noise(*s, 0.05);
+    m.voltage_v = w.bus_voltage_v;
+    m.valid = true;  // the gauge lives on the battery side of the power cut
+    publish(*s, channel::kBattery, m, now, emit);
+  }
+  if (due("actuators") != nullptr) {
+    auto actuator = [&](const char* name, double commanded, double measured, double current) {
+      actuator_status_t m{};
+      m.utime = now;
+      m.device = name;
+      m.commanded = commanded;
+      m.measured = on ? measured : 0.0;
+      m.current_a = on ? current : 0.0;
+      m.valid = on;
+      emit(channel::kActuators, AnyMessage::of(m));
+    };
+    actuator("thruster", w.thruster_command_percent, w.thruster_measured_percent, w.thruster_current_a);
+    actuator("rudder", w.rudder_command_rad, w.rudder_rad, 0.3);
+    actuator("elevator", w.elevator_command_rad, w.elevator_rad, 0.3);
+  }
+}
+
+// Thesis 3.5.1: vertical fan beams across the horizontal sector; each returns its first echo.
+void SensorSuite::sampleFls(Sensor& s, TimeUs now, const SensedWorld& w, const Environment& env, const Emit& emit) {
+  const HullState& h = w.hull;
+  sonar_scan_t m{};
+  m.beam_count = static_cast<std::int16_t>(sonar_.beams);
+  m.max_range_m = static_cast<float>(sonar_.max_range_m);
+  m.beam_width_rad = static_cast<float>(sonar_.beam_width_deg * kDeg);
+  m.beam_height_rad = static_cast<float>(sonar_.beam_height_deg * kDeg);
+  m.valid = w.powered;
+  const Eigen::Vector3d nose = h.position + nedToUp(h.body_to_world.col(0)) * 0.8;
+  for (int b = 0; b < sonar_.beams; ++b) {
+    const double azimuth = (-sonar_.sector_deg / 2 + sonar_.beam_width_deg * (b + 0.5)) * kDeg;
+    double range = sonar_.max_range_m;
+    if (w.powered) {
+      for (int k = 0; k < sonar_.rays_per_beam; ++k) {
+        const double elevation =
+            (-sonar_.beam_height_deg / 2 + sonar_.beam_height_deg * k / (sonar_.rays_per_beam - 1)) * kDeg;
+        const Eigen::Vector3d body(std::cos(elevation) * std::cos(azimuth), std::cos(elevation) * std::sin(azimuth),
+                                   -std::sin(elevation));
+        if (auto hit = env.castRay(nose, nedToUp(h.body_to_world * body), range)) range = std::min(range, hit->range);
+      }
+      if (range < sonar_.max_range_m) range = std::clamp(range + noise(s, sonar_.range_noise_m), 0.0, sonar_.max_range_m);
+    }
+    m.beam_angle_rad.push_back(static_cast<float>(azimuth));
+    m.range_m.push_back(static_cast<float>(range));
+  }
+  publish(s, channel::kSonar, m, now, emit);
+}
+
+}  // namespace starfish::sim

@@ -1,0 +1,83 @@
+#pragma once
+#include <any>
+#include <functional>
+#include <map>
+#include <memory>
+#include <random>
+#include <set>
+#include <string>
+#include <vector>
+
+#include "common/geodesy.hpp"
+#include "common/message.hpp"
+#include "common/time.hpp"
+#include "environment.hpp"
+#include "vehicle_body.hpp"
+
+namespace starfish::sim {
+
+// What the sensors can observe: the true world at one instant.
+struct SensedWorld {
+  HullState hull;
+  Eigen::Vector2d current;
+  bool powered = true;
+  bool gps_lost = false;
+  std::set<std::string> leaking_sections;
+  double internal_temperature_c = 28;
+  double battery_remaining_wh = 0, battery_capacity_wh = 1, battery_current_a = 0, bus_voltage_v = 48;
+  double thruster_command_percent = 0, thruster_measured_percent = 0, thruster_current_a = 0;
+  double rudder_command_rad = 0, rudder_rad = 0, elevator_command_rad = 0, elevator_rad = 0;
+};
+
+using Emit = std::function<void(std::string_view channel, std::shared_ptr<const AnyMessage> message)>;
+
+// Forward-looking sonar geometry of thesis 3.5.1.
+struct SonarGeometry {
+  int beams = 30;                 // 90 deg sector of 3 deg beams
+  double sector_deg = 90;
+  double beam_width_deg = 3;
+  double beam_height_deg = 35;
+  int rays_per_beam = 8;          // vertical samples across the 35 deg fan
+  double max_range_m = 60;
+  double rate_hz = 5;
+  double range_noise_m = 0.1;
+};
+
+// Every sensor of the STARFISH suite, each at its own rate with its own noise and seeded
+// generator, with per-sensor faults: stuck (repeats its last reading), dropout (silent), noisy.
+class SensorSuite {
+ public:
+  SensorSuite(std::uint64_t seed, const LocalFrame& frame, SonarGeometry sonar = {});
+  void sample(TimeUs now, const SensedWorld& world, const Environment& environment, const Emit& emit);
+
+  static const std::vector<std::string>& names();
+  bool known(const std::string& sensor) const { return sensors_.contains(sensor); }
+  void setStuck(const std::string& sensor, bool stuck);
+  void setDropout(const std::string& sensor, TimeUs until);
+  void setNoiseFactor(const std::string& sensor, double factor);
+  // Ray count per FLS scan, for the benchmark's figures.
+  int raysPerScan() const { return sonar_.beams * sonar_.rays_per_beam; }
+
+ private:
+  struct Sensor {
+    TimeUs period = 0;
+    TimeUs next_due = 0;
+    std::mt19937_64 rng;
+    bool stuck = false;
+    TimeUs dropout_until = 0;
+    double noise_factor = 1;
+    std::any last;
+  };
+  double noise(Sensor& sensor, double sigma);
+  template <class M>
+  void publish(Sensor& sensor, std::string_view channel, M message, TimeUs now, const Emit& emit);
+  void sampleFls(Sensor& s, TimeUs now, const SensedWorld& world, const Environment& environment, const Emit& emit);
+
+  const LocalFrame& frame_;
+  SonarGeometry sonar_;
+  std::map<std::string, Sensor> sensors_;
+  std::normal_distribution<double> normal_{0.0, 1.0};
+  std::uniform_real_distribution<double> uniform_{0.0, 1.0};
+};
+
+}  // namespace starfish::sim

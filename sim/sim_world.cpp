@@ -1,0 +1,165 @@
+#include "sim_world.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+#include <starfish/sim_event_t.hpp>
+
+#include "common/channels.hpp"
+
+namespace starfish::sim {
+namespace {
+constexpr double kDeg = std::numbers::pi / 180;
+constexpr double kWaterTemperatureC = 28;  // Singapore coastal water
+constexpr double kHeatingCPerW = 0.02;
+constexpr double kThermalTimeConstantS = 600;
+constexpr double kBusVoltage = 48;
+
+double approach(double value, double target, double max_change) {
+  return value + std::clamp(target - value, -max_change, max_change);
+}
+}  // namespace
+
+SimWorld::SimWorld(SimSettings settings)
+    : settings_(std::move(settings)),
+      environment_(settings_.chart, settings_.obstacles),
+      frame_(environment_.chart().datumLatitude(), environment_.chart().datumLongitude()),
+      body_(HullCoefficients::starfish(), environment_, {settings_.start.x, settings_.start.y, settings_.start.z},
+            settings_.start.heading_deg * kDeg),
+      current_(settings_.current, settings_.seed ^ 0x5eaULL),
+      sensors_(settings_.seed, frame_, settings_.sonar),
+      dt_(1.0 / settings_.physics_hz),
+      battery_wh_(settings_.battery_capacity_wh) {
+  std::stable_sort(settings_.faults.begin(), settings_.faults.end(),
+                   [](const Fault& a, const Fault& b) { return a.at < b.at; });
+}
+
+void SimWorld::commandThruster(double percent) { thruster_command_ = std::clamp(percent, -100.0, 100.0); }
+
+void SimWorld::commandFins(double rudder_rad, double elevator_rad) {
+  const double limit = settings_.max_fin_deg * kDeg;
+  rudder_command_ = std::clamp(rudder_rad, -limit, limit);
+  elevator_command_ = std::clamp(elevator_rad, -limit, limit);
+}
+
+void SimWorld::releaseBallast(const std::string& reason) {
+  if (body_.ballastReleased()) return;
+  body_.releaseBallast();
+  pending_events_.push_back("ballast released (" + reason + ")");
+}
+
+void SimWorld::cutPower(const std::string& reason) {
+  if (!powered_) return;
+  powered_ = false;
+  pending_events_.push_back("power cut (" + reason + ")");
+}
+
+void SimWorld::event(const Emit& emit, const std::string& text) {
+  sim_event_t e{};
+  e.utime = now_;
+  e.source = "sim";
+  e.event = text;
+  emit(channel::kEvents, AnyMessage::of(e));
+}
+
+void SimWorld::injectFaults(const Emit& emit) {
+  while (next_fault_ < settings_.faults.size() && settings_.faults[next_fault_].at <= now_) {
+    const Fault& f = settings_.faults[next_fault_++];
+    switch (f.kind) {
+      case Fault::Kind::Leak: leaks_.insert(f.target); break;
+      case Fault::Kind::Stuck: sensors_.setStuck(f.target, true); break;
+      case Fault::Kind::Dropout:
+        sensors_.setDropout(f.target, f.duration > 0 ? f.at + f.duration : std::numeric_limits<TimeUs>::max());
+        break;
+      case Fault::Kind::Noisy: sensors_.setNoiseFactor(f.target, f.factor); break;
+      case Fault::Kind::ThrusterFailure: thruster_failed_ = true; break;
+      case Fault::Kind::GpsLoss: gps_lost_ = true; break;
+      case Fault::Kind::BatteryDrain: drain_factor_ = f.factor; break;
+    }
+    event(emit, "fault injected: " + f.text);
+  }
+}
+
+void SimWorld::stepActuators(double dt) {
+  const bool alive = powered_ && battery_wh_ > 0;
+  const double target = alive && !thruster_failed_ ? thruster_command_ / 100.0 : 0.0;
+  thruster_ += (target - thruster_) * (1 - std::exp(-dt / settings_.thruster_time_constant_s));
+  if (alive) {  // unpowered servos hold where they are
+    const double slew = settings_.fin_slew_deg_s * kDeg * dt;
+    rudder_ = approach(rudder_, rudder_command_, slew);
+    elevator_ = approach(elevator_, elevator_command_, slew);
+  }
+}
+
+void SimWorld::stepPower(double dt) {
+  power_w_ = powered_ && battery_wh_ > 0
+                 ? settings_.hotel_power_w + settings_.propulsion_power_w * std::pow(std::abs(thruster_), 3)
+                 : 0.0;
+  battery_wh_ = std::max(0.0, battery_wh_ - power_w_ * drain_factor_ * dt / 3600.0);
+  const double target = kWaterTemperatureC + kHeatingCPerW * power_w_;
+  temperature_c_ += (target - temperature_c_) * dt / kThermalTimeConstantS;
+}
+
+void SimWorld::advanceTo(TimeUs now, const Emit& emit) {
+  const TimeUs step = fromSeconds(dt_);
+  while (now_ + step <= now) {
+    now_ += step;
+    injectFaults(emit);
+    stepActuators(dt_);
+    stepPower(dt_);
+    current_.step(dt_);
+    body_.step(dt_, Actuation{thruster_, rudder_, elevator_}, current_.velocity());
+    if (body_.collisions() > reported_collisions_) {
+      reported_collisions_ = body_.collisions();
+      const auto p = body_.state().position;
+      pending_events_.push_back("collision " + std::to_string(reported_collisions_) + " at x=" +
+                                std::to_string(static_cast<int>(p.x())) + " y=" + std::to_string(static_cast<int>(p.y())));
+    }
+    for (const std::string& text : pending_events_) event(emit, text);
+    pending_events_.clear();
+    SensedWorld w;
+    w.hull = body_.state();
+    w.current = current_.velocity();
+    w.powered = powered_ && battery_wh_ > 0;
+    w.gps_lost = gps_lost_;
+    w.leaking_sections = leaks_;
+    w.internal_temperature_c = temperature_c_;
+    w.battery_remaining_wh = battery_wh_;
+    w.battery_capacity_wh = settings_.battery_capacity_wh;
+    w.battery_current_a = power_w_ / kBusVoltage;
+    w.bus_voltage_v = battery_wh_ > 0 ? kBusVoltage - 4 * (1 - battery_wh_ / settings_.battery_capacity_wh) : 0.0;
+    w.thruster_command_percent = thruster_command_;
+    w.thruster_measured_percent = thruster_ * 100;
+    w.thruster_current_a = settings_.propulsion_power_w * std::pow(std::abs(thruster_), 3) / kBusVoltage;
+    w.rudder_command_rad = rudder_command_;
+    w.rudder_rad = rudder_;
+    w.elevator_command_rad = elevator_command_;
+    w.elevator_rad = elevator_;
+    sensors_.sample(now_, w, environment_, emit);
+  }
+}
+
+ground_truth_t SimWorld::truth() const {
+  const HullState s = body_.state();
+  ground_truth_t t{};
+  t.utime = now_;
+  const Eigen::Vector2d c = current_.velocity();
+  const Eigen::Vector3d water_ned(s.velocity.x() - c.x(), s.velocity.y() - c.y(), -s.velocity.z());
+  const Eigen::Vector3d water_body = s.body_to_world.transpose() * water_ned;
+  for (int i = 0; i < 3; ++i) {
+    t.position_m[i] = s.position[i];
+    t.euler_rad[i] = s.euler[i];
+    t.velocity_m_s[i] = s.velocity[i];
+    t.water_velocity_m_s[i] = water_body[i];
+  }
+  t.current_m_s[0] = c.x();
+  t.current_m_s[1] = c.y();
+  t.seabed_depth_m = environment_.chart().depthAt(s.position.x(), s.position.y());
+  t.clearance_m = body_.clearance();
+  t.collisions = body_.collisions();
+  t.powered = powered_ && battery_wh_ > 0;
+  t.ballast_released = body_.ballastReleased();
+  return t;
+}
+
+}  // namespace starfish::sim

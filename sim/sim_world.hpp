@@ -1,0 +1,79 @@
+#pragma once
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <starfish/ground_truth_t.hpp>
+
+#include "common/geodesy.hpp"
+#include "scenario.hpp"
+#include "sensors.hpp"
+#include "vehicle_body.hpp"
+
+namespace starfish::sim {
+
+struct SimSettings {
+  Chart chart = Chart::flat(50);
+  std::vector<Obstacle> obstacles;
+  CurrentSettings current;
+  StartPose start;
+  std::vector<Fault> faults;
+  std::uint64_t seed = 1;
+  double physics_hz = 50;
+  double max_fin_deg = 25;
+  double fin_slew_deg_s = 90;
+  double thruster_time_constant_s = 0.3;
+  double battery_capacity_wh = 1350;   // thesis 6.2.3
+  double hotel_power_w = 120;          // computer, sensors, modem
+  double propulsion_power_w = 1000;    // electrical draw at full thrust
+  SonarGeometry sonar;
+};
+
+// The STARFISH AUV and its sea, without any bus: actuator commands in, sensor messages out
+// through `emit`, deterministic for a seed.
+class SimWorld {
+ public:
+  explicit SimWorld(SimSettings settings);
+
+  void commandThruster(double percent);
+  void commandFins(double rudder_rad, double elevator_rad);
+  void releaseBallast(const std::string& reason);
+  void cutPower(const std::string& reason);
+  // Integrates to `now` in fixed physics steps, injects due faults, samples due sensors.
+  void advanceTo(TimeUs now, const Emit& emit);
+
+  ground_truth_t truth() const;
+  TimeUs now() const { return now_; }
+  const Environment& environment() const { return environment_; }
+  double physicsDt() const { return dt_; }
+  const SensorSuite& sensors() const { return sensors_; }
+
+ private:
+  void injectFaults(const Emit& emit);
+  void stepActuators(double dt);
+  void stepPower(double dt);
+  void event(const Emit& emit, const std::string& text);
+
+  SimSettings settings_;
+  Environment environment_;
+  LocalFrame frame_;
+  VehicleBody body_;
+  SeaCurrent current_;
+  SensorSuite sensors_;
+  double dt_;
+  TimeUs now_ = 0;
+  std::size_t next_fault_ = 0;
+  std::vector<std::string> pending_events_;
+  int reported_collisions_ = 0;
+  // Actuators and power
+  double thruster_command_ = 0, thruster_ = 0;
+  double rudder_command_ = 0, rudder_ = 0, elevator_command_ = 0, elevator_ = 0;
+  bool powered_ = true, thruster_failed_ = false, gps_lost_ = false;
+  double drain_factor_ = 1;
+  double battery_wh_;
+  double power_w_ = 0;
+  double temperature_c_ = 28;
+  std::set<std::string> leaks_;
+};
+
+}  // namespace starfish::sim

@@ -1,0 +1,62 @@
+#pragma once
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+
+#include "environment.hpp"
+#include "hull_model.hpp"
+
+namespace starfish::sim {
+
+struct Actuation {
+  double thrust_fraction = 0;   // -1..1 of full thrust (already through the motor's lag)
+  double rudder_rad = 0;        // positive turns the nose to starboard
+  double elevator_rad = 0;      // positive pitches the nose up
+};
+
+// The true state of the hull. Frame x north, y east, z up; body x forward, y starboard, z down.
+struct HullState {
+  Eigen::Vector3d position;          // metres
+  Eigen::Vector3d euler;             // roll, pitch (nose up +), heading (clockwise from north), radians
+  Eigen::Vector3d velocity;          // over ground, x north, y east, z up, m/s
+  Eigen::Vector3d body_rates;        // p, q, r, rad/s
+  Eigen::Vector3d body_acceleration; // specific force, body frame, m/s^2
+  Eigen::Matrix3d body_to_world;     // rotation, body frame to (north, east, down)
+};
+
+// ODE rigid body of the STARFISH hull: gravity and buoyancy (with the surface), Prestero
+// hydrodynamics relative to the current, thrust, fins, and capsule contact with the seabed
+// heightfield and obstacle cylinders.
+class VehicleBody {
+ public:
+  VehicleBody(const HullCoefficients& hull, const Environment& environment, const Eigen::Vector3d& position,
+              double heading_rad);
+  ~VehicleBody();
+  VehicleBody(const VehicleBody&) = delete;
+  VehicleBody& operator=(const VehicleBody&) = delete;
+
+  void step(double dt, const Actuation& actuation, const Eigen::Vector2d& current_north_east);
+  void releaseBallast();
+  HullState state() const;
+  int collisions() const { return collisions_; }
+  bool ballastReleased() const { return ballast_released_; }
+  // Distance from the hull surface to the seabed or the nearest obstacle, metres.
+  double clearance() const;
+
+ private:
+  struct Ode;
+  void applyForces(const Actuation& actuation, const Eigen::Vector2d& current);
+  void handleContacts();
+
+  HullCoefficients hull_;
+  const Environment& environment_;
+  std::unique_ptr<Ode> ode_;
+  double mass_kg_;
+  bool ballast_released_ = false;
+  bool in_contact_ = false;
+  int collisions_ = 0;
+  Eigen::Vector3d last_velocity_body_ = Eigen::Vector3d::Zero();
+  Eigen::Vector3d acceleration_body_ = Eigen::Vector3d::Zero();
+};
+
+}  // namespace starfish::sim

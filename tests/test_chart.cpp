@@ -1,0 +1,103 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <filesystem>
+
+#include "common/chart.hpp"
+#include "test_support.hpp"
+
+using namespace starfish;
+
+TEST_SUITE("test_chart") {
+  TEST_CASE("a small chart: header, bilinear depth, no-data, forbidden zone") {
+    const std::string text =
+        "# source test\n# datum_lat 1.5 datum_lon 103.5\n# cell_m 10 rows 3 cols 3\n"
+        "# origin_x_m -10 origin_y_m -10\n# forbidden harbour 0,0 5,0 5,5 0,5\n"
+        "10 10 10\n10 20 nan\n10 10 10\n";
+    Diagnostics d;
+    auto chart = Chart::parse(text, "c.grid", d);
+    REQUIRE(chart);
+    CHECK(chart->rows() == 3);
+    CHECK(chart->datumLatitude() == 1.5);
+    CHECK(chart->depthAt(-10, -10) == doctest::Approx(10));
+    CHECK(chart->depthAt(0, 0) == doctest::Approx(20));
+    CHECK(chart->depthAt(-5, -5) == doctest::Approx(12.5));
+    CHECK(std::isnan(chart->depthAt(5, 5)));     // next to the nan cell
+    CHECK(std::isnan(chart->depthAt(50, 0)));    // outside
+    CHECK(chart->inForbiddenZone(2, 2));
+    CHECK_FALSE(chart->inForbiddenZone(-2, 2));
+  }
+
+  TEST_CASE("ray marching finds the seabed without skipping a steep step") {
+    std::vector<float> depths(100 * 100, 50.0f);
+    for (int r = 50; r < 52; ++r)
+      for (int c = 0; c < 100; ++c) depths[static_cast<std::size_t>(r) * 100 + c] = 5.0f;  // a 2-cell wall
+    Chart chart(100, 100, 1.0, 0, 0, depths);
+    const double origin[3] = {10, 50, -10};
+    const double north[3] = {1, 0, 0};
+    auto hit = chart.raySeabed(origin, north, 100);
+    REQUIRE(hit);
+    CHECK(*hit == doctest::Approx(39.5).epsilon(0.02));  // the wall's slope starts at x = 49
+    const double down[3] = {0, 0, -1};
+    auto bottom = chart.raySeabed(origin, down, 100);
+    REQUIRE(bottom);
+    CHECK(*bottom == doctest::Approx(40).epsilon(0.001));
+    const double up[3] = {0, 0, 1};
+    CHECK_FALSE(chart.raySeabed(origin, up, 100));
+  }
+
+  TEST_CASE("malformed charts name the line") {
+    Diagnostics d;
+    CHECK_FALSE(Chart::parse("# cell_m 10 rows 2 cols 2\n1 2\n3\n", "c.grid", d));
+    CHECK(d.all().back().str() == "c.grid:3: row 1 has 1 values, expected 2");
+    Diagnostics e;
+    CHECK_FALSE(Chart::parse("1 2\n", "c.grid", e));
+    CHECK(e.all().back().line == 1);
+    Diagnostics f;
+    CHECK_FALSE(Chart::parse("# cell_m 10 rows 2 cols 2\n1 x\n3 4\n", "c.grid", f));
+    CHECK(f.all().back().message.find("bad depth 'x'") != std::string::npos);
+    Diagnostics g;
+    CHECK_FALSE(Chart::parse("# cell_m 10 rows 2 cols 2\n# forbidden z 0,0 1,1\n1 1\n1 1\n", "c.grid", g));
+    CHECK(g.all().back().message.find("at least 3 vertices") != std::string::npos);
+  }
+
+  TEST_CASE("the shipped NAVO JD211 chart loads with its datum and no-data cells") {
+    Diagnostics d;
+    auto chart = Chart::load(test::sourcePath("missions/charts/navo_jd211_bering_4m.grid"), d);
+    REQUIRE(chart);
+    CHECK(chart->rows() == 558);
+    CHECK(chart->cols() == 777);
+    CHECK(chart->cell() == 4);
+    CHECK(chart->datumLatitude() == doctest::Approx(65.29655178));
+    CHECK(chart->datumLongitude() == doctest::Approx(-168.41948285));
+    CHECK(std::isnan(chart->depthAt(0, 0)));
+    const double mid = chart->depthAt(288 * 4, 370 * 4);  // inside the largest no-nan rectangle
+    CHECK(mid > 51);
+    CHECK(mid < 53);
+  }
+
+  TEST_CASE("the Portsmouth test grid from ../shared loads (skipped where ../shared is absent)") {
+    const std::string path = test::sourcePath("../shared/data/charts/portsmouth_sh2007_1m.grid");
+    if (!std::filesystem::exists(path)) {
+      MESSAGE("skipped: " << path << " not present");
+      return;
+    }
+    Diagnostics d;
+    auto chart = Chart::load(path, d);
+    REQUIRE(chart);
+    CHECK(chart->rows() == 606);
+    CHECK(chart->cols() == 382);
+    const double d_mid = chart->depthAt(300, 200);
+    CHECK(d_mid > 9.5);
+    CHECK(d_mid < 19.5);
+  }
+
+  TEST_CASE("every shipped chart loads") {
+    for (const auto& entry : std::filesystem::directory_iterator(test::sourcePath("missions/charts"))) {
+      if (entry.path().extension() != ".grid") continue;
+      CAPTURE(entry.path().string());
+      Diagnostics d;
+      CHECK(Chart::load(entry.path().string(), d).has_value());
+    }
+  }
+}

@@ -1,0 +1,179 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "sim_support.hpp"
+
+using namespace starfish;
+using namespace starfish::sim;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180;
+
+SimSettings deepWater(double start_depth) {
+  SimSettings s;
+  s.chart = Chart::flat(200, 3000, 50);
+  s.start = {0, 0, -start_depth, 0};
+  return s;
+}
+
+double speedOverGround(const ground_truth_t& t) { return std::hypot(t.velocity_m_s[0], t.velocity_m_s[1]); }
+}  // namespace
+
+TEST_SUITE("test_sim_dynamics") {
+  TEST_CASE("an unpowered hull rises to the surface and floats there") {
+    test::SimRecorder sim(deepWater(10));
+    sim.runFor(600);
+    const ground_truth_t t = sim.world.truth();
+    CHECK(t.position_m[2] > -0.15);   // centre within a radius of the surface
+    CHECK(t.position_m[2] < 0.1);     // never flies out of the water
+    CHECK(std::abs(t.velocity_m_s[2]) < 0.02);
+    CHECK(std::abs(t.euler_rad[0]) < 5 * kDeg);  // upright: buoyancy above gravity
+  }
+
+  TEST_CASE("terminal speed at full thrust is about 2 m/s") {
+    test::SimRecorder sim(deepWater(20));
+    sim.world.commandThruster(100);
+    sim.runFor(60);
+    const double speed = speedOverGround(sim.world.truth());
+    CHECK(speed > 1.8);
+    CHECK(speed < 2.2);
+  }
+
+  TEST_CASE("full starboard rudder turns a closed circle to starboard") {
+    test::SimRecorder sim(deepWater(20));
+    sim.world.commandThruster(75);
+    sim.runFor(20);
+    sim.world.commandFins(25 * kDeg, 0);
+    double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+    double previous_heading = sim.world.truth().euler_rad[2], turned = 0;
+    for (int i = 0; i < 600 && turned < 2 * 2 * std::numbers::pi; ++i) {
+      sim.runFor(0.2);
+      const ground_truth_t t = sim.world.truth();
+      double dh = t.euler_rad[2] - previous_heading;
+      if (dh < -std::numbers::pi) dh += 2 * std::numbers::pi;
+      if (dh > std::numbers::pi) dh -= 2 * std::numbers::pi;
+      CHECK(dh >= -0.01);  // always turning to starboard (heading increases)
+      turned += dh;
+      previous_heading = t.euler_rad[2];
+      if (turned > 2 * std::numbers::pi) {  // second lap: steady circle
+        min_x = std::min(min_x, t.position_m[0]), max_x = std::max(max_x, t.position_m[0]);
+        min_y = std::min(min_y, t.position_m[1]), max_y = std::max(max_y, t.position_m[1]);
+      }
+    }
+    CHECK(turned >= 4 * std::numbers::pi - 0.1);
+    const double diameter = 0.5 * ((max_x - min_x) + (max_y - min_y));
+    MESSAGE("turning circle diameter " << diameter << " m");
+    CHECK(diameter > 4);
+    CHECK(diameter < 40);
+  }
+
+  TEST_CASE("the elevator changes depth: nose down dives, nose up climbs") {
+    test::SimRecorder sim(deepWater(10));
+    sim.world.commandThruster(75);
+    sim.world.commandFins(0, -10 * kDeg);
+    sim.runFor(30);
+    const double deeper = -sim.world.truth().position_m[2];
+    CHECK(deeper > 15);
+    CHECK(sim.world.truth().collisions == 0);
+    sim.world.commandFins(0, 10 * kDeg);
+    sim.runFor(20);
+    CHECK(-sim.world.truth().position_m[2] < deeper - 5);
+  }
+
+  TEST_CASE("an unpowered hull drifts with the current") {
+    SimSettings s = deepWater(0);
+    s.current = {1.0, 90, 0, 600};  // 1 m/s towards the east
+    test::SimRecorder sim(std::move(s));
+    sim.runFor(120);
+    const ground_truth_t t = sim.world.truth();
+    CHECK(t.velocity_m_s[0] == doctest::Approx(0).epsilon(0).scale(1).epsilon(0.05));
+    CHECK(t.velocity_m_s[1] == doctest::Approx(1.0).epsilon(0.03));
+    CHECK(std::hypot(t.water_velocity_m_s[0], t.water_velocity_m_s[1]) < 0.03);
+  }
+
+  TEST_CASE("a slowly varying current wanders around its mean") {
+    SimSettings s = deepWater(0);
+    s.current = {0.5, 0, 0.1, 60};
+    test::SimRecorder sim(std::move(s));
+    std::vector<double> north;
+    for (int i = 0; i < 60; ++i) {
+      sim.runFor(10);
+      north.push_back(sim.world.truth().current_m_s[0]);
+    }
+    double mean = 0;
+    for (double v : north) mean += v / static_cast<double>(north.size());
+    CHECK(mean == doctest::Approx(0.5).epsilon(0.15));
+    CHECK(*std::max_element(north.begin(), north.end()) - *std::min_element(north.begin(), north.end()) > 0.05);
+  }
+
+  TEST_CASE("hitting the seabed is a collision, counted once per contact") {
+    SimSettings s;
+    s.chart = Chart::flat(15, 500, 10);
+    s.start = {0, 0, -5, 0};
+    test::SimRecorder sim(std::move(s));
+    sim.world.commandThruster(100);
+    sim.world.commandFins(0, -25 * kDeg);
+    sim.runFor(40);
+    const ground_truth_t t = sim.world.truth();
+    CHECK(t.collisions >= 1);
+    CHECK(t.position_m[2] > -15.2);  // the hull stays on top of the seabed
+    CHECK_FALSE(sim.all<sim_event_t>("EVENTS").empty());
+  }
+
+  TEST_CASE("an obstacle in the way is a collision") {
+    SimSettings s;
+    s.chart = Chart::flat(20, 500, 10);
+    s.start = {0, 0, -15, 0};
+    s.obstacles = {{40, 0, 3, 15}};
+    test::SimRecorder sim(std::move(s));
+    sim.world.commandThruster(60);
+    sim.runFor(60);
+    CHECK(sim.world.truth().collisions >= 1);
+    CHECK(sim.world.truth().position_m[0] < 40);
+  }
+
+  TEST_CASE("emergency ballast makes the hull rise faster; a power cut kills thrust") {
+    test::SimRecorder normal(deepWater(20)), dropped(deepWater(20));
+    dropped.world.releaseBallast("test");
+    normal.runFor(15);
+    dropped.runFor(15);
+    CHECK(dropped.world.truth().position_m[2] > normal.world.truth().position_m[2] + 1.5);
+    CHECK(dropped.world.truth().ballast_released);
+
+    test::SimRecorder cut(deepWater(20));
+    cut.world.commandThruster(100);
+    cut.runFor(30);
+    cut.world.cutPower("test");
+    cut.runFor(30);
+    CHECK(speedOverGround(cut.world.truth()) < 0.6);  // coasting down from about 1.9 m/s
+    CHECK_FALSE(cut.world.truth().powered);
+  }
+
+  TEST_CASE("same seed, same trajectory and the same log; another seed differs") {
+    auto run = [](std::uint64_t seed) {
+      SimSettings s = deepWater(5);
+      s.seed = seed;
+      s.current = {0.5, 45, 0.1, 100};
+      test::SimRecorder sim(std::move(s));
+      sim.world.commandThruster(60);
+      sim.world.commandFins(5 * kDeg, -3 * kDeg);
+      std::vector<std::uint8_t> log;
+      for (int i = 0; i < 60; ++i) {
+        sim.runFor(1);
+        auto bytes = AnyMessage::of(sim.world.truth())->encode();
+        log.insert(log.end(), bytes.begin(), bytes.end());
+        for (const auto& m : sim.messages["DEPTH"]) {
+          auto b = m->encode();
+          log.insert(log.end(), b.begin(), b.end());
+        }
+        sim.messages.clear();
+      }
+      return log;
+    };
+    const auto a = run(7), b = run(7), c = run(8);
+    CHECK(a == b);
+    CHECK(a != c);
+  }
+}
