@@ -17,6 +17,7 @@ C2Component::C2Component(std::string name, ComponentContext& context) : name_(st
           publishStatus("refused: unknown event " + std::to_string(command.event) + " from " + command.source);
           return;
         }
+        command_argument_ = command.argument;
         apply(static_cast<Event>(command.event), command.source + ": " + command.reason);
       });
 }

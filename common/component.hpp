@@ -54,6 +54,8 @@ class C2Component {
   }
   TimeUs now() const { return now_; }
   ComponentContext& context() { return context_; }
+  // The argument of the last commanded event (e.g. START's mission number).
+  int commandArgument() const { return command_argument_; }
 
  private:
   void publishStatus(const std::string& detail);
@@ -65,6 +67,7 @@ class C2Component {
   TimeUs next_status_ = 0;
   std::int64_t status_sequence_ = 0;
   std::string last_detail_;
+  int command_argument_ = 0;
 };
 
 }  // namespace starfish

@@ -107,6 +107,13 @@ const ContainerConfig* VehicleConfig::findContainer(const std::string& container
   return nullptr;
 }
 
+ComponentConfig* VehicleConfig::findComponentOfType(const std::string& type) {
+  for (auto& c : containers)
+    for (auto& component : c.components)
+      if (component.type == type) return &component;
+  return nullptr;
+}
+
 std::vector<std::string> VehicleConfig::componentNames() const {
   std::vector<std::string> names;
   for (const auto& c : containers)

@@ -30,6 +30,7 @@ class ComponentSettings {
   double number(const std::string& key, double fallback) const;
   std::string text(const std::string& key, const std::string& fallback) const;
   bool has(const std::string& key) const { return values_.contains(key); }
+  void set(const std::string& key, const std::string& value) { values_[key] = value; }
   // A value that parsed but makes no sense; reported as an error at the component's line.
   void invalid(const std::string& message) const { bad_.push_back(message); }
   // FILE:LINE warnings for keys nobody read, errors for values that failed to parse.
@@ -69,6 +70,8 @@ struct VehicleConfig {
   VehicleLimits limits;
   std::vector<ContainerConfig> containers;
   const ContainerConfig* findContainer(const std::string& name) const;
+  // The first component of this type, to adjust its settings before building (nullptr if none).
+  ComponentConfig* findComponentOfType(const std::string& type);
   std::vector<std::string> componentNames() const;
   bool hasClockDriver() const;
 };

@@ -95,10 +95,15 @@ SimSettings settingsFrom(const ComponentSettings& s, const VehicleConfig& config
 
 }  // namespace
 
+std::unique_ptr<C2Component> makeSimulatorComponent(const std::string& name, ComponentContext& context,
+                                                    SimSettings settings, double warp) {
+  return std::make_unique<SimulatorComponent>(name, context, std::move(settings), warp);
+}
+
 void registerSimComponents(ComponentRegistry& registry) {
   registry.add("Simulator", [](const std::string& name, ComponentContext& context, const ComponentSettings& s,
                                const VehicleConfig& config) -> std::unique_ptr<C2Component> {
-    return std::make_unique<SimulatorComponent>(name, context, settingsFrom(s, config), s.number("warp", 0));
+    return makeSimulatorComponent(name, context, settingsFrom(s, config), s.number("warp", 0));
   });
 }
 

@@ -1,7 +1,12 @@
 #pragma once
 #include "common/component_registry.hpp"
+#include "sim/sim_world.hpp"
 
 namespace starfish::sim {
+
+// The simulator as a component; `warp` is only reported on SIM_CLOCK.
+std::unique_ptr<C2Component> makeSimulatorComponent(const std::string& name, ComponentContext& context,
+                                                    SimSettings settings, double warp);
 
 // Registers the "Simulator" component type: the simulator runs in a container like any other.
 void registerSimComponents(ComponentRegistry& registry);

@@ -135,8 +135,21 @@ void VehicleBody::applyForces(const Actuation& actuation, const Eigen::Vector2d&
   nu.head<3>() = r.transpose() * (v_world - water);
   nu.tail<3>() = r.transpose() * Eigen::Vector3d(av[0], av[1], av[2]);
 
-  const double depth = dBodyGetPosition(ode_->body)[2];
-  const double wet = submergedFraction(depth, hull_.diameter_m / 2);
+  // Buoyancy in two halves, each at its own immersion: a hull in the surface gets the waterplane's
+  // pitch-restoring moment, and a hull out of the water gets none.
+  const Eigen::Vector3d centre(dBodyGetPosition(ode_->body)[0], dBodyGetPosition(ode_->body)[1], dBodyGetPosition(ode_->body)[2]);
+  const Eigen::Vector3d cb_body(0, 0, -hull_.cg_below_cb_m);
+  const double radius = hull_.diameter_m / 2;
+  double wet = 0;
+  Eigen::Vector3d buoyancy_force_body = Eigen::Vector3d::Zero(), buoyancy_moment_body = Eigen::Vector3d::Zero();
+  for (double along : {-hull_.length_m / 4, hull_.length_m / 4}) {
+    const Eigen::Vector3d at = cb_body + Eigen::Vector3d(along, 0, 0);
+    const double half_wet = submergedFraction((centre + r * at).z(), radius);
+    wet += half_wet / 2;
+    const Eigen::Vector3d f = r.transpose() * Eigen::Vector3d(0, 0, -hull_.buoyancy_kg * kGravity * half_wet / 2);
+    buoyancy_force_body += f;
+    buoyancy_moment_body += at.cross(f);
+  }
   // Prestero's fin signs: positive rudder yaws to port, positive stern plane pitches nose down.
   BodyWrench w = hydrodynamicWrench(hull_, nu, -actuation.rudder_rad, -actuation.elevator_rad);
   w.force *= std::max(wet, 0.2);
@@ -145,16 +158,13 @@ void VehicleBody::applyForces(const Actuation& actuation, const Eigen::Vector2d&
   w.force.x() += actuation.thrust_fraction * std::abs(actuation.thrust_fraction) * hull_.max_thrust_n * wet;
 
   const Eigen::Vector3d weight(0, 0, mass_kg_ * kGravity);
-  const Eigen::Vector3d buoyancy(0, 0, -hull_.buoyancy_kg * kGravity * wet);
   Eigen::Vector3d heave_damping(0, 0, 0);
   if (wet < 1) heave_damping.z() = -kSurfaceHeaveDamping * v_world.z();
-  Eigen::Vector3d force_body = w.force + r.transpose() * (weight + buoyancy + heave_damping);
+  Eigen::Vector3d force_body = w.force + buoyancy_force_body + r.transpose() * (weight + heave_damping);
   // Translational added mass: each body axis accelerates as if (m - X_udot) etc. were moving.
   const Eigen::Vector3d added(-hull_.Xudot, -hull_.Yvdot, -hull_.Zwdot);
   for (int i = 0; i < 3; ++i) force_body[i] *= mass_kg_ / (mass_kg_ + added[i]);
-  // Buoyancy acts at the centre of buoyancy, above the centre of gravity (the body origin).
-  const Eigen::Vector3d cb_body(0, 0, -hull_.cg_below_cb_m);
-  const Eigen::Vector3d moment_body = w.moment + cb_body.cross(r.transpose() * buoyancy);
+  const Eigen::Vector3d moment_body = w.moment + buoyancy_moment_body;
   dBodyAddRelForce(ode_->body, force_body.x(), force_body.y(), force_body.z());
   dBodyAddRelTorque(ode_->body, moment_body.x(), moment_body.y(), moment_body.z());
 }

@@ -9,6 +9,7 @@ using Runner = std::function<int()>;
 
 void addMissionCommand(CLI::App& app, Runner& run);
 void addRunnerCommands(CLI::App& app, Runner& run);
+void addSimCommand(CLI::App& app, Runner& run);
 
 constexpr int kExitBadInput = 2;
 

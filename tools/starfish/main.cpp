@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   starfish::cli::Runner run;
   starfish::cli::addMissionCommand(app, run);
   starfish::cli::addRunnerCommands(app, run);
+  starfish::cli::addSimCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -11,6 +11,16 @@
     <component type="Simulator" chart="../../missions/charts/terrain-15m.grid" current="0.5@45" seed="1"
                start="0,0,0,0"/>
   </container>
+  <container name="supervisory" rate_hz="5">
+    <component type="Captain"/>
+  </container>
+  <container name="mission" rate_hz="5">
+    <component type="Task_Planner" chart="../../missions/charts/terrain-15m.grid" planner="theta"/>
+  </container>
+  <container name="pilot" rate_hz="10">
+    <component type="Navigator"/>
+    <component type="Path_Executor" navigation="path" lookahead_m="20"/>
+  </container>
   <container name="health" rate_hz="2">
     <component type="Health_Monitor" publish_period_s="1" device_timeout_s="3"/>
   </container>

@@ -1,10 +1,21 @@
 <?xml version="1.0"?>
-<!-- The STARFISH AUV's C2 layout (thesis Fig. 3.1 and 4.2): which container runs which components. -->
+<!-- The STARFISH AUV's C2 layout (thesis Fig. 3.1 and 4.2): which container runs which components.
+     Supervisory and mission level tick at 5 Hz, the pilot (navigation and path execution) at 10 Hz. -->
 <vehicle name="STARFISH" lcm_url="udpm://239.255.76.67:7667?ttl=0" channel_prefix="" modem_address="1"
          mission_script="../../missions/default.xml">
   <limits maximum_depth_m="50" minimum_altitude_m="1" maximum_pitch_deg="40" maximum_roll_deg="35"
           maximum_speed_m_s="2" maximum_turn_rate_deg_s="12" maximum_fin_deg="25"
           maximum_temperature_c="60" minimum_battery_fraction="0.1"/>
+  <container name="supervisory" rate_hz="5">
+    <component type="Captain"/>
+  </container>
+  <container name="mission" rate_hz="5">
+    <component type="Task_Planner" chart="../../missions/charts/terrain-15m.grid" planner="theta"/>
+  </container>
+  <container name="pilot" rate_hz="10">
+    <component type="Navigator"/>
+    <component type="Path_Executor" navigation="path" lookahead_m="20"/>
+  </container>
   <container name="health" rate_hz="2">
     <component type="Health_Monitor" publish_period_s="1" device_timeout_s="3"/>
   </container>

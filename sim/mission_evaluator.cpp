@@ -1,0 +1,123 @@
+#include "mission_evaluator.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace starfish::sim {
+namespace {
+
+double segmentDistance(double px, double py, double ax, double ay, double bx, double by) {
+  const double dx = bx - ax, dy = by - ay;
+  const double length2 = dx * dx + dy * dy;
+  const double t = length2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0) : 0.0;
+  return std::hypot(px - (ax + t * dx), py - (ay + t * dy));
+}
+
+double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
+
+}  // namespace
+
+void MissionEvaluator::onPath(const mission_path_t& path) {
+  if (path.count == 0) return;
+  path_ = path;
+  path_start_.clear();
+  if (last_) path_start_.emplace_back(last_->position_m[0], last_->position_m[1]);
+}
+
+double MissionEvaluator::distanceToPath(double x, double y) const {
+  double best = 1e18;
+  double ax = path_start_.empty() ? path_->x_m[0] : path_start_[0].first;
+  double ay = path_start_.empty() ? path_->y_m[0] : path_start_[0].second;
+  for (int i = 0; i < path_->count; ++i) {
+    const double bx = path_->x_m[static_cast<std::size_t>(i)], by = path_->y_m[static_cast<std::size_t>(i)];
+    best = std::min(best, segmentDistance(x, y, ax, ay, bx, by));
+    ax = bx;
+    ay = by;
+  }
+  return best;
+}
+
+double MissionEvaluator::radiusOfLeg(int leg) const {
+  if (tasks_)
+    for (const auto& t : tasks_->tasks)
+      if (t.leg == leg && t.type == mission_task_t::STATIONKEEPING) return t.waypoint_radius_m;
+  return 10;
+}
+
+void MissionEvaluator::onProgress(const leg_progress_t& p) {
+  const double t = toSeconds(p.utime);
+  const bool keeping = p.behaviour == leg_progress_t::STATIONKEEPING;
+  const bool was_keeping = progress_ && progress_->behaviour == leg_progress_t::STATIONKEEPING;
+  if (keeping && (!was_keeping || episodes_.empty() || episodes_.back().waypoint != p.waypoint))
+    episodes_.push_back({p.waypoint, t, t});
+  if (keeping) episodes_.back().end_s = t;
+  progress_ = p;
+}
+
+void MissionEvaluator::onEvent(const sim_event_t& e) {
+  events_.push_back({toSeconds(e.utime), e.source, e.event});
+  const std::string prefix = "waypoint ";
+  if (e.event.rfind(prefix, 0) == 0 && e.event.find(" reached") != std::string::npos) {
+    const int index = std::atoi(e.event.c_str() + prefix.size());
+    if (std::find(reached_.begin(), reached_.end(), index) == reached_.end()) reached_.push_back(index);
+  }
+}
+
+void MissionEvaluator::onTruth(const ground_truth_t& truth) {
+  if (last_) distance_ += std::hypot(truth.position_m[0] - last_->position_m[0], truth.position_m[1] - last_->position_m[1]);
+  last_ = truth;
+  const double depth = -truth.position_m[2];
+  max_depth_ = std::max(max_depth_, depth);
+  min_clearance_ = std::min(min_clearance_, truth.clearance_m);
+  if (std::isfinite(truth.seabed_depth_m)) min_altitude_ = std::min(min_altitude_, truth.seabed_depth_m - depth);
+  const bool running = state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING;
+  if (!running || !path_ || !progress_) return;
+  if (progress_->behaviour == leg_progress_t::STEER) {
+    const double d = distanceToPath(truth.position_m[0], truth.position_m[1]);
+    cross_track_sum_sq_ += d * d;
+    cross_track_max_ = std::max(cross_track_max_, d);
+    ++cross_track_samples_;
+    bearing_error_sum_ += std::abs(wrap(progress_->bearing_setpoint_rad - truth.euler_rad[2]));
+    if (last_heading_) turn_per_waypoint_[progress_->waypoint] += std::abs(wrap(truth.euler_rad[2] - *last_heading_));
+    last_heading_ = truth.euler_rad[2];
+    ++bearing_samples_;
+    return;
+  }
+  last_heading_.reset();
+  if (progress_->behaviour == leg_progress_t::STATIONKEEPING && !episodes_.empty()) {
+    Episode& e = episodes_.back();
+    const auto w = static_cast<std::size_t>(e.waypoint);
+    const double r = std::hypot(truth.position_m[0] - path_->x_m[w], truth.position_m[1] - path_->y_m[w]);
+    ++e.samples;
+    e.inside += r <= radiusOfLeg(path_->leg[w]);
+    e.depth_error_max = std::max(e.depth_error_max, std::abs(truth.position_m[2] - path_->z_m[w]));
+  }
+}
+
+double MissionEvaluator::crossTrackRms() const {
+  return cross_track_samples_ ? std::sqrt(cross_track_sum_sq_ / static_cast<double>(cross_track_samples_)) : 0.0;
+}
+
+double MissionEvaluator::bearingErrorMeanDeg() const {
+  return bearing_samples_ ? bearing_error_sum_ / static_cast<double>(bearing_samples_) * 180 / std::numbers::pi : 0.0;
+}
+
+double MissionEvaluator::maxTurnPerWaypointDeg() const {
+  double most = 0;
+  for (const auto& [waypoint, turn] : turn_per_waypoint_) most = std::max(most, turn);
+  return most * 180 / std::numbers::pi;
+}
+
+double MissionEvaluator::speedOverGround() const {
+  return last_ ? std::hypot(last_->velocity_m_s[0], last_->velocity_m_s[1]) : 0.0;
+}
+
+std::vector<MissionEvaluator::StationKeeping> MissionEvaluator::stationKeeping() const {
+  std::vector<StationKeeping> out;
+  for (const Episode& e : episodes_)
+    out.push_back({e.end_s - e.start_s, e.samples ? static_cast<double>(e.inside) / e.samples : 0.0, e.depth_error_max});
+  return out;
+}
+
+}  // namespace starfish::sim

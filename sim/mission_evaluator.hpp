@@ -1,0 +1,86 @@
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <starfish/ground_truth_t.hpp>
+#include <starfish/leg_progress_t.hpp>
+#include <starfish/mission_path_t.hpp>
+#include <starfish/mission_state_t.hpp>
+#include <starfish/mission_tasks_t.hpp>
+#include <starfish/sim_event_t.hpp>
+
+#include "common/time.hpp"
+
+namespace starfish::sim {
+
+// Scores a simulated mission from the ground truth against the planned path: what the thesis's
+// figures show, as numbers. Not a C2 component: it is allowed to see the truth.
+class MissionEvaluator {
+ public:
+  struct StationKeeping {
+    double duration_s = 0;
+    double within_radius_fraction = 0;
+    double depth_error_max_m = 0;
+  };
+  struct Event {
+    double t;
+    std::string source, event;
+  };
+
+  void onTruth(const ground_truth_t& truth);
+  void onPath(const mission_path_t& path);
+  void onTasks(const mission_tasks_t& tasks) { tasks_ = tasks; }
+  void onProgress(const leg_progress_t& progress);
+  void onState(const mission_state_t& state) { state_ = state; }
+  void onEvent(const sim_event_t& event);
+
+  double distance() const { return distance_; }
+  int waypointsTotal() const { return path_ ? path_->count : 0; }
+  int waypointsReached() const { return static_cast<int>(reached_.size()); }
+  double crossTrackRms() const;
+  double crossTrackMax() const { return cross_track_max_; }
+  double bearingErrorMeanDeg() const;
+  // Most heading change while steering to any one waypoint: over 360 means a loop around it.
+  double maxTurnPerWaypointDeg() const;
+  int collisions() const { return last_ ? last_->collisions : 0; }
+  double minClearance() const { return min_clearance_; }
+  double maxDepth() const { return max_depth_; }
+  double minAltitude() const { return min_altitude_; }
+  const std::optional<ground_truth_t>& lastTruth() const { return last_; }
+  std::vector<StationKeeping> stationKeeping() const;
+  const std::vector<Event>& events() const { return events_; }
+  const mission_state_t& state() const { return state_; }
+  double speedOverGround() const;
+
+ private:
+  struct Episode {
+    int waypoint;
+    double start_s = 0, end_s = 0;
+    int samples = 0, inside = 0;
+    double depth_error_max = 0;
+  };
+  double distanceToPath(double x, double y) const;
+  double radiusOfLeg(int leg) const;
+
+  std::optional<ground_truth_t> last_;
+  std::optional<mission_path_t> path_;
+  std::optional<mission_tasks_t> tasks_;
+  std::optional<leg_progress_t> progress_;
+  mission_state_t state_{};
+  std::vector<std::pair<double, double>> path_start_;
+  std::vector<int> reached_;
+  std::vector<Episode> episodes_;
+  std::vector<Event> events_;
+  double distance_ = 0;
+  double cross_track_sum_sq_ = 0, cross_track_max_ = 0;
+  long cross_track_samples_ = 0;
+  double bearing_error_sum_ = 0;
+  long bearing_samples_ = 0;
+  double min_clearance_ = 1e9, max_depth_ = 0, min_altitude_ = 1e9;
+  std::map<int, double> turn_per_waypoint_;
+  std::optional<double> last_heading_;
+};
+
+}  // namespace starfish::sim

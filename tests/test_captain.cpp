@@ -1,0 +1,157 @@
+#include <doctest/doctest.h>
+
+#include "test_support.hpp"
+#include "vehicle/captain/captain.hpp"
+
+using namespace starfish;
+
+namespace {
+
+operator_command_t command(std::int16_t code, std::int16_t id, std::int16_t mission = 0) {
+  operator_command_t c{};
+  c.command = code;
+  c.message_id = id;
+  c.mission = mission;
+  return c;
+}
+
+bool ordered(const Captain::Orders& o, const std::string& target, Event event) {
+  for (const auto& c : o.commands)
+    if (c.target == target && c.event == static_cast<std::int8_t>(event)) return true;
+  return false;
+}
+
+struct Fixture {
+  Captain captain{Captain::Settings{}, {"Task_Planner", "Path_Executor", "Navigator"}};
+  void allStandby() {
+    for (const char* n : {"Task_Planner", "Path_Executor", "Navigator"}) captain.onStatus(n, State::Standby);
+  }
+  // START mission 1 with everything ready, plan accepted.
+  void startAndPlan(TimeUs t = 0) {
+    allStandby();
+    captain.onOperator(command(operator_command_t::START, 1, 1), t);
+    captain.tick(t);
+    plan_status_t ok{};
+    ok.mission = 1;
+    ok.ok = true;
+    captain.onPlan(ok, t);
+    mission_tasks_t tasks{};
+    tasks.timeout_s = 600;
+    mission_task_t last{};
+    last.x_m = 300;
+    last.y_m = 40;
+    tasks.tasks = {last};
+    captain.onTasks(tasks);
+    captain.tick(t);
+  }
+};
+
+}  // namespace
+
+TEST_SUITE("test_captain") {
+  TEST_CASE("START waits until every component is in STANDBY, then passes the mission to the Task_Planner") {
+    Fixture f;
+    f.captain.onStatus("Task_Planner", State::Standby);
+    f.captain.onOperator(command(operator_command_t::START, 1, 4), 0);
+    auto orders = f.captain.tick(0);
+    CHECK_FALSE(ordered(orders, "Task_Planner", Event::Start));
+    f.allStandby();
+    orders = f.captain.tick(kMicrosPerSecond);
+    REQUIRE(ordered(orders, "Task_Planner", Event::Start));
+    CHECK(orders.commands[0].argument == 4);
+    CHECK(f.captain.missionState().mode == +mission_state_t::RUNNING);
+  }
+
+  TEST_CASE("START is refused once the wait for STANDBY runs out, naming who was not ready") {
+    Fixture f;
+    f.captain.onStatus("Task_Planner", State::Standby);
+    f.captain.onStatus("Path_Executor", State::Error);
+    f.captain.onOperator(command(operator_command_t::START, 1, 1), 0);
+    f.captain.tick(0);
+    const auto orders = f.captain.tick(11 * kMicrosPerSecond);
+    CHECK(f.captain.missionState().mode == +mission_state_t::FAULT);
+    CHECK(f.captain.missionState().reason.find("Path_Executor") != std::string::npos);
+    CHECK_FALSE(ordered(orders, "Task_Planner", Event::Start));
+  }
+
+  TEST_CASE("a plan starts the Path_Executor; no feasible path aborts with the planner's reason") {
+    Fixture f;
+    f.startAndPlan();
+    Fixture g;
+    g.allStandby();
+    g.captain.onOperator(command(operator_command_t::START, 1, 1), 0);
+    g.captain.tick(0);
+    plan_status_t failed{};
+    failed.mission = 1;
+    failed.reason = "leg 0: target is in the forbidden zone 'x'";
+    g.captain.onPlan(failed, 0);
+    const auto orders = g.captain.tick(0);
+    CHECK_FALSE(ordered(orders, "Path_Executor", Event::Start));
+    CHECK(g.captain.missionState().mode == +mission_state_t::SURFACED);
+    CHECK(g.captain.missionState().reason.find("forbidden zone") != std::string::npos);
+  }
+
+  TEST_CASE("path complete completes the mission; no progress and the time-out abort it") {
+    Fixture done;
+    done.startAndPlan();
+    leg_progress_t p{};
+    p.path_complete = true;
+    done.captain.onProgress(p);
+    auto orders = done.captain.tick(kMicrosPerSecond);
+    CHECK(done.captain.missionState().mode == +mission_state_t::COMPLETED);
+    CHECK(ordered(orders, "Path_Executor", Event::Complete));
+
+    Fixture stuck;
+    stuck.startAndPlan();
+    leg_progress_t q{};
+    q.no_progress = true;
+    stuck.captain.onProgress(q);
+    orders = stuck.captain.tick(kMicrosPerSecond);
+    CHECK(stuck.captain.missionState().mode == +mission_state_t::ABORTING);
+    CHECK(ordered(orders, "Path_Executor", Event::Abort));
+    REQUIRE(orders.mission.size() == 1);
+    CHECK(orders.mission[0].abort_mode == +mission_state_t::ABORT_IMMEDIATE);
+
+    Fixture late;
+    late.startAndPlan();
+    late.captain.tick(599 * kMicrosPerSecond);
+    CHECK(late.captain.missionState().mode == +mission_state_t::RUNNING);
+    late.captain.tick(601 * kMicrosPerSecond);
+    CHECK(late.captain.missionState().reason == "mission time-out");
+    // The abort ends when the Path_Executor has surfaced and is back in STANDBY.
+    late.captain.onStatus("Path_Executor", State::Abort);
+    late.captain.onStatus("Path_Executor", State::Standby);
+    CHECK(late.captain.missionState().mode == +mission_state_t::SURFACED);
+  }
+
+  TEST_CASE("operator commands: CONTINUE is passed on, an abort carries its target, each id acts once") {
+    Fixture f;
+    f.startAndPlan();
+    f.captain.onOperator(command(operator_command_t::CONTINUE, 2), kMicrosPerSecond);
+    auto orders = f.captain.tick(kMicrosPerSecond);
+    REQUIRE(orders.mission.size() == 1);
+    CHECK(orders.mission[0].command == +mission_command_t::CONTINUE);
+    f.captain.onOperator(command(operator_command_t::CONTINUE, 2), 2 * kMicrosPerSecond);  // repeated frame
+    CHECK(f.captain.tick(2 * kMicrosPerSecond).mission.empty());
+    f.captain.onOperator(command(operator_command_t::ABORT_TO_DESTINATION, 3), 3 * kMicrosPerSecond);
+    orders = f.captain.tick(3 * kMicrosPerSecond);
+    REQUIRE(orders.mission.size() == 1);
+    CHECK(orders.mission[0].abort_mode == +mission_state_t::ABORT_DESTINATION);
+    CHECK(orders.mission[0].target_x_m == 300);
+    CHECK(orders.mission[0].target_y_m == 40);
+    CHECK(f.captain.missionState().last_command_id == 3);
+  }
+
+  TEST_CASE("a component in ERROR is reset, then restarted, then the mission is aborted") {
+    Fixture f;
+    f.startAndPlan();
+    f.captain.onStatus("Navigator", State::Error);
+    CHECK(ordered(f.captain.tick(kMicrosPerSecond), "Navigator", Event::Reset));
+    f.captain.onStatus("Navigator", State::Error);
+    CHECK(ordered(f.captain.tick(2 * kMicrosPerSecond), "Navigator", Event::Restart));
+    f.captain.onStatus("Navigator", State::Error);
+    f.captain.tick(3 * kMicrosPerSecond);
+    CHECK(f.captain.missionState().mode == +mission_state_t::ABORTING);
+    CHECK(f.captain.missionState().reason == "Navigator keeps failing");
+  }
+}

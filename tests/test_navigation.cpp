@@ -1,0 +1,141 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+#include <numbers>
+
+#include "vehicle/navigator/navigator.hpp"
+#include "vehicle/path_executor/control.hpp"
+#include "vehicle/path_executor/path_executor.hpp"
+
+using namespace starfish;
+
+namespace {
+constexpr double kDeg = std::numbers::pi / 180;
+
+mission_task_t task(std::int8_t type, int leg, double x, double y, double z, double duration = -1) {
+  mission_task_t t{};
+  t.type = type;
+  t.leg = static_cast<std::int16_t>(leg);
+  t.x_m = x, t.y_m = y, t.z_m = z;
+  t.duration_s = duration;
+  t.cruising_speed_m_s = 1.5;
+  t.waypoint_radius_m = 10;
+  return t;
+}
+
+void addPoint(mission_path_t& p, double x, double y, double z, int leg, bool end) {
+  p.x_m.push_back(x), p.y_m.push_back(y), p.z_m.push_back(z);
+  p.leg.push_back(static_cast<std::int16_t>(leg));
+  p.leg_end.push_back(end);
+  ++p.count;
+}
+}  // namespace
+
+TEST_SUITE("test_navigation") {
+  TEST_CASE("the Navigator dead-reckons on the DVL and pulls towards GPS fixes") {
+    Navigator nav;
+    CHECK_FALSE(nav.propagate(0));  // no position before a first fix
+    nav.onGpsFix(10, 20);
+    nav.onAttitude(90 * kDeg, 0, 0);  // heading east
+    const double forward[3] = {2, 0, 0};
+    CHECK(nav.propagate(0));
+    for (TimeUs t = 0; t <= 5 * kMicrosPerSecond; t += 200'000) {  // a DVL at 5 Hz
+      nav.onDvl(t, true, forward);
+      CHECK(nav.propagate(t + 200'000 > 5 * kMicrosPerSecond ? 5 * kMicrosPerSecond : t + 200'000));
+    }
+    const nav_state_t s = nav.state(5 * kMicrosPerSecond);
+    CHECK(s.position_m[0] == doctest::Approx(10).epsilon(1e-6));
+    CHECK(s.position_m[1] == doctest::Approx(30));  // 2 m/s east for 5 s
+    CHECK(s.velocity_m_s[1] == doctest::Approx(2));
+    nav.onGpsFix(10, 40);
+    CHECK(nav.state(5 * kMicrosPerSecond).position_m[1] == doctest::Approx(33));  // 30% of the way
+  }
+
+  TEST_CASE("eq. 3.5.3: altitude is the altimeter range times cos(pitch)") {
+    Navigator nav;
+    nav.onAttitude(0, 10 * kDeg, 0);
+    nav.onAltimeter(20, true);
+    CHECK(nav.state(0).altitude_m == doctest::Approx(20 * std::cos(10 * kDeg)));
+    nav.onAltimeter(60, false);
+    CHECK(std::isnan(nav.state(0).altitude_m));
+  }
+
+  TEST_CASE("eq. 3.5.7: the current is ground velocity minus the thrust-based bearing velocity") {
+    CurrentEstimator estimator(2.0, 1.0, 10.0);
+    const Eigen::Vector2d current(0.0, 0.5);  // 0.5 m/s towards the east
+    for (int i = 0; i < 600; ++i) {
+      // Heading north at 50 % thrust (1 m/s through the water) plus the current.
+      estimator.update(0.1, 50, 0.0, 0.0, Eigen::Vector2d(1.0, 0.0) + current, true);
+    }
+    CHECK(estimator.waterSpeed() == doctest::Approx(1.0).epsilon(0.01));
+    CHECK(estimator.current().x() == doctest::Approx(0.0).scale(1).epsilon(0.02));
+    CHECK(estimator.current().y() == doctest::Approx(0.5).epsilon(0.02));
+    estimator.update(0.1, 50, 0.0, 0.3, Eigen::Vector2d(5.0, 5.0), true);  // turning: ignored
+    CHECK(estimator.current().y() == doctest::Approx(0.5).epsilon(0.02));
+  }
+
+  TEST_CASE("eq. 3.5.8: the bearing crabs into the current so the ground track holds") {
+    const Eigen::Vector2d north(1, 0), east_current(0, 0.5);
+    const Compensation c = compensateCurrent(north, east_current, 1.0);
+    REQUIRE(c.feasible);
+    CHECK(c.bearing == doctest::Approx(-std::asin(0.5)));  // steer 30 deg west of north
+    CHECK(c.ground_speed == doctest::Approx(std::sqrt(0.75)));
+    CHECK_FALSE(compensateCurrent(north, Eigen::Vector2d(0, 1.5), 1.0).feasible);
+    CHECK_FALSE(compensateCurrent(north, Eigen::Vector2d(-2.0, 0), 1.0).feasible);
+  }
+
+  TEST_CASE("controllers: rudder towards the bearing, elevator up when too deep") {
+    HeadingController heading;
+    CHECK(heading.rudder(20 * kDeg, 0, 0, 0.1) > 0);
+    CHECK(heading.rudder(350 * kDeg, 10 * kDeg, 0, 0.1) < 0);  // the short way round
+    CHECK(std::abs(heading.rudder(180 * kDeg, 0, 0, 0.1)) <= heading.limit_rad);
+    DepthController depth;
+    CHECK(depth.elevator(5, 8, 0, 0, 0.1) > 0);
+    CHECK(depth.elevator(5, 2, 0, 0, 0.1) < 0);
+  }
+
+  TEST_CASE("the Path_Executor reaches waypoints, keeps station for the duration, then completes") {
+    mission_tasks_t tasks{};
+    tasks.tasks = {task(mission_task_t::STEER, 0, 100, 0, -5), task(mission_task_t::STATIONKEEPING, 1, 100, 0, -5, 30)};
+    tasks.task_count = 2;
+    mission_path_t path{};
+    addPoint(path, 100, 0, -5, 0, true);
+    addPoint(path, 100, 0, -5, 1, true);
+    PathExecutor executor({});
+    VehicleEstimate v;
+    executor.load(tasks, path, v);
+    ActuatorCommand cmd = executor.step(0, 0.1, v);
+    CHECK(cmd.thrust_percent == doctest::Approx(75));  // 1.5 m/s of a 2 m/s top speed
+    CHECK(cmd.elevator_rad < 0);                        // dive towards 5 m
+    CHECK(executor.progress().behaviour == +leg_progress_t::STEER);
+    v.position = {95, 0};
+    v.depth = 5;
+    executor.step(kMicrosPerSecond, 0.1, v);
+    CHECK(executor.takeReachedWaypoint() == 0);
+    executor.step(2 * kMicrosPerSecond, 0.1, v);
+    CHECK(executor.progress().behaviour == +leg_progress_t::STATIONKEEPING);
+    executor.step(31 * kMicrosPerSecond, 0.1, v);
+    CHECK_FALSE(executor.complete());
+    executor.step(33 * kMicrosPerSecond, 0.1, v);
+    CHECK(executor.complete());
+    CHECK(executor.step(34 * kMicrosPerSecond, 0.1, v).thrust_percent == 0);
+  }
+
+  TEST_CASE("an open-ended keep waits for CONTINUE; no headway is reported as lack of progress") {
+    mission_tasks_t tasks{};
+    tasks.tasks = {task(mission_task_t::STATIONKEEPING, 0, 0, 0, -5), task(mission_task_t::STEER, 1, 500, 0, -5)};
+    mission_path_t path{};
+    addPoint(path, 0, 0, -5, 0, true);
+    addPoint(path, 500, 0, -5, 1, true);
+    PathExecutor executor({});
+    VehicleEstimate v;
+    executor.load(tasks, path, v);
+    for (int i = 0; i < 10; ++i) executor.step(i * 10 * kMicrosPerSecond, 0.1, v);
+    CHECK(executor.progress().behaviour == +leg_progress_t::STATIONKEEPING);
+    executor.continueMission();
+    executor.step(101 * kMicrosPerSecond, 0.1, v);
+    CHECK(executor.progress().waypoint == 1);
+    for (int s = 102; s < 400; s += 10) executor.step(s * kMicrosPerSecond, 0.1, v);  // never gets closer
+    CHECK(executor.noProgress());
+  }
+}

@@ -1,0 +1,117 @@
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "vehicle/task_planner/particle_planner.hpp"
+#include "vehicle/task_planner/task_planner.hpp"
+#include "vehicle/task_planner/theta_star.hpp"
+
+using namespace starfish;
+
+namespace {
+
+// 100 x 100 cells of 2 m with a wall across the middle and one gap at its east end.
+PlanningGrid wallWithGap() {
+  std::vector<std::uint8_t> cells(100 * 100, 0);
+  for (int c = 0; c < 85; ++c)
+    for (int r = 48; r < 52; ++r) cells[static_cast<std::size_t>(r) * 100 + c] = 1;
+  return PlanningGrid(100, 100, 2.0, 0, 0, cells);
+}
+
+bool pathClear(const PlanningGrid& grid, const std::vector<Point2>& points) {
+  for (std::size_t i = 1; i < points.size(); ++i)
+    if (!grid.lineClear(points[i - 1], points[i])) return false;
+  return true;
+}
+
+}  // namespace
+
+TEST_SUITE("test_planners") {
+  TEST_CASE("Theta* goes straight when it can and around the wall through the gap when it must") {
+    const PlanningGrid grid = wallWithGap();
+    const PlanResult straight = planThetaStar(grid, {10, 10}, {80, 150});
+    REQUIRE(straight.ok);
+    CHECK(straight.points.size() == 2);
+    const PlanResult around = planThetaStar(grid, {20, 20}, {180, 20});
+    REQUIRE(around.ok);
+    CHECK(pathClear(grid, around.points));
+    // The shortest way bends round the wall's end near y = 170 m.
+    const double length = pathLength(around.points);
+    const double optimum = std::hypot(96 - 20, 170 - 20) + std::hypot(180 - 104, 170 - 20);
+    CHECK(length < optimum * 1.05);
+    CHECK(length > optimum * 0.95);
+  }
+
+  TEST_CASE("a target behind a closed wall or on a blocked cell has no path, with a reason") {
+    std::vector<std::uint8_t> cells(50 * 50, 0);
+    for (int c = 0; c < 50; ++c) cells[25 * 50 + c] = 1;
+    const PlanningGrid closed(50, 50, 2.0, 0, 0, cells);
+    const PlanResult none = planThetaStar(closed, {10, 10}, {90, 10});
+    CHECK_FALSE(none.ok);
+    CHECK(none.reason.find("cut off") != std::string::npos);
+    CHECK_FALSE(planThetaStar(closed, {10, 10}, {50, 10}).ok);
+    CHECK_FALSE(planParticles(closed, {10, 10}, {90, 10}, {}).ok);
+  }
+
+  TEST_CASE("the particle planner (eqs 3.4.1-3.4.3) finds a clear path round the wall, deterministically") {
+    const PlanningGrid grid = wallWithGap();
+    ParticlePlannerSettings settings;
+    settings.seed = 4;
+    const PlanResult a = planParticles(grid, {20, 20}, {180, 20}, settings);
+    const PlanResult b = planParticles(grid, {20, 20}, {180, 20}, settings);
+    REQUIRE(a.ok);
+    CHECK(pathClear(grid, a.points));
+    CHECK(a.points.front().x == 20);
+    CHECK(a.points.back().x == 180);
+    REQUIRE(a.points.size() == b.points.size());
+    for (std::size_t i = 0; i < a.points.size(); ++i) CHECK(a.points[i].y == b.points[i].y);
+    const PlanResult theta = planThetaStar(grid, {20, 20}, {180, 20});
+    CHECK(pathLength(a.points) < 1.5 * pathLength(theta.points));
+  }
+
+  TEST_CASE("the planning grid blocks shallow water, unknown cells and forbidden zones, grown by SafetyDistance") {
+    std::vector<float> depths(21 * 21, 30.0f);
+    depths[10 * 21 + 10] = 4.0f;                     // a shoal at (100, 100)
+    depths[0] = std::numeric_limits<float>::quiet_NaN();  // unknown at (0, 0)
+    Chart chart(21, 21, 10, 0, 0, depths);
+    chart.addForbiddenZone({"box", {{150, 150}, {190, 150}, {190, 190}, {150, 190}}});
+    const PlanningGrid grid(chart, {5, 2, 12});
+    CHECK(grid.blocked({100, 100}));
+    CHECK(grid.blocked({110, 100}));  // within 12 m of the shoal
+    CHECK_FALSE(grid.blocked({130, 100}));
+    CHECK(grid.blocked({0, 0}));
+    CHECK(grid.blocked({170, 170}));
+    CHECK(grid.blocked({-20, 50}));  // outside the chart
+    const PlanningGrid shallow_leg(chart, {1, 2, 0});
+    CHECK_FALSE(shallow_leg.blocked({100, 100}));  // 4 m of water is enough for 1 m depth + 2 m altitude
+  }
+
+  TEST_CASE("the Task_Planner strings legs into one path with leg tags and depths, or names the failing leg") {
+    auto chart = std::make_shared<Chart>(Chart::flat(40, 1000, 10));
+    chart->addForbiddenZone({"reserve", {{400, -50}, {500, -50}, {500, 50}, {400, 50}}});
+    TaskPlanner planner(chart, TaskPlanner::Algorithm::ThetaStar, {}, VehicleLimits{});
+    Mission mission;
+    mission.number = 3;
+    mission.timeout_min = 10;
+    MissionParameters p{1.5, 2.5, 10, 50, 3};
+    mission.legs = {Leg{LegType::Steer, 200, 0, -10, {}, p, {}, 1}, Leg{LegType::StationKeeping, 200, 0, -10, 30.0, p, {}, 2},
+                    Leg{LegType::Steer, 700, 0, -4, {}, p, {}, 3}};
+    const TaskPlanner::Plan plan = planner.plan(mission, 0, 0, 0, 7);
+    REQUIRE(plan.ok);
+    CHECK(plan.path.revision == 7);
+    CHECK(plan.tasks.timeout_s == 600);
+    CHECK(plan.path.leg.front() == 0);
+    CHECK(plan.path.z_m.front() == -10);
+    CHECK(plan.path.leg[1] == 1);                 // the station-keeping point
+    CHECK(plan.path.leg_end[1]);
+    CHECK(plan.path.z_m.back() == -4);
+    CHECK(plan.path.leg.back() == 2);
+    CHECK(plan.path.count > 3);                   // the last leg bends round the reserve
+    for (int i = 0; i < plan.path.count; ++i) CHECK_FALSE(chart->inForbiddenZone(plan.path.x_m[i], plan.path.y_m[i]));
+
+    mission.legs[2].x = 450;
+    const TaskPlanner::Plan refused = planner.plan(mission, 0, 0, 0, 8);
+    CHECK_FALSE(refused.ok);
+    CHECK(refused.reason == "leg 2 (x=450 y=0): target is in the forbidden zone 'reserve'");
+  }
+}

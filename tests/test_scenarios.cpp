@@ -1,0 +1,118 @@
+// The thesis's simulation figures (5.2, 5.5, 5.6, 5.11) and two hazards as headless missions,
+// asserted on the numbers `starfish sim --json` reports. Each runs by hand with
+// tools/run-scenario.sh NAME (docs/scenarios.md).
+#include <doctest/doctest.h>
+
+#include <fstream>
+#include <nlohmann/json.hpp>
+#include <sstream>
+
+#include "test_support.hpp"
+
+using namespace starfish;
+
+namespace {
+
+struct Scenario {
+  int exit_code;
+  nlohmann::json summary;
+};
+
+Scenario run(const std::string& name) {
+  std::ifstream in(test::sourcePath("tests/scenarios/" + name + ".args"));
+  REQUIRE(in.good());
+  std::stringstream args;
+  args << in.rdbuf();
+  std::string line = args.str();
+  line.erase(line.find_last_not_of(" \n") + 1);
+  const auto result = test::runCommand("cd " + test::sourcePath("") + " && " + test::starfishBinary() + " sim " + line +
+                                       " --json 2>/dev/null");
+  Scenario s{result.exit_code, nlohmann::json::parse(result.output, nullptr, false)};
+  REQUIRE_FALSE(s.summary.is_discarded());
+  INFO(name << ": " << s.summary["outcome"] << " " << s.summary["abort_reason"]);
+  return s;
+}
+
+}  // namespace
+
+TEST_SUITE("test_scenarios") {
+  TEST_CASE("Fig. 5.2: in a 2-knot current at 90 deg both modes complete; path following tracks far better") {
+    const Scenario waypoint = run("fig-5-2-waypoint");
+    const Scenario path = run("fig-5-2-path");
+    CHECK(waypoint.exit_code == 0);
+    CHECK(path.exit_code == 0);
+    CHECK(waypoint.summary["outcome"] == "COMPLETED");
+    CHECK(path.summary["outcome"] == "COMPLETED");
+    CHECK(path.summary["waypoints_reached"] == path.summary["waypoints_total"]);
+    const double path_rms = path.summary["cross_track_rms_m"], waypoint_rms = waypoint.summary["cross_track_rms_m"];
+    MESSAGE("cross-track rms: path " << path_rms << " m, waypoint " << waypoint_rms << " m");
+    CHECK(path_rms < 5);
+    CHECK(path_rms * 3 < waypoint_rms);
+    CHECK(path.summary["max_turn_per_waypoint_deg"].get<double>() < 360);  // no loop around any waypoint
+    CHECK(path.summary["collisions"] == 0);
+  }
+
+  TEST_CASE("Fig. 5.5: 300 s of station keeping without current stays inside the radius and depth") {
+    const Scenario s = run("fig-5-5-keeping");
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    REQUIRE(s.summary["station_keeping"].size() == 1);
+    const auto& keep = s.summary["station_keeping"][0];
+    CHECK(keep["duration_s"].get<double>() == doctest::Approx(300).epsilon(0.01));
+    CHECK(keep["within_radius_fraction"].get<double>() >= 0.95);
+    CHECK(keep["depth_error_max_m"].get<double>() <= 1.0);
+  }
+
+  TEST_CASE("Fig. 5.6: 300 s of station keeping in 2 knots at 334 deg") {
+    const Scenario s = run("fig-5-6-keeping-current");
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    REQUIRE(s.summary["station_keeping"].size() == 1);
+    const auto& keep = s.summary["station_keeping"][0];
+    CHECK(keep["duration_s"].get<double>() == doctest::Approx(300).epsilon(0.01));
+    CHECK(keep["within_radius_fraction"].get<double>() >= 0.95);
+    CHECK(keep["depth_error_max_m"].get<double>() <= 1.0);
+  }
+
+  TEST_CASE("an open-ended station keeping waits for CONTINUE") {
+    const Scenario continued = run("keeping-until-continue");
+    CHECK(continued.summary["outcome"] == "COMPLETED");
+    REQUIRE(continued.summary["station_keeping"].size() == 1);
+    bool keeping_ended_on_continue = false;
+    for (const auto& e : continued.summary["events"])
+      if (e["event"] == "CONTINUE passed to Path_Executor") keeping_ended_on_continue = e["t"].get<double>() >= 400;
+    CHECK(keeping_ended_on_continue);
+
+    const Scenario waiting = run("keeping-without-continue");
+    CHECK(waiting.exit_code == 1);
+    CHECK(waiting.summary["outcome"] == "TIMEOUT");
+    REQUIRE(waiting.summary["station_keeping"].size() == 1);
+    CHECK(waiting.summary["station_keeping"][0]["duration_s"].get<double>() > 600);  // still keeping at the end
+  }
+
+  TEST_CASE("Fig. 5.11: the full mission on the terrain chart visits every waypoint without collision") {
+    const Scenario s = run("fig-5-11-full-mission");
+    CHECK(s.exit_code == 0);
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    CHECK(s.summary["waypoints_reached"] == s.summary["waypoints_total"]);
+    CHECK(s.summary["bearing_error_mean_deg"].get<double>() < 5);
+    CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["max_depth_m"].get<double>() < 15);
+    CHECK(s.summary["min_altitude_m"].get<double>() > 1);
+    CHECK(s.summary["distance_m"].get<double>() > 2000);
+  }
+
+  TEST_CASE("a target inside a forbidden zone is refused with the reason and the vehicle does not move") {
+    const Scenario s = run("forbidden-target");
+    CHECK(s.exit_code == 1);
+    CHECK(s.summary["outcome"] == "ABORTED");
+    CHECK(s.summary["abort_reason"].get<std::string>().find("forbidden zone 'marine_reserve'") != std::string::npos);
+    CHECK(s.summary["distance_m"].get<double>() < 2);
+  }
+
+  TEST_CASE("a current stronger than the vehicle aborts for lack of progress instead of looping forever") {
+    const Scenario s = run("current-too-strong");
+    CHECK(s.exit_code == 1);
+    CHECK(s.summary["outcome"] == "ABORTED");
+    CHECK(s.summary["abort_reason"].get<std::string>().find("no progress") != std::string::npos);
+    CHECK(s.summary["sim_time_s"].get<double>() < 600);
+  }
+}

@@ -1,0 +1,245 @@
+#include "headless_run.hpp"
+
+#include <chrono>
+#include <filesystem>
+#include <thread>
+
+#include "common/component_registry.hpp"
+#include "common/log_recorder.hpp"
+#include "common/mission_script.hpp"
+#include "common/scheduler.hpp"
+#include "sim/simulator_component.hpp"
+#include "vehicle/components.hpp"
+
+namespace starfish {
+namespace {
+
+constexpr TimeUs kDefaultStart = 2 * kMicrosPerSecond;  // every component is in STANDBY by then
+
+struct CommandName {
+  const char* name;
+  std::int16_t code;
+};
+constexpr CommandName kCommands[] = {
+    {"start", operator_command_t::START},
+    {"continue", operator_command_t::CONTINUE},
+    {"stop", operator_command_t::STOP},
+    {"abort", operator_command_t::ABORT_IMMEDIATE},
+    {"abort_immediate", operator_command_t::ABORT_IMMEDIATE},
+    {"abort_next_point", operator_command_t::ABORT_NEXT_POINT},
+    {"abort_to_start", operator_command_t::ABORT_TO_START},
+    {"abort_to_destination", operator_command_t::ABORT_TO_DESTINATION},
+    {"emergency", operator_command_t::EMERGENCY},
+};
+
+// Publishes the operator's commands at their times (until the acoustic link carries them).
+class OperatorScript final : public Tickable {
+ public:
+  OperatorScript(MessageBus& bus, std::string channel, std::vector<TimedCommand> commands)
+      : bus_(bus), channel_(std::move(channel)), commands_(std::move(commands)) {}
+  void tick(TimeUs now) override {
+    for (auto& c : commands_) {
+      if (c.at > now || sent_.contains(&c)) continue;
+      c.command.utime = now;
+      bus_.send(channel_, c.command);
+      sent_.insert(&c);
+    }
+  }
+  TimeUs period() const override { return 100'000; }
+  const std::string& name() const override { return name_; }
+
+ private:
+  MessageBus& bus_;
+  std::string channel_;
+  std::vector<TimedCommand> commands_;
+  std::set<const TimedCommand*> sent_;
+  std::string name_ = "operator";
+};
+
+// Feeds the evaluator from the bus at the simulator's rate.
+class EvaluatorTap final : public Tickable {
+ public:
+  EvaluatorTap(MessageBus& bus, const Channels& ch, sim::MissionEvaluator& e) : inbox_(bus) {
+    inbox_.on<ground_truth_t>(ch(channel::kGroundTruth), [&e](const ground_truth_t& m) { e.onTruth(m); });
+    inbox_.on<mission_path_t>(ch(channel::kMissionPath), [&e](const mission_path_t& m) { e.onPath(m); });
+    inbox_.on<mission_tasks_t>(ch(channel::kMissionTasks), [&e](const mission_tasks_t& m) { e.onTasks(m); });
+    inbox_.on<leg_progress_t>(ch(channel::kLegProgress), [&e](const leg_progress_t& m) { e.onProgress(m); });
+    inbox_.on<mission_state_t>(ch(channel::kMissionState), [&e](const mission_state_t& m) { e.onState(m); });
+    inbox_.on<sim_event_t>(ch(channel::kEvents), [&e](const sim_event_t& m) { e.onEvent(m); });
+  }
+  void tick(TimeUs) override { inbox_.drain(); }
+  TimeUs period() const override { return 20'000; }
+  const std::string& name() const override { return name_; }
+
+ private:
+  Inbox inbox_;
+  std::string name_ = "evaluator";
+};
+
+const char* abortModeName(std::int8_t mode) {
+  switch (mode) {
+    case mission_state_t::ABORT_IMMEDIATE: return "immediate";
+    case mission_state_t::ABORT_NEXT_POINT: return "next_point";
+    case mission_state_t::ABORT_START: return "start";
+    case mission_state_t::ABORT_DESTINATION: return "destination";
+    default: return "none";
+  }
+}
+
+}  // namespace
+
+std::optional<TimedCommand> parseTimedCommand(const std::string& text, int default_mission, std::string& error) {
+  const auto at = text.find('@');
+  std::string names;
+  for (const auto& c : kCommands) names += std::string(names.empty() ? "" : ", ") + c.name;
+  if (at == std::string::npos) {
+    error = "command '" + text + "': expected NAME@SECONDS with NAME one of " + names;
+    return std::nullopt;
+  }
+  std::string name = text.substr(0, at);
+  int mission = default_mission;
+  if (auto colon = name.find(':'); colon != std::string::npos) {
+    mission = std::atoi(name.c_str() + colon + 1);
+    name = name.substr(0, colon);
+  }
+  char* end = nullptr;
+  const double seconds = std::strtod(text.c_str() + at + 1, &end);
+  if (at + 1 >= text.size() || *end != '\0' || !(seconds >= 0) || seconds > 1e7) {
+    error = "command '" + text + "': the time must be non-negative seconds";
+    return std::nullopt;
+  }
+  for (const auto& c : kCommands) {
+    if (name != c.name) continue;
+    TimedCommand timed;
+    timed.at = fromSeconds(seconds);
+    timed.command.command = c.code;
+    timed.command.mission = static_cast<std::int16_t>(c.code == operator_command_t::START ? mission : 0);
+    return timed;
+  }
+  error = "command '" + text + "': unknown command '" + name + "' (one of " + names + ")";
+  return std::nullopt;
+}
+
+std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagnostics& errors) {
+  auto script = loadMissionScript(options.mission_file, errors);
+  if (!script) return std::nullopt;
+  const Mission* mission = script->find(options.mission);
+  if (!mission) {
+    errors.error(options.mission_file, 0, "no mission number " + std::to_string(options.mission) + " in the script");
+    return std::nullopt;
+  }
+  auto config = loadVehicleConfig(options.config_file, errors);
+  if (!config) return std::nullopt;
+  sim::SimSettings settings;
+  if (!options.chart_file.empty()) {
+    auto chart = Chart::load(options.chart_file, errors);
+    if (!chart) return std::nullopt;
+    settings.chart = std::move(*chart);
+  } else {
+    settings.chart = Chart::flat(options.seabed_depth_m);
+  }
+  if (ComponentConfig* planner = config->findComponentOfType("Task_Planner")) {
+    planner->settings.set("chart", options.chart_file.empty() ? "" : std::filesystem::absolute(options.chart_file).string());
+    planner->settings.set("seabed_depth", std::to_string(options.seabed_depth_m));
+    planner->settings.set("planner", options.planner);
+    planner->settings.set("mission_script", std::filesystem::absolute(options.mission_file).string());
+    planner->settings.set("seed", std::to_string(options.seed));
+  }
+  if (ComponentConfig* executor = config->findComponentOfType("Path_Executor"))
+    executor->settings.set("navigation", options.navigation);
+  settings.current = options.current;
+  settings.obstacles = options.obstacles;
+  settings.start = options.start;
+  settings.faults = options.faults;
+  settings.seed = options.seed;
+  settings.max_fin_deg = config->limits.maximum_fin_deg;
+
+  InMemoryBus bus;
+  std::unique_ptr<LogRecorder> recorder;
+  if (!options.log_file.empty()) {
+    try {
+      recorder = std::make_unique<LogRecorder>(options.log_file);
+    } catch (const std::exception& e) {
+      errors.error(options.log_file, 0, e.what());
+      return std::nullopt;
+    }
+    bus.addTap([&recorder](const std::string& channel, const AnyMessage& m) { recorder->record(channel, m); });
+  }
+  const Channels channels(config->channel_prefix);
+  Container simulator("sim", settings.physics_hz, bus, channels);
+  simulator.add(sim::makeSimulatorComponent("Simulator", simulator.context(), std::move(settings), options.warp));
+  ComponentRegistry registry;
+  registerVehicleComponents(registry);
+  auto containers = registry.build(*config, bus, errors);
+  if (errors.hasErrors()) return std::nullopt;
+
+  std::vector<TimedCommand> commands = options.commands;
+  const bool has_start = std::any_of(commands.begin(), commands.end(),
+                                     [](const TimedCommand& c) { return c.command.command == operator_command_t::START; });
+  if (!has_start) {
+    TimedCommand start;
+    start.at = kDefaultStart;
+    start.command.command = operator_command_t::START;
+    start.command.mission = static_cast<std::int16_t>(options.mission);
+    commands.insert(commands.begin(), start);
+  }
+  int id = 0;
+  for (auto& c : commands) c.command.message_id = static_cast<std::int16_t>(id++ % 255 + 1);  // CCL ids are 1..255
+
+  HeadlessResult result;
+  OperatorScript operator_script(bus, channels(channel::kOperatorCommand), commands);
+  EvaluatorTap evaluator(bus, channels, result.evaluation);
+  LockstepScheduler scheduler;
+  scheduler.add(simulator);
+  for (auto& c : containers) scheduler.add(*c);
+  scheduler.add(operator_script);
+  scheduler.add(evaluator);
+
+  const double limit_s = options.max_time_s > 0 ? options.max_time_s : mission->timeout_min * 60 + 900;
+  const auto wall_start = std::chrono::steady_clock::now();
+  TimeUs finished_at = -1;
+  bool hit_limit = false;
+  scheduler.runUntil(fromSeconds(limit_s), [&] {
+    const TimeUs now = scheduler.now();
+    if (options.warp > 0) {
+      const auto due = wall_start + std::chrono::microseconds(static_cast<std::int64_t>(static_cast<double>(now) / options.warp));
+      std::this_thread::sleep_until(due);
+    }
+    const auto mode = result.evaluation.state().mode;
+    const bool ended = mode == mission_state_t::COMPLETED || mode == mission_state_t::SURFACED ||
+                       mode == mission_state_t::FAULT || mode == mission_state_t::EMERGENCY ||
+                       (mode == mission_state_t::IDLE && result.evaluation.state().mission != 0);
+    if (ended && finished_at < 0) finished_at = now;
+    // Let a stopped or completed vehicle settle for a few seconds so the end state is in the log.
+    return finished_at < 0 || now - finished_at < 3 * kMicrosPerSecond;
+  });
+  hit_limit = finished_at < 0;
+  result.sim_time_s = toSeconds(scheduler.now());
+  result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+  const mission_state_t& state = result.evaluation.state();
+  result.abort_mode = abortModeName(state.abort_mode);
+  result.abort_reason = state.mode == mission_state_t::COMPLETED ? "" : state.reason;
+  switch (state.mode) {
+    case mission_state_t::COMPLETED: result.outcome = "COMPLETED"; break;
+    case mission_state_t::EMERGENCY: result.outcome = "EMERGENCY"; break;
+    case mission_state_t::FAULT: result.outcome = "FAILED"; break;
+    case mission_state_t::IDLE:
+      result.outcome = state.mission != 0 ? "ABORTED" : "FAILED";
+      result.abort_mode = "stop";
+      break;
+    default:
+      result.outcome = state.reason.find("time-out") != std::string::npos ? "TIMEOUT" : "ABORTED";
+  }
+  if (hit_limit) {
+    result.outcome = "TIMEOUT";
+    result.abort_reason = "simulation limit of " + std::to_string(static_cast<long>(limit_s)) + " s reached";
+  }
+  if (recorder) {
+    recorder->flush();
+    result.log_file = recorder->path();
+    result.log_events = recorder->events();
+  }
+  return result;
+}
+
+}  // namespace starfish

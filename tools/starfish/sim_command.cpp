@@ -1,0 +1,158 @@
+#include <iomanip>
+#include <iostream>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "tools/headless/headless_run.hpp"
+
+namespace starfish::cli {
+namespace {
+
+struct SimOptions {
+  HeadlessOptions run;
+  std::string current, start;
+  double current_variation = 0;
+  std::vector<std::string> obstacles, commands, faults;
+  bool realtime = false, json = false;
+};
+
+bool translate(SimOptions& o, Diagnostics& errors) {
+  std::string error;
+  auto fail = [&](const std::string& message) {
+    errors.error("command line", 0, message);
+    return false;
+  };
+  if (!o.current.empty()) {
+    auto c = sim::parseCurrent(o.current, error);
+    if (!c) return fail(error);
+    o.run.current = *c;
+  }
+  o.run.current.variation_m_s = o.current_variation;
+  if (!o.start.empty()) {
+    auto s = sim::parseStartPose(o.start, error);
+    if (!s) return fail(error);
+    o.run.start = *s;
+  }
+  for (const auto& text : o.obstacles) {
+    auto obstacle = sim::parseObstacle(text, error);
+    if (!obstacle) return fail(error);
+    o.run.obstacles.push_back(*obstacle);
+  }
+  for (const auto& text : o.faults) {
+    auto fault = sim::parseFault(text, error);
+    if (!fault) return fail(error);
+    o.run.faults.push_back(*fault);
+  }
+  for (const auto& text : o.commands) {
+    auto command = parseTimedCommand(text, o.run.mission, error);
+    if (!command) return fail(error);
+    o.run.commands.push_back(*command);
+  }
+  if (o.realtime) o.run.warp = 1;
+  return true;
+}
+
+nlohmann::json toJson(const HeadlessResult& r) {
+  const auto& e = r.evaluation;
+  nlohmann::json keeping = nlohmann::json::array();
+  for (const auto& k : e.stationKeeping())
+    keeping.push_back({{"duration_s", k.duration_s}, {"within_radius_fraction", k.within_radius_fraction},
+                       {"depth_error_max_m", k.depth_error_max_m}});
+  nlohmann::json events = nlohmann::json::array();
+  for (const auto& ev : e.events()) events.push_back({{"t", ev.t}, {"source", ev.source}, {"event", ev.event}});
+  nlohmann::json final_position = nullptr;
+  if (e.lastTruth())
+    final_position = {{"x", e.lastTruth()->position_m[0]}, {"y", e.lastTruth()->position_m[1]}, {"z", e.lastTruth()->position_m[2]}};
+  auto finite = [](double v) { return std::isfinite(v) && std::abs(v) < 1e8 ? nlohmann::json(v) : nlohmann::json(nullptr); };
+  return {{"outcome", r.outcome},
+          {"abort_mode", r.abort_mode},
+          {"abort_reason", r.abort_reason},
+          {"sim_time_s", r.sim_time_s},
+          {"wall_time_s", r.wall_time_s},
+          {"real_time_factor", r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0.0},
+          {"distance_m", e.distance()},
+          {"waypoints_total", e.waypointsTotal()},
+          {"waypoints_reached", e.waypointsReached()},
+          {"cross_track_rms_m", e.crossTrackRms()},
+          {"cross_track_max_m", e.crossTrackMax()},
+          {"bearing_error_mean_deg", e.bearingErrorMeanDeg()},
+          {"max_turn_per_waypoint_deg", e.maxTurnPerWaypointDeg()},
+          {"collisions", e.collisions()},
+          {"min_clearance_m", finite(e.minClearance())},
+          {"max_depth_m", e.maxDepth()},
+          {"min_altitude_m", finite(e.minAltitude())},
+          {"final_position", final_position},
+          {"station_keeping", keeping},
+          {"events", events},
+          {"log", r.log_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.log_file)}};
+}
+
+void printSummary(const HeadlessResult& r) {
+  const auto& e = r.evaluation;
+  std::cout << std::fixed << std::setprecision(1);
+  std::cout << "outcome: " << r.outcome;
+  if (!r.abort_reason.empty()) std::cout << " (" << r.abort_mode << ": " << r.abort_reason << ")";
+  std::cout << "\nsim time " << r.sim_time_s << " s in " << std::setprecision(2) << r.wall_time_s << " s wall ("
+            << std::setprecision(0) << (r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0) << "x real time)\n"
+            << std::setprecision(1) << "distance " << e.distance() << " m, waypoints " << e.waypointsReached() << "/"
+            << e.waypointsTotal() << "\ncross-track rms " << e.crossTrackRms() << " m, max " << e.crossTrackMax()
+            << " m; mean bearing error " << e.bearingErrorMeanDeg() << " deg\n"
+            << "collisions " << e.collisions() << ", min clearance " << e.minClearance() << " m, max depth " << e.maxDepth()
+            << " m, min altitude " << e.minAltitude() << " m\n";
+  for (const auto& k : e.stationKeeping())
+    std::cout << "station keeping " << k.duration_s << " s: " << std::setprecision(0) << k.within_radius_fraction * 100
+              << "% inside the radius, depth error max " << std::setprecision(2) << k.depth_error_max_m << " m\n"
+              << std::setprecision(1);
+  if (e.lastTruth())
+    std::cout << "final position x=" << e.lastTruth()->position_m[0] << " y=" << e.lastTruth()->position_m[1]
+              << " z=" << e.lastTruth()->position_m[2] << "\n";
+  std::cout << "events:\n";
+  for (const auto& ev : e.events()) std::cout << "  [" << std::setw(7) << ev.t << "] " << ev.source << ": " << ev.event << "\n";
+  if (!r.log_file.empty()) std::cout << "log: " << r.log_file << " (" << r.log_events << " messages)\n";
+}
+
+int runSim(SimOptions& options) {
+  Diagnostics errors;
+  std::optional<HeadlessResult> result;
+  if (translate(options, errors)) result = runHeadless(options.run, errors);
+  for (const Diagnostic& d : errors.all()) std::cerr << d.str() << "\n";
+  if (!result) return kExitBadInput;
+  if (options.json) std::cout << toJson(*result).dump(2) << "\n";
+  else printSummary(*result);
+  return result->outcome == "COMPLETED" ? 0 : 1;
+}
+
+}  // namespace
+
+void addSimCommand(CLI::App& app, Runner& run) {
+  auto o = std::make_shared<SimOptions>();
+  o->run.config_file = STARFISH_SOURCE_DIR "/vehicle/config/starfish.xml";
+  CLI::App* sim = app.add_subcommand("sim", "run a whole simulated mission headless and print its summary");
+  sim->add_option("MISSION", o->run.mission_file, "mission script (XML)")->required();
+  sim->add_option("--mission", o->run.mission, "mission number")->check(CLI::Range(1, 255));
+  sim->add_option("--config", o->run.config_file, "vehicle configuration")->check(CLI::ExistingFile);
+  auto* chart = sim->add_option("--chart", o->run.chart_file, "chart (seabed and forbidden zones)");
+  auto* depth = sim->add_option("--seabed-depth", o->run.seabed_depth_m, "flat seabed depth in metres (default 50)")
+                    ->check(CLI::Range(1.0, 11000.0));
+  chart->excludes(depth);
+  sim->add_option("--current", o->current, "sea current KNOTS@BEARING (towards), e.g. 2@90");
+  sim->add_option("--current-variation", o->current_variation, "slow current variation, m/s (Gauss-Markov)")
+      ->check(CLI::NonNegativeNumber);
+  sim->add_option("--nav", o->run.navigation, "path following (current compensated) or waypoint following")
+      ->check(CLI::IsMember({"path", "waypoint"}));
+  sim->add_option("--planner", o->run.planner, "path planner")->check(CLI::IsMember({"theta", "particle"}));
+  sim->add_option("--obstacle", o->obstacles, "unknown obstacle X,Y,RADIUS,HEIGHT (repeatable)");
+  sim->add_option("--start", o->start, "start pose X,Y,Z,HEADING (default 0,0,0,0: surface, heading north)");
+  sim->add_option("--command", o->commands, "operator command NAME@SECONDS, e.g. continue@400 (repeatable)");
+  sim->add_option("--fault", o->faults, "fault KIND[:ARG[,FACTOR]]@SECONDS[+DURATION] (repeatable)");
+  sim->add_option("--seed", o->run.seed, "random seed (runs are deterministic for a seed)");
+  sim->add_option("--log", o->run.log_file, "record every channel to this LCM log");
+  auto* warp = sim->add_option("--warp", o->run.warp, "run at this many times real time")->check(CLI::PositiveNumber);
+  auto* realtime = sim->add_flag("--realtime", o->realtime, "run in real time");
+  warp->excludes(realtime);
+  sim->add_option("--max-time", o->run.max_time_s, "stop after this many simulated seconds")->check(CLI::PositiveNumber);
+  sim->add_flag("--json", o->json, "print the summary as one JSON object");
+  sim->callback([&run, o] { run = [o] { return runSim(*o); }; });
+}
+
+}  // namespace starfish::cli

@@ -1,0 +1,203 @@
+#include "captain.hpp"
+
+#include <algorithm>
+
+namespace starfish {
+namespace {
+const char* kAbortNames[] = {"none", "immediate", "next point", "start", "destination"};
+}
+
+Captain::Captain(Settings settings, std::vector<std::string> supervised)
+    : settings_(std::move(settings)), supervised_(std::move(supervised)) {
+  state_.mode = mission_state_t::IDLE;
+  state_.leg = -1;
+}
+
+void Captain::order(const std::string& target, Event event, const std::string& reason, int argument) {
+  component_command_t c{};
+  c.target = target;
+  c.source = "Captain";
+  c.event = static_cast<std::int8_t>(event);
+  c.reason = reason;
+  c.argument = argument;
+  orders_.commands.push_back(c);
+}
+
+void Captain::setMode(std::int8_t mode, const std::string& reason) {
+  state_.mode = mode;
+  state_.reason = reason;
+}
+
+void Captain::onStatus(const std::string& component, State state) {
+  const auto previous = states_.find(component);
+  const bool changed = previous == states_.end() || previous->second != state;
+  states_[component] = state;
+  if (!changed) return;
+  // IF the Path_Executor finished its abort manoeuvre THEN the vehicle is surfaced and stopped.
+  if (component == settings_.path_executor && state == State::Standby && state_.mode == mission_state_t::ABORTING) {
+    setMode(mission_state_t::SURFACED, state_.reason);
+    orders_.events.push_back("surfaced after abort (" + state_.reason + ")");
+  }
+}
+
+void Captain::onOperator(const operator_command_t& command, TimeUs now) {
+  if (command.message_id != 0 && command.message_id == state_.last_command_id) return;  // acted on once
+  state_.last_command_id = command.message_id;
+  const bool active = state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING;
+  switch (command.command) {
+    case operator_command_t::START:
+      if (active || pending_start_ || state_.mode == mission_state_t::ABORTING) {
+        orders_.events.push_back("START refused: mission " + std::to_string(state_.mission) + " is running");
+      } else {
+        pending_start_ = command.mission;
+        pending_since_ = now;
+      }
+      break;
+    case operator_command_t::CONTINUE:
+      if (active) {
+        mission_command_t m{};
+        m.command = mission_command_t::CONTINUE;
+        m.reason = "operator CONTINUE";
+        orders_.mission.push_back(m);
+        orders_.events.push_back("CONTINUE passed to " + settings_.path_executor);
+      }
+      break;
+    case operator_command_t::ABORT_IMMEDIATE: abort(mission_state_t::ABORT_IMMEDIATE, "operator ABORT", now); break;
+    case operator_command_t::ABORT_NEXT_POINT: abort(mission_state_t::ABORT_NEXT_POINT, "operator ABORT", now); break;
+    case operator_command_t::ABORT_TO_START: abort(mission_state_t::ABORT_START, "operator ABORT", now); break;
+    case operator_command_t::ABORT_TO_DESTINATION: abort(mission_state_t::ABORT_DESTINATION, "operator ABORT", now); break;
+    case operator_command_t::STOP:
+      if (active || state_.mode == mission_state_t::ABORTING) {
+        order(settings_.path_executor, Event::Stop, "operator STOP");
+        order(settings_.task_planner, Event::Complete, "operator STOP");
+        setMode(mission_state_t::IDLE, "stopped by the operator");
+        orders_.events.push_back("mission stopped by the operator");
+      }
+      break;
+    default:
+      orders_.events.push_back("operator command " + std::to_string(command.command) + " is not the Captain's");
+  }
+}
+
+void Captain::startMission(int mission, TimeUs now) {
+  pending_start_.reset();
+  state_.mission = static_cast<std::int16_t>(mission);
+  state_.abort_mode = mission_state_t::ABORT_NONE;
+  state_.leg = -1;
+  tasks_.reset();
+  progress_.reset();
+  start_position_ = position_;
+  mission_started_ = now;
+  setMode(mission_state_t::RUNNING, "planning mission " + std::to_string(mission));
+  order(settings_.task_planner, Event::Start, "mission " + std::to_string(mission), mission);
+  orders_.events.push_back("mission " + std::to_string(mission) + " started");
+}
+
+void Captain::onPlan(const plan_status_t& plan, TimeUs now) {
+  if (plan.mission != state_.mission || state_.mode != mission_state_t::RUNNING) return;
+  if (!plan.ok) {
+    // IF no feasible path THEN abort with the planner's reason; the vehicle never moved.
+    order(settings_.task_planner, Event::Abort, plan.reason);
+    setMode(mission_state_t::SURFACED, "no feasible path: " + plan.reason);
+    state_.abort_mode = mission_state_t::ABORT_IMMEDIATE;
+    orders_.events.push_back("mission aborted: no feasible path: " + plan.reason);
+    return;
+  }
+  mission_started_ = now;
+  order(settings_.path_executor, Event::Start, "mission " + std::to_string(plan.mission), plan.mission);
+  state_.reason = "following the path (" + plan.reason + ")";
+}
+
+std::optional<std::pair<double, double>> Captain::abortTarget(std::int8_t mode) const {
+  if (!tasks_ || tasks_->tasks.empty()) return std::nullopt;
+  if (mode == mission_state_t::ABORT_START) return start_position_;
+  if (mode == mission_state_t::ABORT_DESTINATION) return std::pair{tasks_->tasks.back().x_m, tasks_->tasks.back().y_m};
+  if (mode == mission_state_t::ABORT_NEXT_POINT) {
+    const int leg = progress_ ? progress_->leg : 0;
+    for (const auto& t : tasks_->tasks)
+      if (t.leg >= leg && (t.type == mission_task_t::STEER || t.type == mission_task_t::STATIONKEEPING))
+        return std::pair{t.x_m, t.y_m};
+  }
+  return std::nullopt;
+}
+
+void Captain::abort(std::int8_t mode, const std::string& reason, TimeUs) {
+  const bool active = state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING;
+  if (!active) return;
+  mission_command_t m{};
+  m.command = mission_command_t::ABORT;
+  m.abort_mode = mode;
+  m.reason = reason;
+  if (auto target = abortTarget(mode)) {
+    m.target_x_m = target->first;
+    m.target_y_m = target->second;
+  } else {
+    m.abort_mode = mission_state_t::ABORT_IMMEDIATE;
+  }
+  orders_.mission.push_back(m);
+  order(settings_.path_executor, Event::Abort, reason);
+  order(settings_.task_planner, Event::Abort, reason);
+  state_.abort_mode = m.abort_mode;
+  setMode(mission_state_t::ABORTING, reason);
+  orders_.events.push_back(std::string("mission aborted (") + kAbortNames[m.abort_mode] + "): " + reason);
+}
+
+// IF a component is in ERROR THEN reset it; IF it fails again soon THEN restart it; IF it keeps
+// failing THEN abort the mission (thesis 3.3.1).
+void Captain::superviseFailures(TimeUs now) {
+  for (auto& [name, state] : states_) {
+    if (state != State::Error) continue;
+    auto& times = failures_[name];
+    std::erase_if(times, [&](TimeUs t) { return toSeconds(now - t) > settings_.failure_window_s; });
+    times.push_back(now);
+    if (times.size() == 1) order(name, Event::Reset, "recovering from ERROR");
+    else if (times.size() == 2) order(name, Event::Restart, "failed again within the window");
+    else abort(mission_state_t::ABORT_IMMEDIATE, name + " keeps failing", now);
+    orders_.events.push_back(name + " in ERROR: " + (times.size() == 1 ? "reset" : times.size() == 2 ? "restart" : "abort"));
+    state = State::Init;  // until its next status says otherwise
+  }
+}
+
+Captain::Orders Captain::tick(TimeUs now) {
+  if (pending_start_) {
+    std::string not_ready;
+    for (const auto& name : supervised_) {
+      auto it = states_.find(name);
+      if (it == states_.end() || it->second != State::Standby)
+        not_ready += (not_ready.empty() ? "" : ", ") + name + " " +
+                     (it == states_.end() ? std::string("unknown") : std::string(nameOf(it->second)));
+    }
+    if (not_ready.empty()) startMission(*pending_start_, now);
+    else if (toSeconds(now - pending_since_) > settings_.start_wait_s) {
+      orders_.events.push_back("START refused: not in STANDBY: " + not_ready);
+      setMode(mission_state_t::FAULT, "START refused: not in STANDBY: " + not_ready);
+      pending_start_.reset();
+    }
+  }
+  superviseFailures(now);
+  const bool active = state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING;
+  if (active && progress_) {
+    state_.leg = progress_->leg;
+    if (progress_->path_complete) {
+      order(settings_.path_executor, Event::Complete, "mission complete");
+      order(settings_.task_planner, Event::Complete, "mission complete");
+      setMode(mission_state_t::COMPLETED, "all mission points reached");
+      orders_.events.push_back("mission " + std::to_string(state_.mission) + " completed");
+    } else if (progress_->no_progress) {
+      abort(mission_state_t::ABORT_IMMEDIATE, "no progress towards waypoint " + std::to_string(progress_->waypoint) +
+                                                  " (current stronger than the vehicle?)", now);
+    } else {
+      state_.mode = progress_->behaviour == leg_progress_t::STATIONKEEPING ? mission_state_t::STATION_KEEPING
+                                                                            : mission_state_t::RUNNING;
+    }
+  }
+  if ((state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING) && tasks_ &&
+      toSeconds(now - mission_started_) > tasks_->timeout_s)
+    abort(mission_state_t::ABORT_IMMEDIATE, "mission time-out", now);
+  state_.utime = now;
+  Orders out;
+  std::swap(out, orders_);
+  return out;
+}
+
+}  // namespace starfish

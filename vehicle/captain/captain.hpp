@@ -1,0 +1,71 @@
+#pragma once
+#include <map>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <starfish/component_command_t.hpp>
+#include <starfish/leg_progress_t.hpp>
+#include <starfish/mission_command_t.hpp>
+#include <starfish/mission_path_t.hpp>
+#include <starfish/mission_state_t.hpp>
+#include <starfish/mission_tasks_t.hpp>
+#include <starfish/operator_command_t.hpp>
+#include <starfish/plan_status_t.hpp>
+
+#include "common/state_machine.hpp"
+#include "common/time.hpp"
+
+namespace starfish {
+
+// Thesis 3.3.1: starts the mission once every component is in STANDBY, oversees its progress and
+// decides with IF-THEN rules (docs/captain.md). Knows nothing of the bus: inputs are calls, and
+// what the Captain orders is collected in Orders.
+class Captain {
+ public:
+  struct Settings {
+    std::string task_planner = "Task_Planner";
+    std::string path_executor = "Path_Executor";
+    double start_wait_s = 10;        // how long START waits for every component to reach STANDBY
+    double failure_window_s = 60;    // a second failure within this window escalates RESET to RESTART
+  };
+  struct Orders {
+    std::vector<component_command_t> commands;
+    std::vector<mission_command_t> mission;
+    std::vector<std::string> events;
+  };
+
+  Captain(Settings settings, std::vector<std::string> supervised);
+  void onStatus(const std::string& component, State state);
+  void onOperator(const operator_command_t& command, TimeUs now);
+  void onPlan(const plan_status_t& plan, TimeUs now);
+  void onTasks(const mission_tasks_t& tasks) { tasks_ = tasks; }
+  void onProgress(const leg_progress_t& progress) { progress_ = progress; }
+  void onPosition(double x, double y) { position_ = {x, y}; }
+  // Applies the time-driven rules; returns everything ordered since the last call.
+  Orders tick(TimeUs now);
+  const mission_state_t& missionState() const { return state_; }
+
+ private:
+  void startMission(int mission, TimeUs now);
+  void abort(std::int8_t mode, const std::string& reason, TimeUs now);
+  void order(const std::string& target, Event event, const std::string& reason, int argument = 0);
+  void setMode(std::int8_t mode, const std::string& reason);
+  std::optional<std::pair<double, double>> abortTarget(std::int8_t mode) const;
+  void superviseFailures(TimeUs now);
+
+  Settings settings_;
+  std::vector<std::string> supervised_;
+  std::map<std::string, State> states_;
+  std::map<std::string, std::vector<TimeUs>> failures_;
+  mission_state_t state_{};
+  std::optional<int> pending_start_;
+  TimeUs pending_since_ = 0;
+  TimeUs mission_started_ = 0;
+  std::optional<mission_tasks_t> tasks_;
+  std::optional<leg_progress_t> progress_;
+  std::optional<std::pair<double, double>> position_, start_position_;
+  Orders orders_;
+};
+
+}  // namespace starfish

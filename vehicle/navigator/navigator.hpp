@@ -1,0 +1,38 @@
+#pragma once
+#include <cmath>
+#include <optional>
+
+#include <starfish/nav_state_t.hpp>
+
+#include "common/time.hpp"
+
+namespace starfish {
+
+// Dead reckoning: DVL velocity over ground rotated by the compass attitude, reset towards GPS
+// fixes at the surface. Depth from the pressure sensor, altitude by eq. 3.5.3.
+class Navigator {
+ public:
+  void onAttitude(double heading, double pitch, double roll);
+  void onDepth(double depth_m);
+  void onAltimeter(double range_m, bool echo);
+  // Body-frame velocity over ground (forward, starboard, down).
+  void onDvl(TimeUs t, bool bottom_lock, const double velocity_body[3]);
+  void onGpsFix(double x_m, double y_m);
+  // Advances the position to `now` on the last velocity; false until a first position is known.
+  bool propagate(TimeUs now);
+  nav_state_t state(TimeUs now) const;
+
+ private:
+  bool have_position_ = false;
+  double x_ = 0, y_ = 0;
+  double vx_ = 0, vy_ = 0, vz_ = 0;
+  bool velocity_valid_ = false;
+  TimeUs last_velocity_ = -1;
+  TimeUs last_propagated_ = -1;
+  double heading_ = 0, pitch_ = 0, roll_ = 0;
+  double depth_ = 0;
+  double altitude_ = std::nan("");
+  double error_m_ = 100;
+};
+
+}  // namespace starfish

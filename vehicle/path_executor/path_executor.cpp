@@ -1,0 +1,219 @@
+#include "path_executor.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace starfish {
+namespace {
+constexpr double kHeadwayM = 2.0;
+constexpr double kSurfaceDepthM = 0.4;
+constexpr double kAbortSpeedM_s = 1.0;
+constexpr double kAbortRadiusM = 10;
+
+Eigen::Vector2d point(const mission_path_t& p, int i) {
+  return {p.x_m[static_cast<std::size_t>(i)], p.y_m[static_cast<std::size_t>(i)]};
+}
+double depthOf(const mission_path_t& p, int i) { return -p.z_m[static_cast<std::size_t>(i)]; }
+}  // namespace
+
+PathExecutor::PathExecutor(Settings settings) : settings_(settings), current_(settings.top_speed_m_s) {}
+
+void PathExecutor::load(const mission_tasks_t& tasks, const mission_path_t& path, const VehicleEstimate& at) {
+  tasks_ = tasks;
+  path_ = path;
+  waypoint_ = 0;
+  segment_start_ = at.position;
+  keeping_since_ = -1;
+  continue_requested_ = false;
+  best_distance_ = 1e18;
+  best_time_ = 0;
+  progress_ = leg_progress_t{};
+  progress_.path_revision = path.revision;
+  progress_.path_complete = path.count == 0;
+  depth_.reset();
+}
+
+PathExecutor::LegTask PathExecutor::legOf(int waypoint) const {
+  LegTask leg;
+  const int index = path_.leg[static_cast<std::size_t>(waypoint)];
+  for (const mission_task_t& t : tasks_.tasks) {
+    if (t.leg != index || (t.type != mission_task_t::STEER && t.type != mission_task_t::STATIONKEEPING)) continue;
+    leg.type = t.type;
+    leg.speed = t.cruising_speed_m_s;
+    leg.radius = t.waypoint_radius_m;
+    leg.duration = t.duration_s;
+  }
+  return leg;
+}
+
+std::optional<int> PathExecutor::takeReachedWaypoint() {
+  auto r = reached_;
+  reached_.reset();
+  return r;
+}
+
+ActuatorCommand PathExecutor::steer(double dt, const VehicleEstimate& v, const Eigen::Vector2d& from,
+                                    const Eigen::Vector2d& to, double depth_setpoint, double speed) {
+  ActuatorCommand cmd;
+  cmd.thrust_percent = std::clamp(100.0 * speed / settings_.top_speed_m_s, 0.0, 100.0);
+  double bearing = std::atan2(to.y() - v.position.y(), to.x() - v.position.x());
+  const Eigen::Vector2d track = to - from;
+  const double length = track.norm();
+  if (settings_.navigation == Navigation::Path && length > 1e-6) {
+    // Line-of-sight path following with the current compensated (eqs 3.5.7-3.5.8).
+    const Eigen::Vector2d t = track / length;
+    const double along = std::clamp((v.position - from).dot(t), 0.0, length);
+    const Eigen::Vector2d aim = from + t * std::min(length, along + settings_.lookahead_m);
+    Eigen::Vector2d desired = aim - v.position;
+    if (desired.norm() < 1e-6) desired = t;
+    const Compensation c = compensateCurrent(desired.normalized(), current_.current(), std::max(speed, 0.1));
+    bearing = c.bearing;
+    const Eigen::Vector2d n(-t.y(), t.x());
+    progress_.cross_track_m = -(v.position - from).dot(n);
+  }
+  progress_.bearing_setpoint_rad = std::fmod(bearing + 2 * std::numbers::pi, 2 * std::numbers::pi);
+  cmd.rudder_rad = heading_.rudder(bearing, v.heading, v.yaw_rate, dt);
+  cmd.elevator_rad = depth_.elevator(depth_setpoint, v.depth, v.pitch, v.pitch_rate, dt);
+  return cmd;
+}
+
+// MaintainPosition (thesis 3.5.3, Fig. 3.8): circle without current; with current, stem it past
+// the point and fall back behind it, with a low thrust kept so the fins still hold the depth.
+ActuatorCommand PathExecutor::keepStation(double dt, const VehicleEstimate& v, const Eigen::Vector2d& p, double depth,
+                                          const LegTask& leg) {
+  const Eigen::Vector2d c = current_.current();
+  const Eigen::Vector2d offset = v.position - p;
+  ActuatorCommand cmd;
+  double bearing = 0;
+  double speed = settings_.keeping_speed_m_s;
+  if (c.norm() < settings_.current_threshold_m_s) {
+    // Circle the point; a weak current is compensated like on a track (eq. 3.5.8).
+    // A faster circle needs less turn rate relative to the current's distortion of the circle.
+    speed = std::min(settings_.keeping_speed_m_s + 1.5 * c.norm(), settings_.top_speed_m_s);
+    const double radius = std::clamp(0.7 * leg.radius, 6.0, 25.0);
+    const double r = offset.norm();
+    const double around = std::atan2(offset.y(), offset.x());
+    const double direction = around + std::numbers::pi / 2 + std::atan(0.3 * (r - radius));  // clockwise
+    bearing = compensateCurrent({std::cos(direction), std::sin(direction)}, c, speed).bearing;
+  } else {
+    const Eigen::Vector2d downstream = c.normalized();
+    const Eigen::Vector2d side(-downstream.y(), downstream.x());
+    const double behind = offset.dot(downstream), lateral = offset.dot(side);
+    const double band = 0.3 * leg.radius;
+    if (behind > band) stemming_ = true;
+    if (behind < -band) stemming_ = false;
+    // Below about 0.8 m/s through the water the fins cannot hold the positive buoyancy.
+    speed = stemming_ ? c.norm() + 0.4 : 0.75 * c.norm();
+    const Eigen::Vector2d heading_vector = -downstream - side * std::clamp(0.15 * lateral, -1.0, 1.0);
+    bearing = std::atan2(heading_vector.y(), heading_vector.x());
+  }
+  cmd.thrust_percent = std::clamp(100.0 * speed / settings_.top_speed_m_s, 0.0, 100.0);
+  progress_.bearing_setpoint_rad = std::fmod(bearing + 4 * std::numbers::pi, 2 * std::numbers::pi);
+  cmd.rudder_rad = heading_.rudder(bearing, v.heading, v.yaw_rate, dt);
+  cmd.elevator_rad = depth_.elevator(depth, v.depth, v.pitch, v.pitch_rate, dt);
+  return cmd;
+}
+
+void PathExecutor::advance(TimeUs now) {
+  reached_ = waypoint_;
+  segment_start_ = point(path_, waypoint_);
+  ++waypoint_;
+  keeping_since_ = -1;
+  continue_requested_ = false;
+  best_distance_ = 1e18;
+  best_time_ = now;
+  progress_.behaviour = leg_progress_t::STEER;
+  if (waypoint_ >= path_.count) {
+    progress_.path_complete = true;
+    progress_.behaviour = leg_progress_t::IDLE;
+  }
+}
+
+void PathExecutor::watchProgress(TimeUs now, double distance) {
+  if (distance < best_distance_ - kHeadwayM) {
+    best_distance_ = distance;
+    best_time_ = now;
+  }
+  progress_.no_progress = toSeconds(now - best_time_) > settings_.no_progress_window_s;
+}
+
+ActuatorCommand PathExecutor::step(TimeUs now, double dt, const VehicleEstimate& v) {
+  current_.update(dt, last_thrust_, v.heading, v.yaw_rate, v.ground_velocity, v.velocity_valid);
+  progress_.utime = now;
+  if (progress_.path_complete) {
+    progress_.behaviour = leg_progress_t::IDLE;
+    last_thrust_ = 0;
+    return {};
+  }
+  const Eigen::Vector2d target = point(path_, waypoint_);
+  const LegTask leg = legOf(waypoint_);
+  const double distance = (target - v.position).norm();
+  progress_.waypoint = waypoint_;
+  progress_.leg = path_.leg[static_cast<std::size_t>(waypoint_)];
+  progress_.distance_to_waypoint_m = distance;
+  ActuatorCommand cmd;
+  const bool leg_end = path_.leg_end[static_cast<std::size_t>(waypoint_)];
+  if (keeping_since_ >= 0) {
+    progress_.behaviour = leg_progress_t::STATIONKEEPING;
+    cmd = keepStation(dt, v, target, depthOf(path_, waypoint_), leg);
+    const bool timed_out = leg.duration >= 0 && toSeconds(now - keeping_since_) >= leg.duration;
+    if (timed_out || continue_requested_) advance(now);
+  } else {
+    progress_.behaviour = leg_progress_t::STEER;
+    const Eigen::Vector2d track = target - segment_start_;
+    const double length = track.norm();
+    const double along = length > 1e-6 ? (v.position - segment_start_).dot(track / length) : length;
+    // Each waypoint's depth is ordered from the start of its segment; the planner already spread
+    // a leg's depth change over its waypoints.
+    cmd = steer(dt, v, segment_start_, target, depthOf(path_, waypoint_), leg.speed);
+    watchProgress(now, distance);
+    // PointReached(p): within WaypointRadius; a corner of the planned path also counts once passed.
+    const bool passed = settings_.navigation == Navigation::Path && !leg_end && along >= length;
+    if (distance < leg.radius || passed) {
+      if (leg_end && leg.type == mission_task_t::STATIONKEEPING) {
+        keeping_since_ = now;
+        stemming_ = false;
+        progress_.behaviour = leg_progress_t::STATIONKEEPING;
+      } else {
+        advance(now);
+      }
+    }
+  }
+  if (!progress_.path_complete && waypoint_ != progress_.waypoint) {  // moved on: report the new target
+    progress_.waypoint = waypoint_;
+    progress_.leg = path_.leg[static_cast<std::size_t>(waypoint_)];
+    progress_.distance_to_waypoint_m = (point(path_, waypoint_) - v.position).norm();
+  }
+  last_thrust_ = cmd.thrust_percent;
+  return cmd;
+}
+
+void PathExecutor::beginAbort(std::optional<Eigen::Vector2d> target) {
+  abort_target_ = target;
+  progress_.behaviour = leg_progress_t::SURFACING;
+  depth_.reset();
+}
+
+ActuatorCommand PathExecutor::stepAbort(TimeUs now, double dt, const VehicleEstimate& v, bool& done) {
+  current_.update(dt, last_thrust_, v.heading, v.yaw_rate, v.ground_velocity, v.velocity_valid);
+  progress_.utime = now;
+  done = false;
+  ActuatorCommand cmd;
+  if (v.depth > kSurfaceDepthM) {
+    progress_.behaviour = leg_progress_t::SURFACING;
+    cmd = steer(dt, v, v.position, v.position + 50 * Eigen::Vector2d(std::cos(v.heading), std::sin(v.heading)), 0.0,
+                kAbortSpeedM_s);
+  } else if (abort_target_ && (*abort_target_ - v.position).norm() > kAbortRadiusM) {
+    progress_.behaviour = leg_progress_t::STEER;
+    progress_.distance_to_waypoint_m = (*abort_target_ - v.position).norm();
+    cmd = steer(dt, v, v.position, *abort_target_, 0.0, kAbortSpeedM_s);
+  } else {
+    progress_.behaviour = leg_progress_t::IDLE;
+    done = true;
+  }
+  last_thrust_ = cmd.thrust_percent;
+  return cmd;
+}
+
+}  // namespace starfish

@@ -1,0 +1,92 @@
+#pragma once
+#include <optional>
+#include <vector>
+
+#include <starfish/leg_progress_t.hpp>
+#include <starfish/mission_path_t.hpp>
+#include <starfish/mission_tasks_t.hpp>
+
+#include "control.hpp"
+
+namespace starfish {
+
+// What the Path_Executor knows of the vehicle (from NAV_STATE and IMU).
+struct VehicleEstimate {
+  Eigen::Vector2d position = Eigen::Vector2d::Zero();  // north, east, metres
+  double depth = 0;
+  double heading = 0, pitch = 0;
+  double pitch_rate = 0, yaw_rate = 0;
+  Eigen::Vector2d ground_velocity = Eigen::Vector2d::Zero();
+  bool velocity_valid = false;
+};
+
+struct ActuatorCommand {
+  double thrust_percent = 0;
+  double rudder_rad = 0;
+  double elevator_rad = 0;
+};
+
+// Thesis 3.5.3: turns the mission path and tasks into thruster and fin commands with the basic
+// functions SteerToXY (waypoint or path following, eqs 3.5.7-3.5.8) and MaintainPosition (with and
+// without current, Fig. 3.8). Knows nothing of the bus.
+class PathExecutor {
+ public:
+  enum class Navigation { Waypoint, Path };
+  struct Settings {
+    Navigation navigation = Navigation::Path;
+    double top_speed_m_s = 2.0;        // speed through the water at 100 % thrust
+    double lookahead_m = 20;           // line-of-sight guidance distance along the track
+    double keeping_speed_m_s = 1.0;    // circling speed when keeping station without current
+    double current_threshold_m_s = 0.45;  // above this, keep station by stemming the current
+    double no_progress_window_s = 150; // no 2 m of headway for this long: report lack of progress
+  };
+
+  explicit PathExecutor(Settings settings);
+  void load(const mission_tasks_t& tasks, const mission_path_t& path, const VehicleEstimate& at);
+  // One control step of the mission; `dt` since the last step.
+  ActuatorCommand step(TimeUs now, double dt, const VehicleEstimate& v);
+  // Surface where it is, then (if a target is given) go there on the surface and stop.
+  void beginAbort(std::optional<Eigen::Vector2d> target);
+  ActuatorCommand stepAbort(TimeUs now, double dt, const VehicleEstimate& v, bool& done);
+  void continueMission() { continue_requested_ = true; }
+
+  leg_progress_t progress() const { return progress_; }
+  bool complete() const { return progress_.path_complete; }
+  bool noProgress() const { return progress_.no_progress; }
+  Eigen::Vector2d currentEstimate() const { return current_.current(); }
+  // Waypoint index just reached, once per waypoint (for events).
+  std::optional<int> takeReachedWaypoint();
+
+ private:
+  struct LegTask {
+    std::int8_t type = mission_task_t::STEER;
+    double speed = 1, radius = 10, duration = -1;
+  };
+  LegTask legOf(int waypoint) const;
+  ActuatorCommand steer(double dt, const VehicleEstimate& v, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
+                        double depth_setpoint, double speed);
+  ActuatorCommand keepStation(double dt, const VehicleEstimate& v, const Eigen::Vector2d& point, double depth,
+                              const LegTask& leg);
+  void advance(TimeUs now);
+  void watchProgress(TimeUs now, double distance);
+
+  Settings settings_;
+  HeadingController heading_;
+  DepthController depth_;
+  CurrentEstimator current_;
+  mission_tasks_t tasks_{};
+  mission_path_t path_{};
+  int waypoint_ = 0;
+  Eigen::Vector2d segment_start_ = Eigen::Vector2d::Zero();
+  TimeUs keeping_since_ = -1;
+  bool continue_requested_ = false;
+  bool stemming_ = false;  // station keeping in current: thrusting up-current (true) or drifting back
+  double best_distance_ = 1e18;
+  TimeUs best_time_ = 0;
+  std::optional<int> reached_;
+  std::optional<Eigen::Vector2d> abort_target_;
+  double last_thrust_ = 0;
+  leg_progress_t progress_{};
+};
+
+}  // namespace starfish

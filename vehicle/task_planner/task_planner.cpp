@@ -1,0 +1,129 @@
+#include "task_planner.hpp"
+
+#include <cmath>
+
+#include "theta_star.hpp"
+
+namespace starfish {
+namespace {
+
+mission_task_t toMessage(const MissionTask& t) {
+  mission_task_t m{};
+  m.leg = static_cast<std::int16_t>(t.leg);
+  switch (t.type) {
+    case MissionTask::Type::Steer: m.type = mission_task_t::STEER; break;
+    case MissionTask::Type::StationKeeping: m.type = mission_task_t::STATIONKEEPING; break;
+    case MissionTask::Type::PayloadOn: m.type = mission_task_t::PAYLOAD_ON; break;
+    case MissionTask::Type::PayloadOff: m.type = mission_task_t::PAYLOAD_OFF; break;
+  }
+  m.x_m = t.x;
+  m.y_m = t.y;
+  m.z_m = t.z;
+  m.duration_s = t.duration_s;
+  m.device = t.device;
+  m.cruising_speed_m_s = t.parameters.cruising_speed_m_s;
+  m.safety_distance_m = t.parameters.safety_distance_m;
+  m.waypoint_radius_m = t.parameters.waypoint_radius_m;
+  m.maximum_depth_m = t.parameters.maximum_depth_m;
+  m.minimum_altitude_m = t.parameters.minimum_altitude_m;
+  return m;
+}
+
+void addWaypoint(mission_path_t& path, double x, double y, double z, int leg, bool leg_end) {
+  path.x_m.push_back(x);
+  path.y_m.push_back(y);
+  path.z_m.push_back(z);
+  path.leg.push_back(static_cast<std::int16_t>(leg));
+  path.leg_end.push_back(leg_end);
+  ++path.count;
+}
+
+}  // namespace
+
+std::optional<TaskPlanner::Algorithm> parsePlannerAlgorithm(const std::string& name) {
+  if (name == "theta" || name == "thetastar") return TaskPlanner::Algorithm::ThetaStar;
+  if (name == "particle") return TaskPlanner::Algorithm::Particle;
+  return std::nullopt;
+}
+
+TaskPlanner::TaskPlanner(std::shared_ptr<const Chart> chart, Algorithm algorithm, ParticlePlannerSettings particle,
+                         VehicleLimits limits)
+    : chart_(std::move(chart)), algorithm_(algorithm), particle_(particle), limits_(limits) {}
+
+std::string TaskPlanner::whyBlocked(Point2 p, const PlanningGrid::Constraints& k) const {
+  for (const ForbiddenZone& zone : chart_->forbiddenZones())
+    if (zone.contains(p.x, p.y)) return "target is in the forbidden zone '" + zone.name + "'";
+  const double depth = chart_->depthAt(p.x, p.y);
+  if (!std::isfinite(depth)) return "target is in unknown water (no chart data)";
+  if (depth < k.depth_m + k.minimum_altitude_m)
+    return "target is too shallow: " + std::to_string(depth).substr(0, 5) + " m of water for " +
+           std::to_string(k.depth_m).substr(0, 5) + " m depth plus " + std::to_string(k.minimum_altitude_m).substr(0, 4) +
+           " m MinimumAltitude";
+  return "target is within SafetyDistance of an obstacle, a shoal or a forbidden zone";
+}
+
+const PlanningGrid& TaskPlanner::gridFor(const PlanningGrid::Constraints& k) {
+  auto& grid = grids_[{k.depth_m, k.minimum_altitude_m, k.safety_distance_m}];
+  if (!grid) grid = std::make_unique<PlanningGrid>(*chart_, k);
+  return *grid;
+}
+
+TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, double z, int revision) {
+  Plan result;
+  result.tasks.mission = static_cast<std::int16_t>(mission.number);
+  result.tasks.timeout_s = mission.timeout_min * 60;
+  for (const MissionTask& t : toTaskSequence(mission)) result.tasks.tasks.push_back(toMessage(t));
+  result.tasks.task_count = static_cast<std::int16_t>(result.tasks.tasks.size());
+  result.path.mission = static_cast<std::int16_t>(mission.number);
+  result.path.revision = revision;
+
+  Point2 from{x, y};
+  double from_z = std::min(z, 0.0);
+  for (std::size_t i = 0; i < mission.legs.size(); ++i) {
+    const Leg& leg = mission.legs[i];
+    const std::string where = "leg " + std::to_string(i) + " (x=" + std::to_string(static_cast<long>(leg.x)) +
+                              " y=" + std::to_string(static_cast<long>(leg.y)) + ")";
+    const double depth = std::max(-leg.z, -from_z);
+    if (depth > limits_.maximum_depth_m) {
+      result.reason = where + ": depth " + std::to_string(depth) + " m exceeds the vehicle's maximum depth";
+      return result;
+    }
+    PlanningGrid::Constraints constraints{depth, std::max(leg.parameters.minimum_altitude_m, limits_.minimum_altitude_m),
+                                          leg.parameters.safety_distance_m};
+    const PlanningGrid& grid = gridFor(constraints);
+    const Point2 to{leg.x, leg.y};
+    PlanResult planned;
+    if (std::hypot(to.x - from.x, to.y - from.y) < 1e-6) {
+      planned.ok = !grid.blocked(to);
+      planned.points = {from, to};
+      if (!planned.ok) planned.reason = "target is not navigable (too shallow, unknown, forbidden or within the safety distance)";
+    } else if (algorithm_ == Algorithm::Particle) {
+      ParticlePlannerSettings settings = particle_;
+      settings.seed = particle_.seed + i;
+      planned = planParticles(grid, from, to, settings);
+    } else {
+      planned = planThetaStar(grid, from, to);
+    }
+    if (!planned.ok) {
+      result.reason = where + ": " + (grid.blocked(to) ? whyBlocked(to, constraints) : planned.reason);
+      return result;
+    }
+    // Depth changes linearly with distance along the leg (the vehicle's pitch limits the rate).
+    const double total = pathLength(planned.points);
+    double run = 0;
+    for (std::size_t k = 1; k < planned.points.size(); ++k) {
+      run += std::hypot(planned.points[k].x - planned.points[k - 1].x, planned.points[k].y - planned.points[k - 1].y);
+      const double fraction = total > 0 ? run / total : 1.0;
+      const bool end = k + 1 == planned.points.size();
+      addWaypoint(result.path, planned.points[k].x, planned.points[k].y, end ? leg.z : from_z + (leg.z - from_z) * fraction,
+                  static_cast<int>(i), end);
+    }
+    result.length_m += total;
+    from = to;
+    from_z = leg.z;
+  }
+  result.ok = true;
+  return result;
+}
+
+}  // namespace starfish

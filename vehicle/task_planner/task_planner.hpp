@@ -1,0 +1,47 @@
+#pragma once
+#include <map>
+#include <memory>
+#include <string>
+
+#include <starfish/mission_path_t.hpp>
+#include <starfish/mission_tasks_t.hpp>
+
+#include "common/chart.hpp"
+#include "common/mission_script.hpp"
+#include "common/vehicle_config.hpp"
+#include "particle_planner.hpp"
+
+namespace starfish {
+
+// Thesis 3.4.1: translates mission N into its task sequence and plans the mission path from the
+// vehicle's position through every mission point over the chart. Knows nothing of the bus.
+class TaskPlanner {
+ public:
+  enum class Algorithm { ThetaStar, Particle };
+  struct Plan {
+    bool ok = false;
+    std::string reason;
+    mission_tasks_t tasks{};
+    mission_path_t path{};
+    double length_m = 0;
+  };
+
+  TaskPlanner(std::shared_ptr<const Chart> chart, Algorithm algorithm, ParticlePlannerSettings particle,
+              VehicleLimits limits);
+  // Plans from (x, y, z); the result's path has revision `revision`.
+  Plan plan(const Mission& mission, double x, double y, double z, int revision);
+
+ private:
+  const PlanningGrid& gridFor(const PlanningGrid::Constraints& constraints);
+  std::string whyBlocked(Point2 target, const PlanningGrid::Constraints& constraints) const;
+
+  std::shared_ptr<const Chart> chart_;
+  Algorithm algorithm_;
+  ParticlePlannerSettings particle_;
+  VehicleLimits limits_;
+  std::map<std::tuple<double, double, double>, std::unique_ptr<PlanningGrid>> grids_;
+};
+
+std::optional<TaskPlanner::Algorithm> parsePlannerAlgorithm(const std::string& name);
+
+}  // namespace starfish

@@ -1,0 +1,104 @@
+#include "theta_star.hpp"
+
+#include <cmath>
+#include <limits>
+#include <queue>
+
+namespace starfish {
+namespace {
+
+constexpr double kInfinity = std::numeric_limits<double>::infinity();
+
+struct Node {
+  double f;
+  int index;
+  bool operator>(const Node& o) const { return f > o.f; }
+};
+
+}  // namespace
+
+PlanResult planThetaStar(const PlanningGrid& grid, Point2 from, Point2 to) {
+  PlanResult result;
+  int sr = 0, sc = 0, gr = 0, gc = 0;
+  if (!grid.toCell(from, sr, sc) || !grid.toCell(to, gr, gc)) {
+    result.reason = "start or target is outside the chart";
+    return result;
+  }
+  if (grid.blockedCell(gr, gc)) {
+    result.reason = "target is not navigable (too shallow, unknown, forbidden or within the safety distance)";
+    return result;
+  }
+  if (grid.lineClear(from, to)) {
+    result.ok = true;
+    result.points = {from, to};
+    return result;
+  }
+  const int cols = grid.cols();
+  const std::size_t n = static_cast<std::size_t>(grid.rows()) * cols;
+  std::vector<double> g(n, kInfinity);
+  std::vector<int> parent(n, -1);
+  std::vector<std::uint8_t> closed(n, 0);
+  auto point = [&](int index) { return grid.centre(index / cols, index % cols); };
+  auto distance = [](Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  const int start = sr * cols + sc, goal = gr * cols + gc;
+  const Point2 goal_point = point(goal);
+  std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
+  g[start] = 0;
+  parent[start] = start;
+  open.push({distance(point(start), goal_point), start});
+  while (!open.empty()) {
+    const Node top = open.top();
+    open.pop();
+    const int s = top.index;
+    if (closed[s]) continue;
+    const Point2 ps = point(s);
+    // Lazy step: the parent assumed visible; if it is not, take the best closed neighbour instead.
+    if (parent[s] != s && !grid.lineClear(point(parent[s]), ps)) {
+      g[s] = kInfinity;
+      for (int dr = -1; dr <= 1; ++dr)
+        for (int dc = -1; dc <= 1; ++dc) {
+          if (!dr && !dc) continue;
+          const int r = s / cols + dr, c = s % cols + dc;
+          if (grid.blockedCell(r, c)) continue;
+          const int nb = r * cols + c;
+          if (!closed[nb]) continue;
+          const double candidate = g[nb] + distance(point(nb), ps);
+          if (candidate < g[s]) {
+            g[s] = candidate;
+            parent[s] = nb;
+          }
+        }
+    }
+    closed[s] = 1;
+    if (s == goal) break;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        if (!dr && !dc) continue;
+        const int r = s / cols + dr, c = s % cols + dc;
+        if (grid.blockedCell(r, c)) continue;
+        if (dr && dc && (grid.blockedCell(s / cols + dr, s % cols) || grid.blockedCell(s / cols, s % cols + dc))) continue;
+        const int nb = r * cols + c;
+        if (closed[nb]) continue;
+        const Point2 pn = point(nb);
+        const int p = parent[s];
+        const double via_parent = g[p] + distance(point(p), pn);
+        if (via_parent < g[nb]) {
+          g[nb] = via_parent;
+          parent[nb] = p;
+          open.push({via_parent + distance(pn, goal_point), nb});
+        }
+      }
+  }
+  if (!closed[goal]) {
+    result.reason = "no path: the target is cut off by land, shoals, unknown water or forbidden zones";
+    return result;
+  }
+  std::vector<Point2> reversed{to};
+  for (int s = parent[goal]; s != start; s = parent[s]) reversed.push_back(point(s));
+  reversed.push_back(from);
+  result.points.assign(reversed.rbegin(), reversed.rend());
+  result.ok = true;
+  return result;
+}
+
+}  // namespace starfish
