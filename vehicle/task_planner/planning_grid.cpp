@@ -1,6 +1,7 @@
 #include "planning_grid.hpp"
 
 #include <cmath>
+#include <limits>
 
 namespace starfish {
 
@@ -64,18 +65,31 @@ bool PlanningGrid::blocked(Point2 p) const {
   return !toCell(p, r, c) || blockedCell(r, c);
 }
 
+// Amanatides-Woo traversal of every cell the segment crosses; through an exact corner both side
+// cells must be free, so no path squeezes diagonally between two blocked cells.
 bool PlanningGrid::lineClear(Point2 a, Point2 b) const {
-  const double length = std::hypot(b.x - a.x, b.y - a.y);
-  const int steps = std::max(1, static_cast<int>(std::ceil(length / (0.25 * cell_))));
-  int last_r = -1, last_c = -1;
-  for (int i = 0; i <= steps; ++i) {
-    const double t = static_cast<double>(i) / steps;
-    int r = 0, c = 0;
-    if (!toCell({a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t}, r, c)) return false;
-    if (r == last_r && c == last_c) continue;
-    if (blockedCell(r, c)) return false;
-    last_r = r;
-    last_c = c;
+  const double u0 = (a.x - origin_x_) / cell_ + 0.5, v0 = (a.y - origin_y_) / cell_ + 0.5;
+  const double u1 = (b.x - origin_x_) / cell_ + 0.5, v1 = (b.y - origin_y_) / cell_ + 0.5;
+  int i = static_cast<int>(std::floor(u0)), j = static_cast<int>(std::floor(v0));
+  const int i_end = static_cast<int>(std::floor(u1)), j_end = static_cast<int>(std::floor(v1));
+  if (blockedCell(i, j)) return false;
+  const double du = u1 - u0, dv = v1 - v0;
+  const int si = du > 0 ? 1 : (du < 0 ? -1 : 0), sj = dv > 0 ? 1 : (dv < 0 ? -1 : 0);
+  constexpr double kNever = std::numeric_limits<double>::infinity();
+  double t_u = si ? (si > 0 ? (i + 1 - u0) : (u0 - i)) / std::abs(du) : kNever;
+  double t_v = sj ? (sj > 0 ? (j + 1 - v0) : (v0 - j)) / std::abs(dv) : kNever;
+  const double dt_u = si ? 1 / std::abs(du) : kNever, dt_v = sj ? 1 / std::abs(dv) : kNever;
+  for (int steps = std::abs(i_end - i) + std::abs(j_end - j); steps > 0 && (i != i_end || j != j_end); --steps) {
+    if (std::abs(t_u - t_v) < 1e-9) {
+      if (blockedCell(i + si, j) || blockedCell(i, j + sj)) return false;
+      i += si, j += sj, t_u += dt_u, t_v += dt_v;
+      --steps;
+    } else if (t_u < t_v) {
+      i += si, t_u += dt_u;
+    } else {
+      j += sj, t_v += dt_v;
+    }
+    if (blockedCell(i, j)) return false;
   }
   return true;
 }

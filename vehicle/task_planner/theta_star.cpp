@@ -39,7 +39,7 @@ PlanResult planThetaStar(const PlanningGrid& grid, Point2 from, Point2 to) {
   std::vector<int> parent(n, -1);
   std::vector<std::uint8_t> closed(n, 0);
   auto point = [&](int index) { return grid.centre(index / cols, index % cols); };
-  auto distance = [](Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); };
+  auto distance = [](Point2 a, Point2 b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)); };
   const int start = sr * cols + sc, goal = gr * cols + gc;
   const Point2 goal_point = point(goal);
   std::priority_queue<Node, std::vector<Node>, std::greater<>> open;
