@@ -22,6 +22,12 @@ bool Diagnostics::hasErrors() const {
   return std::any_of(items_.begin(), items_.end(), [](const Diagnostic& d) { return d.level == Diagnostic::Level::Error; });
 }
 
+bool Diagnostics::hasErrorsSince(std::size_t mark) const {
+  for (std::size_t i = mark; i < items_.size(); ++i)
+    if (items_[i].level == Diagnostic::Level::Error) return true;
+  return false;
+}
+
 void Diagnostics::append(const Diagnostics& other) { items_.insert(items_.end(), other.items_.begin(), other.items_.end()); }
 
 }  // namespace starfish

@@ -19,6 +19,9 @@ class Diagnostics {
   void error(const std::string& file, int line, std::string message);
   void warning(const std::string& file, int line, std::string message);
   bool hasErrors() const;
+  // True when an error was added after `mark` (a value of size() taken earlier).
+  bool hasErrorsSince(std::size_t mark) const;
+  std::size_t size() const { return items_.size(); }
   const std::vector<Diagnostic>& all() const { return items_; }
   void append(const Diagnostics& other);
 

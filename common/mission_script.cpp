@@ -57,14 +57,10 @@ std::optional<Payload> readPayload(const XMLElement& element, const std::string&
   Payload payload;
   payload.line = element.GetLineNum();
   auto device = reader.text("device", true);
-  auto duration = reader.number("duration", false);
-  bool ok = device.has_value() && (duration.has_value() || element.Attribute("duration") == nullptr);
+  bool ok = device.has_value();
+  auto duration = reader.optionalNonNegative("duration", "seconds", ok);
   if (device && device->empty()) {
     reader.error("attribute 'device' is empty");
-    ok = false;
-  }
-  if (duration && *duration < 0) {
-    reader.error("attribute 'duration' must be non-negative seconds");
     ok = false;
   }
   reader.warnUnknownAttributes();
@@ -93,17 +89,10 @@ std::optional<Leg> readLeg(const XMLElement& element, const MissionParameters& d
   }
   auto x = reader.number("x", true), y = reader.number("y", true), z = reader.number("z", true);
   ok = ok && x && y && z;
-  auto duration = reader.number("duration", false);
-  if (element.Attribute("duration") != nullptr) {
-    if (!duration) {
-      ok = false;
-    } else if (*duration < 0) {
-      reader.error("attribute 'duration' must be non-negative seconds");
-      ok = false;
-    } else if (type && *type == "STEER") {
-      reader.error("attribute 'duration' only applies to STATIONKEEPING legs");
-      ok = false;
-    }
+  auto duration = reader.optionalNonNegative("duration", "seconds", ok);
+  if (duration && type && *type == "STEER") {
+    reader.error("attribute 'duration' only applies to STATIONKEEPING legs");
+    ok = false;
   }
   reader.warnUnknownAttributes();
 
@@ -201,7 +190,7 @@ std::optional<MissionScript> parseMissionScript(const std::string& text, const s
   MissionScript script;
   script.file = file;
   std::map<int, int> first_line;
-  const std::size_t errors_before = out.all().size();
+  const std::size_t errors_before = out.size();
   for (const XMLElement* m = root->FirstChildElement("mission"); m; m = m->NextSiblingElement("mission")) {
     auto mission = readMission(*m, file, out);
     if (!mission) continue;
@@ -215,8 +204,7 @@ std::optional<MissionScript> parseMissionScript(const std::string& text, const s
   }
   warnUnknownChildren(*root, {"mission"}, file, out);
   if (root->FirstChildElement("mission") == nullptr) out.error(file, root->GetLineNum(), "<missions>: no <mission>");
-  for (std::size_t i = errors_before; i < out.all().size(); ++i)
-    if (out.all()[i].level == Diagnostic::Level::Error) return std::nullopt;
+  if (out.hasErrorsSince(errors_before)) return std::nullopt;
   return script;
 }
 

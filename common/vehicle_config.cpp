@@ -135,7 +135,7 @@ std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const s
     out.error(file, root ? root->GetLineNum() : 1, "root element must be <vehicle>");
     return std::nullopt;
   }
-  const std::size_t errors_before = out.all().size();
+  const std::size_t errors_before = out.size();
   VehicleConfig config;
   config.file = file;
   XmlElementReader reader(*root, file, out);
@@ -175,8 +175,7 @@ std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const s
       if (!names.insert(component.name).second)
         out.error(file, component.line, "<component>: duplicate component name '" + component.name + "'");
   if (config.containers.empty()) out.error(file, root->GetLineNum(), "<vehicle>: no <container>");
-  for (std::size_t i = errors_before; i < out.all().size(); ++i)
-    if (out.all()[i].level == Diagnostic::Level::Error) return std::nullopt;
+  if (out.hasErrorsSince(errors_before)) return std::nullopt;
   return config;
 }
 

@@ -101,6 +101,20 @@ std::optional<std::string> XmlElementReader::text(const char* name, bool require
   return trimmed(value);
 }
 
+std::optional<double> XmlElementReader::optionalNonNegative(const char* name, const char* unit, bool& ok) {
+  if (element_.Attribute(name) == nullptr) {
+    asked_.insert(name);
+    return std::nullopt;
+  }
+  auto value = number(name, false);
+  if (value && *value < 0) {
+    error(std::string("attribute '") + name + "' must be non-negative " + unit);
+    value.reset();
+  }
+  ok = ok && value.has_value();
+  return value;
+}
+
 void XmlElementReader::warnUnknownAttributes() {
   for (const tinyxml2::XMLAttribute* a = element_.FirstAttribute(); a != nullptr; a = a->Next())
     if (!asked_.contains(a->Name())) warning(std::string("unknown attribute '") + a->Name() + "' ignored");

@@ -22,6 +22,8 @@ class XmlElementReader {
   std::optional<double> number(const char* name, bool required);
   std::optional<long> integer(const char* name, bool required);
   std::optional<std::string> text(const char* name, bool required);
+  // An optional non-negative number; clears `ok` when present but bad.
+  std::optional<double> optionalNonNegative(const char* name, const char* unit, bool& ok);
   // Warns about every attribute none of the readers above asked for.
   void warnUnknownAttributes();
   void error(const std::string& message);

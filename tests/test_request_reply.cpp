@@ -6,13 +6,30 @@
 
 using namespace starfish;
 
+namespace {
+
+// A requester and a server, each with its own inbox, on one in-memory bus.
+struct Link {
+  InMemoryBus bus;
+  Inbox client_inbox{bus}, server_inbox{bus};
+  ComponentContext client{bus, client_inbox, Channels()}, server{bus, server_inbox, Channels()};
+  Requester requester;
+  Responder responder;
+  Link(const std::string& requester_name, const std::string& server_name)
+      : requester(requester_name, client), responder(server_name, server) {}
+  void deliver() {
+    server_inbox.drain();
+    client_inbox.drain();
+  }
+};
+
+}  // namespace
+
 TEST_SUITE("test_request_reply") {
   TEST_CASE("request gets the server's GET answer, decoded, exactly once") {
-    InMemoryBus bus;
-    Inbox client_inbox(bus), server_inbox(bus);
-    ComponentContext client{bus, client_inbox, Channels()}, server{bus, server_inbox, Channels()};
-    Requester requester("Safety_Officer", client);
-    Responder responder("Depth_Server", server);
+    Link wire("Safety_Officer", "Depth_Server");
+    auto& requester = wire.requester;
+    auto& responder = wire.responder;
     responder.serve<depth_t>("depth", [] {
       depth_t d{};
       d.depth_m = 7.5;
@@ -25,8 +42,7 @@ TEST_SUITE("test_request_reply") {
       CHECK(r.status == Reply::Status::Ok);
       CHECK(r.decode(answer));
     });
-    server_inbox.drain();
-    client_inbox.drain();
+    wire.deliver();
     requester.expire(2 * kMicrosPerSecond);
     CHECK(calls == 1);
     CHECK(answer.depth_m == 7.5);
@@ -34,11 +50,9 @@ TEST_SUITE("test_request_reply") {
   }
 
   TEST_CASE("no reply before the deadline gives a timeout result, and a late reply is ignored") {
-    InMemoryBus bus;
-    Inbox client_inbox(bus), server_inbox(bus);
-    ComponentContext client{bus, client_inbox, Channels()}, server{bus, server_inbox, Channels()};
-    Requester requester("Captain", client);
-    Responder responder("Slow", server);
+    Link wire("Captain", "Slow");
+    auto& requester = wire.requester;
+    auto& responder = wire.responder;
     responder.serve<depth_t>("depth", [] { return std::optional(depth_t{}); });
     std::vector<Reply::Status> results;
     requester.ask("Slow", "depth", 0, 500'000, [&](const Reply& r) { results.push_back(r.status); });
@@ -47,23 +61,19 @@ TEST_SUITE("test_request_reply") {
     requester.expire(500'000);
     REQUIRE(results.size() == 1);
     CHECK(results[0] == Reply::Status::Timeout);
-    server_inbox.drain();  // the server answers late
-    client_inbox.drain();
+    wire.deliver();  // the server answers late
     CHECK(results.size() == 1);
   }
 
   TEST_CASE("unknown topics and unavailable answers are reported as such") {
-    InMemoryBus bus;
-    Inbox client_inbox(bus), server_inbox(bus);
-    ComponentContext client{bus, client_inbox, Channels()}, server{bus, server_inbox, Channels()};
-    Requester requester("Captain", client);
-    Responder responder("Server", server);
+    Link wire("Captain", "Server");
+    auto& requester = wire.requester;
+    auto& responder = wire.responder;
     responder.serve<depth_t>("empty", [] { return std::optional<depth_t>(); });
     std::vector<Reply::Status> results;
     requester.ask("Server", "nope", 0, kMicrosPerSecond, [&](const Reply& r) { results.push_back(r.status); });
     requester.ask("Server", "empty", 0, kMicrosPerSecond, [&](const Reply& r) { results.push_back(r.status); });
-    server_inbox.drain();
-    client_inbox.drain();
+    wire.deliver();
     CHECK(results == std::vector{Reply::Status::UnknownTopic, Reply::Status::Unavailable});
   }
 }

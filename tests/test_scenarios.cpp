@@ -33,6 +33,16 @@ Scenario run(const std::string& name) {
   return s;
 }
 
+// Figs 5.5-5.6: one 300 s keep, inside WaypointRadius at least 95 % of it, depth within 1 m.
+void checkStationKeeping(const Scenario& s) {
+  CHECK(s.summary["outcome"] == "COMPLETED");
+  REQUIRE(s.summary["station_keeping"].size() == 1);
+  const auto& keep = s.summary["station_keeping"][0];
+  CHECK(keep["duration_s"].get<double>() == doctest::Approx(300).epsilon(0.01));
+  CHECK(keep["within_radius_fraction"].get<double>() >= 0.95);
+  CHECK(keep["depth_error_max_m"].get<double>() <= 1.0);
+}
+
 }  // namespace
 
 TEST_SUITE("test_scenarios") {
@@ -53,23 +63,11 @@ TEST_SUITE("test_scenarios") {
   }
 
   TEST_CASE("Fig. 5.5: 300 s of station keeping without current stays inside the radius and depth") {
-    const Scenario s = run("fig-5-5-keeping");
-    CHECK(s.summary["outcome"] == "COMPLETED");
-    REQUIRE(s.summary["station_keeping"].size() == 1);
-    const auto& keep = s.summary["station_keeping"][0];
-    CHECK(keep["duration_s"].get<double>() == doctest::Approx(300).epsilon(0.01));
-    CHECK(keep["within_radius_fraction"].get<double>() >= 0.95);
-    CHECK(keep["depth_error_max_m"].get<double>() <= 1.0);
+    checkStationKeeping(run("fig-5-5-keeping"));
   }
 
   TEST_CASE("Fig. 5.6: 300 s of station keeping in 2 knots at 334 deg") {
-    const Scenario s = run("fig-5-6-keeping-current");
-    CHECK(s.summary["outcome"] == "COMPLETED");
-    REQUIRE(s.summary["station_keeping"].size() == 1);
-    const auto& keep = s.summary["station_keeping"][0];
-    CHECK(keep["duration_s"].get<double>() == doctest::Approx(300).epsilon(0.01));
-    CHECK(keep["within_radius_fraction"].get<double>() >= 0.95);
-    CHECK(keep["depth_error_max_m"].get<double>() <= 1.0);
+    checkStationKeeping(run("fig-5-6-keeping-current"));
   }
 
   TEST_CASE("an open-ended station keeping waits for CONTINUE") {

@@ -8,6 +8,25 @@
 
 using namespace starfish;
 
+namespace {
+
+// Builds every container of `config` on a throw-away bus; findings go to `d`.
+std::size_t buildAll(const VehicleConfig& config, Diagnostics& d) {
+  InMemoryBus bus;
+  ComponentRegistry registry;
+  registerVehicleComponents(registry);
+  sim::registerSimComponents(registry);
+  return registry.build(config, bus, d).size();
+}
+
+std::vector<std::string> linesOf(const Diagnostics& d) {
+  std::vector<std::string> lines;
+  for (const auto& item : d.all()) lines.push_back(item.str());
+  return lines;
+}
+
+}  // namespace
+
 TEST_SUITE("test_vehicle_config") {
   TEST_CASE("the shipped STARFISH configurations load and build without findings") {
     const char* file = "vehicle/config/starfish.xml";
@@ -22,14 +41,10 @@ TEST_SUITE("test_vehicle_config") {
     CHECK(config->name == "STARFISH");
     CHECK(config->limits.maximum_depth_m == 50);
     CHECK_FALSE(config->containers.empty());
-    InMemoryBus bus;
-    ComponentRegistry registry;
-    registerVehicleComponents(registry);
-    sim::registerSimComponents(registry);
-    auto containers = registry.build(*config, bus, d);
+    const std::size_t built = buildAll(*config, d);
     for (const auto& item : d.all()) MESSAGE(item.str());
     CHECK(d.all().empty());
-    CHECK(containers.size() == config->containers.size());
+    CHECK(built == config->containers.size());
   }
 
   TEST_CASE("unknown keys warn with FILE:LINE; bad values are errors") {
@@ -42,8 +57,7 @@ TEST_SUITE("test_vehicle_config") {
     Diagnostics d;
     auto config = parseVehicleConfig(text, "v.xml", d);
     CHECK_FALSE(config);
-    std::vector<std::string> lines;
-    for (const auto& item : d.all()) lines.push_back(item.str());
+    const auto lines = linesOf(d);
     REQUIRE(lines.size() == 2);
     CHECK(lines[0] == "v.xml:1: warning: <vehicle>: unknown attribute 'wheels' ignored");
     CHECK(lines[1] == "v.xml:2: <limits>: attribute 'maximum_pitch_deg' is not a number: 'abc'");
@@ -58,12 +72,8 @@ TEST_SUITE("test_vehicle_config") {
     Diagnostics d;
     auto config = parseVehicleConfig(text, "v.xml", d);
     REQUIRE(config);
-    InMemoryBus bus;
-    ComponentRegistry registry;
-    registerVehicleComponents(registry);
-    registry.build(*config, bus, d);
-    std::vector<std::string> lines;
-    for (const auto& item : d.all()) lines.push_back(item.str());
+    buildAll(*config, d);
+    const auto lines = linesOf(d);
     REQUIRE(lines.size() == 2);
     CHECK(lines[0] == "v.xml:3: warning: Health_Monitor: unknown setting 'colour' ignored");
     CHECK(lines[1] == "v.xml:3: Health_Monitor: publish_period_s='x' is not a finite number");
@@ -94,10 +104,7 @@ TEST_SUITE("test_vehicle_config") {
     Diagnostics d;
     auto config = parseVehicleConfig(text, "v.xml", d);
     REQUIRE(config);
-    InMemoryBus bus;
-    ComponentRegistry registry;
-    registerVehicleComponents(registry);
-    registry.build(*config, bus, d);
+    buildAll(*config, d);
     REQUIRE(d.hasErrors());
     CHECK(d.all()[0].str().rfind("v.xml:3: unknown component type 'Navigatorr' (known: ", 0) == 0);
   }
@@ -109,12 +116,8 @@ TEST_SUITE("test_vehicle_config") {
     auto config = parseVehicleConfig(text, "v.xml", d);
     REQUIRE(config);
     CHECK(config->hasClockDriver());
-    InMemoryBus bus;
-    ComponentRegistry registry;
-    sim::registerSimComponents(registry);
-    registry.build(*config, bus, d);
-    std::vector<std::string> lines;
-    for (const auto& item : d.all()) lines.push_back(item.str());
+    buildAll(*config, d);
+    const auto lines = linesOf(d);
     REQUIRE(lines.size() == 2);
     CHECK(lines[0] == "v.xml:3: Simulator: chart: /nonexistent.grid:0: cannot open file");
     CHECK(lines[1].rfind("v.xml:3: Simulator: current 'fast@north': expected KNOTS@BEARING", 0) == 0);

@@ -39,6 +39,11 @@ PlanResult planThetaStar(const PlanningGrid& grid, Point2 from, Point2 to) {
   std::vector<int> parent(n, -1);
   std::vector<std::uint8_t> closed(n, 0);
   auto point = [&](int index) { return grid.centre(index / cols, index % cols); };
+  // A grid step onto a free cell; a diagonal one may not cut the corner of a blocked cell.
+  auto stepAllowed = [&](int r, int c, int dr, int dc) {
+    if (grid.blockedCell(r + dr, c + dc)) return false;
+    return !(dr && dc && (grid.blockedCell(r + dr, c) || grid.blockedCell(r, c + dc)));
+  };
   auto distance = [](Point2 a, Point2 b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)); };
   const int start = sr * cols + sc, goal = gr * cols + gc;
   const Point2 goal_point = point(goal);
@@ -59,7 +64,7 @@ PlanResult planThetaStar(const PlanningGrid& grid, Point2 from, Point2 to) {
         for (int dc = -1; dc <= 1; ++dc) {
           if (!dr && !dc) continue;
           const int r = s / cols + dr, c = s % cols + dc;
-          if (grid.blockedCell(r, c)) continue;
+          if (!stepAllowed(s / cols, s % cols, dr, dc)) continue;
           const int nb = r * cols + c;
           if (!closed[nb]) continue;
           const double candidate = g[nb] + distance(point(nb), ps);
@@ -75,8 +80,7 @@ PlanResult planThetaStar(const PlanningGrid& grid, Point2 from, Point2 to) {
       for (int dc = -1; dc <= 1; ++dc) {
         if (!dr && !dc) continue;
         const int r = s / cols + dr, c = s % cols + dc;
-        if (grid.blockedCell(r, c)) continue;
-        if (dr && dc && (grid.blockedCell(s / cols + dr, s % cols) || grid.blockedCell(s / cols, s % cols + dc))) continue;
+        if (!stepAllowed(s / cols, s % cols, dr, dc)) continue;
         const int nb = r * cols + c;
         if (closed[nb]) continue;
         const Point2 pn = point(nb);
