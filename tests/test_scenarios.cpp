@@ -4,6 +4,8 @@
 #include <doctest/doctest.h>
 
 #include <fstream>
+#include <lcm/lcm-cpp.hpp>
+#include <map>
 #include <nlohmann/json.hpp>
 #include <sstream>
 
@@ -112,5 +114,40 @@ TEST_SUITE("test_scenarios") {
     CHECK(s.summary["outcome"] == "ABORTED");
     CHECK(s.summary["abort_reason"].get<std::string>().find("no progress") != std::string::npos);
     CHECK(s.summary["sim_time_s"].get<double>() < 600);
+  }
+
+  TEST_CASE("starfish sim records every channel in an LCM log that LogFile reads back") {
+    const std::string log = "/tmp/starfish_test_sim.lcm";
+    const auto r = test::runCommand(test::starfishBinary() + " sim " + test::sourcePath("missions/scenarios/hazards.xml") +
+                                    " --mission 2 --seabed-depth 40 --max-time 60 --log " + log + " --json");
+    CHECK(r.exit_code == 1);  // TIMEOUT at the run's limit
+    lcm::LogFile file(log, "r");
+    REQUIRE(file.good());
+    std::map<std::string, int> counts;
+    for (const lcm::LogEvent* e = file.readNextEvent(); e; e = file.readNextEvent()) ++counts[e->channel];
+    for (const char* channel : {"SIM_CLOCK", "SIM_TRUTH", "DEPTH", "FLS", "NAV_STATE", "THRUSTER_CMD", "MISSION_PATH",
+                                "MISSION_STATE", "OPERATOR_COMMAND", "C2_STATUS_CAPTAIN", "HEALTH"})
+      CHECK_MESSAGE(counts[channel] > 0, channel);
+    CHECK(counts["SIM_TRUTH"] == doctest::Approx(600).epsilon(0.02));  // 10 Hz for 60 s
+  }
+
+  TEST_CASE("starfish sim rejects bad arguments with one line and exit 2") {
+    const std::string sim = test::starfishBinary() + " sim " + test::sourcePath("missions/default.xml");
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {" --current 2knots", "starfish sim: current '2knots': expected KNOTS@BEARING"},
+        {" --obstacle 1,2", "starfish sim: obstacle '1,2': expected X,Y,RADIUS,HEIGHT"},
+        {" --command dance@3", "starfish sim: command 'dance@3': unknown command 'dance'"},
+        {" --fault meltdown@3", "starfish sim: fault 'meltdown@3': expected KIND"},
+        {" --mission 9", "default.xml:0: no mission number 9 in the script"},
+        {" --chart /nonexistent.grid", "/nonexistent.grid:0: cannot open file"},
+        {" --nav sideways", "starfish: --nav: sideways not in {path,waypoint}"},
+    };
+    for (const auto& [args, expected] : cases) {
+      CAPTURE(args);
+      const auto r = test::runCommand(sim + args);
+      CHECK(r.exit_code == 2);
+      CHECK(r.output.find(expected) != std::string::npos);
+      CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+    }
   }
 }

@@ -159,8 +159,8 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   if (!options.log_file.empty()) {
     try {
       recorder = std::make_unique<LogRecorder>(options.log_file);
-    } catch (const std::exception& e) {
-      errors.error(options.log_file, 0, e.what());
+    } catch (const std::exception&) {
+      errors.error(options.log_file, 0, "cannot create the log file");
       return std::nullopt;
     }
     bus.addTap([&recorder](const std::string& channel, const AnyMessage& m) { recorder->record(channel, m); });

@@ -142,9 +142,9 @@ void addCommonOptions(CLI::App* command, RunnerOptions& options) {
   command->add_option("--clock", options.clock,
                       "wall time, the simulator's SIM_CLOCK, or auto (SIM_CLOCK when a container drives the clock)")
       ->check(CLI::IsMember({"auto", "wall", "sim"}));
-  command->add_option("--warp", options.warp, "wall clock speed-up")->check(CLI::PositiveNumber);
+  command->add_option("--warp", options.warp, "wall clock speed-up")->check(CLI::Range(0.001, 1e6));
   command->add_option("--duration", options.duration_s, "stop after this many clock seconds (0 = on SIGINT/SIGTERM)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 1e9));
   command->add_option("--lcm-url", options.lcm_url, "LCM URL, overrides the configuration");
 }
 

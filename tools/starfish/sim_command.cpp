@@ -16,10 +16,10 @@ struct SimOptions {
   bool realtime = false, json = false;
 };
 
-bool translate(SimOptions& o, Diagnostics& errors) {
+bool translate(SimOptions& o) {
   std::string error;
   auto fail = [&](const std::string& message) {
-    errors.error("command line", 0, message);
+    std::cerr << "starfish sim: " << message << "\n";
     return false;
   };
   if (!o.current.empty()) {
@@ -112,9 +112,9 @@ void printSummary(const HeadlessResult& r) {
 }
 
 int runSim(SimOptions& options) {
+  if (!translate(options)) return kExitBadInput;
   Diagnostics errors;
-  std::optional<HeadlessResult> result;
-  if (translate(options, errors)) result = runHeadless(options.run, errors);
+  std::optional<HeadlessResult> result = runHeadless(options.run, errors);
   for (const Diagnostic& d : errors.all()) std::cerr << d.str() << "\n";
   if (!result) return kExitBadInput;
   if (options.json) std::cout << toJson(*result).dump(2) << "\n";
@@ -137,7 +137,7 @@ void addSimCommand(CLI::App& app, Runner& run) {
   chart->excludes(depth);
   sim->add_option("--current", o->current, "sea current KNOTS@BEARING (towards), e.g. 2@90");
   sim->add_option("--current-variation", o->current_variation, "slow current variation, m/s (Gauss-Markov)")
-      ->check(CLI::NonNegativeNumber);
+      ->check(CLI::Range(0.0, 5.0));
   sim->add_option("--nav", o->run.navigation, "path following (current compensated) or waypoint following")
       ->check(CLI::IsMember({"path", "waypoint"}));
   sim->add_option("--planner", o->run.planner, "path planner")->check(CLI::IsMember({"theta", "particle"}));
@@ -147,10 +147,10 @@ void addSimCommand(CLI::App& app, Runner& run) {
   sim->add_option("--fault", o->faults, "fault KIND[:ARG[,FACTOR]]@SECONDS[+DURATION] (repeatable)");
   sim->add_option("--seed", o->run.seed, "random seed (runs are deterministic for a seed)");
   sim->add_option("--log", o->run.log_file, "record every channel to this LCM log");
-  auto* warp = sim->add_option("--warp", o->run.warp, "run at this many times real time")->check(CLI::PositiveNumber);
+  auto* warp = sim->add_option("--warp", o->run.warp, "run at this many times real time")->check(CLI::Range(0.001, 1e6));
   auto* realtime = sim->add_flag("--realtime", o->realtime, "run in real time");
   warp->excludes(realtime);
-  sim->add_option("--max-time", o->run.max_time_s, "stop after this many simulated seconds")->check(CLI::PositiveNumber);
+  sim->add_option("--max-time", o->run.max_time_s, "stop after this many simulated seconds")->check(CLI::Range(1.0, 1e7));
   sim->add_flag("--json", o->json, "print the summary as one JSON object");
   sim->callback([&run, o] { run = [o] { return runSim(*o); }; });
 }
