@@ -18,6 +18,12 @@ double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 
 }  // namespace
 
+void MissionEvaluator::onState(const mission_state_t& state) {
+  if (state.mode == mission_state_t::ABORTING && state_.mode != mission_state_t::ABORTING && last_)
+    abort_position_ = std::pair{last_->position_m[0], last_->position_m[1]};
+  state_ = state;
+}
+
 void MissionEvaluator::onPath(const mission_path_t& path) {
   if (path.count == 0) return;
   path_ = path;

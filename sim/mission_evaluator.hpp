@@ -33,7 +33,7 @@ class MissionEvaluator {
   void onPath(const mission_path_t& path);
   void onTasks(const mission_tasks_t& tasks) { tasks_ = tasks; }
   void onProgress(const leg_progress_t& progress);
-  void onState(const mission_state_t& state) { state_ = state; }
+  void onState(const mission_state_t& state);
   void onEvent(const sim_event_t& event);
 
   double distance() const { return distance_; }
@@ -53,6 +53,8 @@ class MissionEvaluator {
   const std::vector<Event>& events() const { return events_; }
   const mission_state_t& state() const { return state_; }
   double speedOverGround() const;
+  // Where the vehicle was when the mission was aborted (north, east), if it was.
+  const std::optional<std::pair<double, double>>& abortPosition() const { return abort_position_; }
 
  private:
   struct Episode {
@@ -81,6 +83,7 @@ class MissionEvaluator {
   double min_clearance_ = 1e9, max_depth_ = 0, min_altitude_ = 1e9;
   std::map<int, double> turn_per_waypoint_;
   std::optional<double> last_heading_;
+  std::optional<std::pair<double, double>> abort_position_;
 };
 
 }  // namespace starfish::sim

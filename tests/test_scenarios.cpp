@@ -100,6 +100,36 @@ TEST_SUITE("test_scenarios") {
     CHECK(s.summary["distance_m"].get<double>() > 2000);
   }
 
+  TEST_CASE("Figs 5.7-5.10: the four operator aborts surface and stop at their assigned places") {
+    auto distance = [](const nlohmann::json& p, double x, double y) {
+      return std::hypot(p["x"].get<double>() - x, p["y"].get<double>() - y);
+    };
+    const Scenario immediate = run("abort-immediate");
+    CHECK(immediate.summary["outcome"] == "ABORTED");
+    CHECK(immediate.summary["abort_mode"] == "immediate");
+    REQUIRE(immediate.summary["abort_position"].is_object());
+    const auto& at = immediate.summary["abort_position"];
+    // Surfaces where it is: the climb from 6 m carries it on a few tens of metres at most.
+    CHECK(distance(immediate.summary["final_position"], at["x"], at["y"]) < 40);
+    const std::vector<std::tuple<const char*, const char*, double, double>> targets{
+        {"abort-next-point", "next_point", 400, 100},  // the first mission point: next when aborted
+        {"abort-to-start", "start", 0, 0},
+        {"abort-to-destination", "destination", -100, 300},
+    };
+    for (const auto& [name, mode, x, y] : targets) {
+      CAPTURE(name);
+      const Scenario s = run(name);
+      CHECK(s.summary["outcome"] == "ABORTED");
+      CHECK(s.summary["abort_mode"] == mode);
+      CHECK(distance(s.summary["final_position"], x, y) < 15);  // within WaypointRadius plus the coast
+    }
+    for (const char* name : {"abort-immediate", "abort-next-point", "abort-to-start", "abort-to-destination"}) {
+      const Scenario s = run(name);
+      CHECK(s.summary["final_position"]["z"].get<double>() > -0.5);  // on the surface
+      CHECK(s.summary["collisions"] == 0);
+    }
+  }
+
   TEST_CASE("a target inside a forbidden zone is refused with the reason and the vehicle does not move") {
     const Scenario s = run("forbidden-target");
     CHECK(s.exit_code == 1);

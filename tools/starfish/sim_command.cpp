@@ -63,6 +63,8 @@ nlohmann::json toJson(const HeadlessResult& r) {
   nlohmann::json final_position = nullptr;
   if (e.lastTruth())
     final_position = {{"x", e.lastTruth()->position_m[0]}, {"y", e.lastTruth()->position_m[1]}, {"z", e.lastTruth()->position_m[2]}};
+  nlohmann::json abort_position = nullptr;
+  if (e.abortPosition()) abort_position = {{"x", e.abortPosition()->first}, {"y", e.abortPosition()->second}};
   auto finite = [](double v) { return std::isfinite(v) && std::abs(v) < 1e8 ? nlohmann::json(v) : nlohmann::json(nullptr); };
   return {{"outcome", r.outcome},
           {"abort_mode", r.abort_mode},
@@ -82,6 +84,7 @@ nlohmann::json toJson(const HeadlessResult& r) {
           {"max_depth_m", e.maxDepth()},
           {"min_altitude_m", finite(e.minAltitude())},
           {"final_position", final_position},
+          {"abort_position", abort_position},
           {"station_keeping", keeping},
           {"events", events},
           {"log", r.log_file.empty() ? nlohmann::json(nullptr) : nlohmann::json(r.log_file)}};
