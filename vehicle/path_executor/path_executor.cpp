@@ -78,39 +78,54 @@ ActuatorCommand PathExecutor::steer(double dt, const VehicleEstimate& v, const E
   return cmd;
 }
 
-// MaintainPosition (thesis 3.5.3, Fig. 3.8): circle without current; with current, stem it past
-// the point and fall back behind it, with a low thrust kept so the fins still hold the depth.
+// MaintainPosition without current, or in a weak one: circle the point clockwise, the current
+// compensated like on a track (eq. 3.5.8). A faster circle keeps the needed turn rate within reach.
+PathExecutor::Steering PathExecutor::circle(const Eigen::Vector2d& offset, const Eigen::Vector2d& c, double radius) const {
+  const double speed = std::min(settings_.keeping_speed_m_s + 1.5 * c.norm(), settings_.top_speed_m_s);
+  const double loiter = std::clamp(0.7 * radius, 6.0, 25.0);
+  const double around = std::atan2(offset.y(), offset.x());
+  const double direction = around + std::numbers::pi / 2 + std::atan(0.3 * (offset.norm() - loiter));
+  return {compensateCurrent({std::cos(direction), std::sin(direction)}, c, speed).bearing, speed};
+}
+
+// In a moderate current: ferry-glide. Point up-current at an angle whose up-current component of
+// the water speed balances the current (plus a correction towards the point), and sweep from side
+// to side across the point; the hull keeps enough water over the fins to hold the depth.
+PathExecutor::Steering PathExecutor::ferryGlide(const Eigen::Vector2d& offset, const Eigen::Vector2d& c, double radius) {
+  const Eigen::Vector2d downstream = c.normalized(), side(-downstream.y(), downstream.x());
+  const double behind = offset.dot(downstream), lateral = offset.dot(side);
+  const double speed = std::max(settings_.keeping_speed_m_s, c.norm() + 0.3);
+  const double up_current = std::clamp(c.norm() + 0.08 * behind, 0.0, 0.98 * speed);
+  const double angle = std::acos(up_current / speed);
+  if (lateral > 0.4 * radius) sweep_ = -1;
+  if (lateral < -0.4 * radius) sweep_ = 1;
+  const Eigen::Vector2d direction = -downstream * std::cos(angle) + side * (sweep_ * std::sin(angle));
+  return {std::atan2(direction.y(), direction.x()), speed};
+}
+
+// In a strong current (thesis Fig. 3.8): stem it until past the point, then fall back behind it.
+// Decision: the thesis turns the thruster off to fall back; a reduced thrust keeps water over
+// the fins, which cannot otherwise hold the positive buoyancy.
+PathExecutor::Steering PathExecutor::stem(const Eigen::Vector2d& offset, const Eigen::Vector2d& c, double radius) {
+  const Eigen::Vector2d downstream = c.normalized(), side(-downstream.y(), downstream.x());
+  const double behind = offset.dot(downstream), lateral = offset.dot(side);
+  if (behind > 0.3 * radius) stemming_ = true;
+  if (behind < -0.3 * radius) stemming_ = false;
+  const Eigen::Vector2d heading = -downstream - side * std::clamp(0.15 * lateral, -1.0, 1.0);
+  return {std::atan2(heading.y(), heading.x()), stemming_ ? c.norm() + 0.4 : 0.75 * c.norm()};
+}
+
 ActuatorCommand PathExecutor::keepStation(double dt, const VehicleEstimate& v, const Eigen::Vector2d& p, double depth,
                                           const LegTask& leg) {
   const Eigen::Vector2d c = current_.current();
   const Eigen::Vector2d offset = v.position - p;
+  const Steering steering = c.norm() < settings_.weak_current_m_s     ? circle(offset, c, leg.radius)
+                            : c.norm() < settings_.strong_current_m_s ? ferryGlide(offset, c, leg.radius)
+                                                                      : stem(offset, c, leg.radius);
   ActuatorCommand cmd;
-  double bearing = 0;
-  double speed = settings_.keeping_speed_m_s;
-  if (c.norm() < settings_.current_threshold_m_s) {
-    // Circle the point; a weak current is compensated like on a track (eq. 3.5.8).
-    // A faster circle needs less turn rate relative to the current's distortion of the circle.
-    speed = std::min(settings_.keeping_speed_m_s + 1.5 * c.norm(), settings_.top_speed_m_s);
-    const double radius = std::clamp(0.7 * leg.radius, 6.0, 25.0);
-    const double r = offset.norm();
-    const double around = std::atan2(offset.y(), offset.x());
-    const double direction = around + std::numbers::pi / 2 + std::atan(0.3 * (r - radius));  // clockwise
-    bearing = compensateCurrent({std::cos(direction), std::sin(direction)}, c, speed).bearing;
-  } else {
-    const Eigen::Vector2d downstream = c.normalized();
-    const Eigen::Vector2d side(-downstream.y(), downstream.x());
-    const double behind = offset.dot(downstream), lateral = offset.dot(side);
-    const double band = 0.3 * leg.radius;
-    if (behind > band) stemming_ = true;
-    if (behind < -band) stemming_ = false;
-    // Below about 0.8 m/s through the water the fins cannot hold the positive buoyancy.
-    speed = stemming_ ? c.norm() + 0.4 : 0.75 * c.norm();
-    const Eigen::Vector2d heading_vector = -downstream - side * std::clamp(0.15 * lateral, -1.0, 1.0);
-    bearing = std::atan2(heading_vector.y(), heading_vector.x());
-  }
-  cmd.thrust_percent = std::clamp(100.0 * speed / settings_.top_speed_m_s, 0.0, 100.0);
-  progress_.bearing_setpoint_rad = std::fmod(bearing + 4 * std::numbers::pi, 2 * std::numbers::pi);
-  cmd.rudder_rad = heading_.rudder(bearing, v.heading, v.yaw_rate, dt);
+  cmd.thrust_percent = std::clamp(100.0 * steering.speed / settings_.top_speed_m_s, 0.0, 100.0);
+  progress_.bearing_setpoint_rad = std::fmod(steering.bearing + 4 * std::numbers::pi, 2 * std::numbers::pi);
+  cmd.rudder_rad = heading_.rudder(steering.bearing, v.heading, v.yaw_rate, dt);
   cmd.elevator_rad = depth_.elevator(depth, v.depth, v.pitch, v.pitch_rate, dt);
   return cmd;
 }

@@ -37,7 +37,8 @@ class PathExecutor {
     double top_speed_m_s = 2.0;        // speed through the water at 100 % thrust
     double lookahead_m = 20;           // line-of-sight guidance distance along the track
     double keeping_speed_m_s = 1.0;    // circling speed when keeping station without current
-    double current_threshold_m_s = 0.45;  // above this, keep station by stemming the current
+    double weak_current_m_s = 0.3;     // below: keep station by circling
+    double strong_current_m_s = 0.8;   // above: stem the current (Fig. 3.8); between: ferry-glide
     double no_progress_window_s = 150; // no 2 m of headway for this long: report lack of progress
   };
 
@@ -65,6 +66,13 @@ class PathExecutor {
   LegTask legOf(int waypoint) const;
   ActuatorCommand steer(double dt, const VehicleEstimate& v, const Eigen::Vector2d& from, const Eigen::Vector2d& to,
                         double depth_setpoint, double speed);
+  struct Steering {
+    double bearing;
+    double speed;  // through the water
+  };
+  Steering circle(const Eigen::Vector2d& offset, const Eigen::Vector2d& current, double radius) const;
+  Steering ferryGlide(const Eigen::Vector2d& offset, const Eigen::Vector2d& current, double radius);
+  Steering stem(const Eigen::Vector2d& offset, const Eigen::Vector2d& current, double radius);
   ActuatorCommand keepStation(double dt, const VehicleEstimate& v, const Eigen::Vector2d& point, double depth,
                               const LegTask& leg);
   void advance(TimeUs now);
@@ -81,6 +89,7 @@ class PathExecutor {
   TimeUs keeping_since_ = -1;
   bool continue_requested_ = false;
   bool stemming_ = false;  // station keeping in current: thrusting up-current (true) or drifting back
+  int sweep_ = 1;          // ferry gliding: which side of the point it is heading for
   double best_distance_ = 1e18;
   TimeUs best_time_ = 0;
   std::optional<int> reached_;
