@@ -2,6 +2,7 @@
 // median path length against the Lazy Theta* any-angle baseline.
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <functional>
 #include <random>
 #include <string>
@@ -94,7 +95,10 @@ void report(const char* name, const std::function<Problem(std::uint64_t)>& make,
     ParticlePlannerSettings settings;
     settings.seed = static_cast<std::uint64_t>(s);
     particle_ms.push_back(1000 * bench::wallSeconds([&] { particle = planParticles(p.grid, p.from, p.to, settings); }));
-    if (!particle.ok) continue;
+    if (!particle.ok) {
+      if (std::getenv("PLANNER_BENCH_REASONS")) std::fprintf(stderr, "  %s seed %d: %s\n", name, s, particle.reason.c_str());
+      continue;
+    }
     ++particle_ok;
     particle_ratio.push_back(pathLength(particle.points) / pathLength(theta.points));
   }

@@ -1,6 +1,7 @@
 #include "particle_planner.hpp"
 
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <random>
 
@@ -46,26 +47,30 @@ PlanResult planParticles(const PlanningGrid& grid, Point2 from, Point2 to, const
       return result;
     }
     double limit = settings.turn_limit_rad;
+    // Principle 4: while stalled, the memory reaches further back, so the walk is pushed away
+    // from the whole recent trail instead of only the last few waypoints.
+    const std::size_t memory = std::min<std::size_t>(path.size(), static_cast<std::size_t>(settings.memory + 4 * stalled));
     Point2 chosen{};
-    double chosen_weight = 0;
-    for (int widen = 0; widen < 3 && chosen_weight <= 0; ++widen, limit = std::min(std::numbers::pi, limit * 2)) {
+    double chosen_weight = -std::numeric_limits<double>::infinity();
+    bool found = false;
+    for (int widen = 0; widen < 3 && !found; ++widen, limit = std::min(std::numbers::pi, limit * 2)) {
       std::uniform_real_distribution<double> gamma(-limit, limit);
       for (int i = 0; i < settings.particles; ++i) {
         const double alpha = bearing + gamma(rng);
         const Point2 s{l.x + step * std::cos(alpha), l.y + step * std::sin(alpha)};  // eqs 3.4.1-3.4.2
         if (grid.blocked(s) || !grid.lineClear(l, s)) continue;                      // principle 2
-        double rho = 1;                                                                // eq. 3.4.3
-        const std::size_t m = std::min<std::size_t>(static_cast<std::size_t>(settings.memory), path.size());
-        for (std::size_t j = path.size() - m; j < path.size(); ++j) rho *= distance(s, path[j]) / step;
-        const double difference = std::pow(rho, 1.0 / static_cast<double>(m));
-        const double weight = std::pow(difference, escape) / (1.0 + distance(s, to) / step);  // principles 1 and 4
+        double log_rho = 0;                                                            // eq. 3.4.3, in logs
+        for (std::size_t j = path.size() - memory; j < path.size(); ++j) log_rho += std::log(distance(s, path[j]) / step + 1e-9);
+        const double difference = log_rho / static_cast<double>(memory);
+        const double weight = escape * difference - std::log(1.0 + distance(s, to) / step);  // principles 1 and 4
         if (weight > chosen_weight) {
           chosen_weight = weight;
           chosen = s;
+          found = true;
         }
       }
     }
-    if (chosen_weight <= 0) {
+    if (!found) {
       result.reason = "particle planner boxed in at x=" + std::to_string(static_cast<int>(l.x)) +
                       " y=" + std::to_string(static_cast<int>(l.y));
       return result;
