@@ -79,17 +79,25 @@ bool PlanningGrid::lineClear(Point2 a, Point2 b) const {
   double t_u = si ? (si > 0 ? (i + 1 - u0) : (u0 - i)) / std::abs(du) : kNever;
   double t_v = sj ? (sj > 0 ? (j + 1 - v0) : (v0 - j)) / std::abs(dv) : kNever;
   const double dt_u = si ? 1 / std::abs(du) : kNever, dt_v = sj ? 1 / std::abs(dv) : kNever;
-  for (int steps = std::abs(i_end - i) + std::abs(j_end - j); steps > 0 && (i != i_end || j != j_end); --steps) {
-    if (std::abs(t_u - t_v) < 1e-9) {
-      if (blockedCell(i + si, j) || blockedCell(i, j + sj)) return false;
-      i += si, j += sj, t_u += dt_u, t_v += dt_v;
+  if (blockedCell(i_end, j_end)) return false;
+  // Both ends are inside the grid, so is every cell between them: index the cells directly.
+  const std::uint8_t* cells = blocked_.data();
+  std::size_t index = static_cast<std::size_t>(i) * cols_ + j;
+  const std::ptrdiff_t step_i = si * static_cast<std::ptrdiff_t>(cols_), step_j = sj;
+  for (int steps = std::abs(i_end - i) + std::abs(j_end - j); steps > 0; --steps) {
+    if (steps >= 2 && std::abs(t_u - t_v) < 1e-9) {
+      if (cells[index + step_i] || cells[index + step_j]) return false;
+      index += step_i + step_j;
+      t_u += dt_u, t_v += dt_v;
       --steps;
     } else if (t_u < t_v) {
-      i += si, t_u += dt_u;
+      index += step_i;
+      t_u += dt_u;
     } else {
-      j += sj, t_v += dt_v;
+      index += step_j;
+      t_v += dt_v;
     }
-    if (blockedCell(i, j)) return false;
+    if (cells[index]) return false;
   }
   return true;
 }

@@ -35,9 +35,14 @@ PlanResult planThetaStar(const PlanningGrid& grid, Point2 from, Point2 to) {
   }
   const int cols = grid.cols();
   const std::size_t n = static_cast<std::size_t>(grid.rows()) * cols;
-  std::vector<double> g(n, kInfinity);
-  std::vector<int> parent(n, -1);
-  std::vector<std::uint8_t> closed(n, 0);
+  // Reused between calls: a fresh megabyte-sized search state costs more in page faults than
+  // the search itself on open charts.
+  thread_local std::vector<double> g;
+  thread_local std::vector<int> parent;
+  thread_local std::vector<std::uint8_t> closed;
+  g.assign(n, kInfinity);
+  parent.assign(n, -1);
+  closed.assign(n, 0);
   auto point = [&](int index) { return grid.centre(index / cols, index % cols); };
   // A grid step onto a free cell; a diagonal one may not cut the corner of a blocked cell.
   auto stepAllowed = [&](int r, int c, int dr, int dc) {
