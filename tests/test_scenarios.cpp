@@ -130,6 +130,18 @@ TEST_SUITE("test_scenarios") {
     }
   }
 
+  TEST_CASE("a planned transit of the coastal chart, with either planner, stays clear of shoals and the reserve") {
+    for (const char* name : {"coastal-theta", "coastal-particle"}) {
+      CAPTURE(name);
+      const Scenario s = run(name);
+      CHECK(s.summary["outcome"] == "COMPLETED");
+      CHECK(s.summary["waypoints_reached"] == s.summary["waypoints_total"]);
+      CHECK(s.summary["waypoints_total"].get<int>() > 3);  // the planner had to bend the legs
+      CHECK(s.summary["collisions"] == 0);
+      CHECK(s.summary["min_altitude_m"].get<double>() > 3);  // MinimumAltitude held
+    }
+  }
+
   TEST_CASE("a target inside a forbidden zone is refused with the reason and the vehicle does not move") {
     const Scenario s = run("forbidden-target");
     CHECK(s.exit_code == 1);

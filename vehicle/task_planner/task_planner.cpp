@@ -1,6 +1,8 @@
 #include "task_planner.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "theta_star.hpp"
 
@@ -100,6 +102,11 @@ TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, 
     } else if (algorithm_ == Algorithm::Particle) {
       ParticlePlannerSettings settings = particle_;
       settings.seed = particle_.seed + i;
+      // Principle 3: between samples the vehicle can turn no more than its turn rate allows
+      // over the time one planning step takes at the leg's cruising speed.
+      const double step = settings.step_m > 0 ? settings.step_m : 3 * grid.cell();
+      const double seconds = step / std::max(leg.parameters.cruising_speed_m_s, 0.1);
+      settings.turn_limit_rad = std::clamp(limits_.maximum_turn_rate_deg_s * std::numbers::pi / 180 * seconds, 0.2, std::numbers::pi / 2);
       planned = planParticles(grid, from, to, settings);
     } else {
       planned = planThetaStar(grid, from, to);
