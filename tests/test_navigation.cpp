@@ -51,6 +51,16 @@ TEST_SUITE("test_navigation") {
     CHECK(nav.state(5 * kMicrosPerSecond).position_m[1] == doctest::Approx(33));  // 30% of the way
   }
 
+  TEST_CASE("a vehicle put in the water submerged starts from its entered launch position") {
+    Navigator nav;
+    nav.setInitialPosition(100, 50, 2);
+    CHECK(nav.propagate(0));
+    const nav_state_t s = nav.state(0);
+    CHECK(s.position_m[0] == 100);
+    CHECK(s.position_m[1] == 50);
+    CHECK(s.position_error_m == 2);
+  }
+
   TEST_CASE("eq. 3.5.3: altitude is the altimeter range times cos(pitch)") {
     Navigator nav;
     nav.onAttitude(0, 10 * kDeg, 0);

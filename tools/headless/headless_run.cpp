@@ -145,6 +145,12 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     planner->settings.set("mission_script", std::filesystem::absolute(options.mission_file).string());
     planner->settings.set("seed", std::to_string(options.seed));
   }
+  // The launch position, as an operator would enter it: a vehicle started submerged has no GPS.
+  if (ComponentConfig* navigator = config->findComponentOfType("Navigator")) {
+    navigator->settings.set("initial_x", std::to_string(options.start.x));
+    navigator->settings.set("initial_y", std::to_string(options.start.y));
+    navigator->settings.set("initial_error_m", "2");
+  }
   if (ComponentConfig* executor = config->findComponentOfType("Path_Executor"))
     executor->settings.set("navigation", options.navigation);
   settings.current = options.current;

@@ -48,6 +48,13 @@ void Navigator::onGpsFix(double x_m, double y_m) {
   error_m_ = std::min(error_m_, 3.0);
 }
 
+void Navigator::setInitialPosition(double x_m, double y_m, double error_m) {
+  x_ = x_m;
+  y_ = y_m;
+  error_m_ = error_m;
+  have_position_ = true;
+}
+
 bool Navigator::propagate(TimeUs now) {
   if (last_propagated_ >= 0 && have_position_) {
     const double dt = toSeconds(now - last_propagated_);

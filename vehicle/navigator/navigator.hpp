@@ -18,6 +18,8 @@ class Navigator {
   // Body-frame velocity over ground (forward, starboard, down).
   void onDvl(TimeUs t, bool bottom_lock, const double velocity_body[3]);
   void onGpsFix(double x_m, double y_m);
+  // Where the vehicle was put in the water, as the operator entered it (no fix needed to start).
+  void setInitialPosition(double x_m, double y_m, double error_m);
   // Advances the position to `now` on the last velocity; false until a first position is known.
   bool propagate(TimeUs now);
   nav_state_t state(TimeUs now) const;

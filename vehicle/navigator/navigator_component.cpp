@@ -14,7 +14,11 @@ namespace {
 // Wiring only: sensor messages into the Navigator, NAV_STATE out at the container's rate.
 class NavigatorComponent final : public C2Component {
  public:
-  NavigatorComponent(const std::string& name, ComponentContext& context) : C2Component(name, context) {
+  NavigatorComponent(const std::string& name, ComponentContext& context, const ComponentSettings& settings)
+      : C2Component(name, context) {
+    if (settings.has("initial_x") || settings.has("initial_y"))
+      navigator_.setInitialPosition(settings.number("initial_x", 0), settings.number("initial_y", 0),
+                                    settings.number("initial_error_m", 10));
     subscribe<attitude_t>(channel::kAttitude, [this](const attitude_t& m) {
       if (m.valid) navigator_.onAttitude(m.heading_rad, m.pitch_rad, m.roll_rad);
     });
@@ -49,8 +53,8 @@ class NavigatorComponent final : public C2Component {
 }  // namespace
 
 std::unique_ptr<C2Component> makeNavigatorComponent(const std::string& name, ComponentContext& context,
-                                                    const ComponentSettings&, const VehicleConfig&) {
-  return std::make_unique<NavigatorComponent>(name, context);
+                                                    const ComponentSettings& settings, const VehicleConfig&) {
+  return std::make_unique<NavigatorComponent>(name, context, settings);
 }
 
 }  // namespace starfish
