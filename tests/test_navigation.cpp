@@ -140,9 +140,10 @@ TEST_SUITE("test_navigation") {
     PathExecutor executor({});
     VehicleEstimate v;
     executor.load(tasks, path, v);
+    CHECK_FALSE(executor.continueMission());  // not keeping yet: nothing to continue
     for (int i = 0; i < 10; ++i) executor.step(i * 10 * kMicrosPerSecond, 0.1, v);
-    CHECK(executor.progress().behaviour == +leg_progress_t::STATIONKEEPING);
-    executor.continueMission();
+    CHECK(executor.progress().behaviour == +leg_progress_t::STATIONKEEPING);  // the early CONTINUE was not kept
+    CHECK(executor.continueMission());
     executor.step(101 * kMicrosPerSecond, 0.1, v);
     CHECK(executor.progress().waypoint == 1);
     for (int s = 102; s < 400; s += 10) executor.step(s * kMicrosPerSecond, 0.1, v);  // never gets closer

@@ -47,6 +47,12 @@ PathExecutor::LegTask PathExecutor::legOf(int waypoint) const {
   return leg;
 }
 
+bool PathExecutor::continueMission() {
+  if (keeping_since_ < 0) return false;
+  continue_requested_ = true;
+  return true;
+}
+
 std::optional<int> PathExecutor::takeReachedWaypoint() {
   auto r = reached_;
   reached_.reset();
@@ -181,7 +187,11 @@ ActuatorCommand PathExecutor::step(TimeUs now, double dt, const VehicleEstimate&
     const double along = length > 1e-6 ? (v.position - segment_start_).dot(track / length) : length;
     // Each waypoint's depth is ordered from the start of its segment; the planner already spread
     // a leg's depth change over its waypoints.
-    cmd = steer(dt, v, segment_start_, target, depthOf(path_, waypoint_), leg.speed);
+    // Below the minimum control speed the fins cannot pitch the hull against its positive
+    // buoyancy: a slow leg changes depth at that speed, then cruises at its own.
+    const double depth_error = std::abs(v.depth - depthOf(path_, waypoint_));
+    const double speed = depth_error > 1.0 ? std::max(leg.speed, settings_.minimum_control_speed_m_s) : leg.speed;
+    cmd = steer(dt, v, segment_start_, target, depthOf(path_, waypoint_), speed);
     watchProgress(now, distance);
     // PointReached(p): within WaypointRadius; a corner of the planned path also counts once passed.
     const bool passed = settings_.navigation == Navigation::Path && !leg_end && along >= length;

@@ -37,6 +37,7 @@ class PathExecutor {
     double top_speed_m_s = 2.0;        // speed through the water at 100 % thrust
     double lookahead_m = 20;           // line-of-sight guidance distance along the track
     double keeping_speed_m_s = 1.0;    // circling speed when keeping station without current
+    double minimum_control_speed_m_s = 1.0;  // speed through the water while changing depth
     double weak_current_m_s = 0.3;     // below: keep station by circling
     double strong_current_m_s = 0.8;   // above: stem the current (Fig. 3.8); between: ferry-glide
     double no_progress_window_s = 150; // no 2 m of headway for this long: report lack of progress
@@ -49,7 +50,8 @@ class PathExecutor {
   // Surface where it is, then (if a target is given) go there on the surface and stop.
   void beginAbort(std::optional<Eigen::Vector2d> target);
   ActuatorCommand stepAbort(TimeUs now, double dt, const VehicleEstimate& v, bool& done);
-  void continueMission() { continue_requested_ = true; }
+  // Ends an open-ended (or timed) station keeping; false, and nothing changes, when not keeping.
+  bool continueMission();
 
   leg_progress_t progress() const { return progress_; }
   bool complete() const { return progress_.path_complete; }

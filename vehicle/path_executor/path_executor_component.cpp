@@ -36,7 +36,8 @@ class PathExecutorComponent final : public C2Component {
     subscribe<mission_tasks_t>(channel::kMissionTasks, [this](const mission_tasks_t& m) { tasks_ = m; });
     subscribe<mission_path_t>(channel::kMissionPath, [this](const mission_path_t& m) { path_ = m; });
     subscribe<mission_command_t>(channel::kMissionCommand, [this](const mission_command_t& m) {
-      if (m.command == mission_command_t::CONTINUE) executor_.continueMission();
+      if (m.command == mission_command_t::CONTINUE && !executor_.continueMission())
+        event("CONTINUE ignored: not keeping station");
       if (m.command == mission_command_t::ABORT) {
         abort_target_.reset();
         if (m.abort_mode != mission_state_t::ABORT_IMMEDIATE && m.abort_mode != mission_state_t::ABORT_NONE)
