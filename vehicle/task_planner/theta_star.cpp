@@ -44,10 +44,15 @@ PlanResult planThetaStar(const PlanningGrid& grid, Point2 from, Point2 to) {
   parent.assign(n, -1);
   closed.assign(n, 0);
   auto point = [&](int index) { return grid.centre(index / cols, index % cols); };
-  // A grid step onto a free cell; a diagonal one may not cut the corner of a blocked cell.
-  auto stepAllowed = [&](int r, int c, int dr, int dc) {
-    if (grid.blockedCell(r + dr, c + dc)) return false;
-    return !(dr && dc && (grid.blockedCell(r + dr, c) || grid.blockedCell(r, c + dc)));
+  // The eight grid steps onto free cells; a diagonal one may not cut the corner of a blocked cell.
+  auto forEachNeighbour = [&](int s, auto&& visit) {
+    const int r = s / cols, c = s % cols;
+    for (int dr = -1; dr <= 1; ++dr)
+      for (int dc = -1; dc <= 1; ++dc) {
+        if ((!dr && !dc) || grid.blockedCell(r + dr, c + dc)) continue;
+        if (dr && dc && (grid.blockedCell(r + dr, c) || grid.blockedCell(r, c + dc))) continue;
+        visit((r + dr) * cols + c + dc);
+      }
   };
   auto distance = [](Point2 a, Point2 b) { return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y)); };
   const int start = sr * cols + sc, goal = gr * cols + gc;
@@ -65,38 +70,28 @@ PlanResult planThetaStar(const PlanningGrid& grid, Point2 from, Point2 to) {
     // Lazy step: the parent assumed visible; if it is not, take the best closed neighbour instead.
     if (parent[s] != s && !grid.lineClear(point(parent[s]), ps)) {
       g[s] = kInfinity;
-      for (int dr = -1; dr <= 1; ++dr)
-        for (int dc = -1; dc <= 1; ++dc) {
-          if (!dr && !dc) continue;
-          const int r = s / cols + dr, c = s % cols + dc;
-          if (!stepAllowed(s / cols, s % cols, dr, dc)) continue;
-          const int nb = r * cols + c;
-          if (!closed[nb]) continue;
-          const double candidate = g[nb] + distance(point(nb), ps);
-          if (candidate < g[s]) {
-            g[s] = candidate;
-            parent[s] = nb;
-          }
+      forEachNeighbour(s, [&](int nb) {
+        if (!closed[nb]) return;
+        const double candidate = g[nb] + distance(point(nb), ps);
+        if (candidate < g[s]) {
+          g[s] = candidate;
+          parent[s] = nb;
         }
+      });
     }
     closed[s] = 1;
     if (s == goal) break;
-    for (int dr = -1; dr <= 1; ++dr)
-      for (int dc = -1; dc <= 1; ++dc) {
-        if (!dr && !dc) continue;
-        const int r = s / cols + dr, c = s % cols + dc;
-        if (!stepAllowed(s / cols, s % cols, dr, dc)) continue;
-        const int nb = r * cols + c;
-        if (closed[nb]) continue;
-        const Point2 pn = point(nb);
-        const int p = parent[s];
-        const double via_parent = g[p] + distance(point(p), pn);
-        if (via_parent < g[nb]) {
-          g[nb] = via_parent;
-          parent[nb] = p;
-          open.push({via_parent + distance(pn, goal_point), nb});
-        }
+    forEachNeighbour(s, [&](int nb) {
+      if (closed[nb]) return;
+      const Point2 pn = point(nb);
+      const int p = parent[s];
+      const double via_parent = g[p] + distance(point(p), pn);
+      if (via_parent < g[nb]) {
+        g[nb] = via_parent;
+        parent[nb] = p;
+        open.push({via_parent + distance(pn, goal_point), nb});
       }
+    });
   }
   if (!closed[goal]) {
     result.reason = "no path: the target is cut off by land, shoals, unknown water or forbidden zones";
