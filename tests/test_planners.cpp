@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include "vehicle/task_planner/particle_planner.hpp"
 #include "vehicle/task_planner/task_planner.hpp"
@@ -40,6 +41,22 @@ TEST_SUITE("test_planners") {
     const double optimum = std::hypot(96 - 20, 170 - 20) + std::hypot(180 - 104, 170 - 20);
     CHECK(length < optimum * 1.05);
     CHECK(length > optimum * 0.95);
+  }
+
+  TEST_CASE("line of sight between cell centres agrees with the general test, corners included") {
+    const PlanningGrid grid = wallWithGap();
+    std::mt19937 rng(5);
+    std::uniform_int_distribution<int> cell(0, 99);
+    for (int i = 0; i < 20000; ++i) {
+      const int r0 = cell(rng), c0 = cell(rng), r1 = cell(rng), c1 = cell(rng);
+      CAPTURE(r0);
+      CAPTURE(c0);
+      CAPTURE(r1);
+      CAPTURE(c1);
+      REQUIRE(grid.lineClearCells(r0, c0, r1, c1) == grid.lineClear(grid.centre(r0, c0), grid.centre(r1, c1)));
+    }
+    CHECK_FALSE(grid.lineClearCells(47, 84, 48, 85));  // diagonally past the wall's corner cell
+    CHECK(grid.lineClearCells(47, 85, 52, 90));
   }
 
   TEST_CASE("a target behind a closed wall or on a blocked cell has no path, with a reason") {

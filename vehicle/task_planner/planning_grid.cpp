@@ -102,6 +102,33 @@ bool PlanningGrid::lineClear(Point2 a, Point2 b) const {
   return true;
 }
 
+// Between cell centres the boundary crossings fall at t = (2k+1)/(2|dr|) for rows and
+// (2m+1)/(2|dc|) for columns: comparing (2k+1)|dc| with (2m+1)|dr| orders them exactly.
+bool PlanningGrid::lineClearCells(int r0, int c0, int r1, int c1) const {
+  if (blockedCell(r0, c0) || blockedCell(r1, c1)) return false;
+  const int adr = std::abs(r1 - r0), adc = std::abs(c1 - c0);
+  const std::ptrdiff_t step_r = (r1 > r0 ? 1 : -1) * static_cast<std::ptrdiff_t>(cols_), step_c = c1 > c0 ? 1 : -1;
+  const std::uint8_t* cells = blocked_.data();
+  std::size_t index = static_cast<std::size_t>(r0) * cols_ + c0;
+  long k = 0, m = 0;
+  while (k < adr || m < adc) {
+    const long row_crossing = (2 * k + 1) * adc, col_crossing = (2 * m + 1) * adr;
+    if (k < adr && m < adc && row_crossing == col_crossing) {
+      if (cells[index + step_r] || cells[index + step_c]) return false;
+      index += step_r + step_c;
+      ++k, ++m;
+    } else if (m >= adc || (k < adr && row_crossing < col_crossing)) {
+      index += step_r;
+      ++k;
+    } else {
+      index += step_c;
+      ++m;
+    }
+    if (cells[index]) return false;
+  }
+  return true;
+}
+
 double pathLength(const std::vector<Point2>& points) {
   double length = 0;
   for (std::size_t i = 1; i < points.size(); ++i) length += std::hypot(points[i].x - points[i - 1].x, points[i].y - points[i - 1].y);

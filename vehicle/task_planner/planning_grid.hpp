@@ -22,8 +22,10 @@ class PlanningGrid {
 
   bool blockedCell(int row, int col) const;
   bool blocked(Point2 p) const;
-  // True when the straight segment stays on free cells (sampled at a quarter cell).
+  // True when the straight segment stays on free cells.
   bool lineClear(Point2 a, Point2 b) const;
+  // The same test between two cell centres, in integers (the planners' inner loop).
+  bool lineClearCells(int row0, int col0, int row1, int col1) const;
   int rows() const { return rows_; }
   int cols() const { return cols_; }
   double cell() const { return cell_; }

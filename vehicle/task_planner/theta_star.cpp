@@ -68,7 +68,7 @@ PlanResult planThetaStar(const PlanningGrid& grid, Point2 from, Point2 to) {
     if (closed[s]) continue;
     const Point2 ps = point(s);
     // Lazy step: the parent assumed visible; if it is not, take the best closed neighbour instead.
-    if (parent[s] != s && !grid.lineClear(point(parent[s]), ps)) {
+    if (parent[s] != s && !grid.lineClearCells(parent[s] / cols, parent[s] % cols, s / cols, s % cols)) {
       g[s] = kInfinity;
       forEachNeighbour(s, [&](int nb) {
         if (!closed[nb]) return;
