@@ -1,5 +1,6 @@
 #include "common/lcm_bus.hpp"
 
+#include <algorithm>
 #include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 
@@ -42,7 +43,9 @@ void LcmBus::attach(const std::string& channel, Inbox& inbox) {
     route = std::make_unique<Route>(Route{this, channel, {}});
     lcm_subscribe(lcm_->getUnderlyingLCM(), channel.c_str(), &LcmBus::onMessage, route.get());
   }
-  route->inboxes.push_back(&inbox);
+  // An inbox with several handlers on one channel still gets each message once.
+  if (std::find(route->inboxes.begin(), route->inboxes.end(), &inbox) == route->inboxes.end())
+    route->inboxes.push_back(&inbox);
 }
 
 void LcmBus::detach(Inbox& inbox) {

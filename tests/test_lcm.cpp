@@ -52,12 +52,39 @@ TEST_SUITE("test_lcm") {
     CHECK(got[0] == 3.25);
   }
 
+  TEST_CASE("two handlers on one channel of one inbox each see a message once") {
+    LcmBus bus("memq://");
+    Inbox inbox(bus);
+    int first = 0, second = 0;
+    inbox.on<depth_t>("DEPTH", [&](const depth_t&) { ++first; });
+    inbox.on<depth_t>("DEPTH", [&](const depth_t&) { ++second; });
+    bus.send("DEPTH", depthOf(1));
+    CHECK(pumpUntil(bus, inbox, [&] { return first > 0; }, 2.0));
+    bus.handleFor(50);
+    inbox.drain();
+    CHECK(first == 1);
+    CHECK(second == 1);
+  }
+
+  TEST_CASE("an LCM packet that is not the expected type is dropped, not misread") {
+    LcmBus bus("memq://");
+    Inbox inbox(bus);
+    int handled = 0;
+    inbox.on<depth_t>("DEPTH", [&](const depth_t&) { ++handled; });
+    const char garbage[] = "not an LCM message at all";
+    bus.publish("DEPTH", AnyMessage::fromBytes(garbage, sizeof garbage, 0));
+    CHECK(pumpUntil(bus, inbox, [&] { return inbox.undecodableCount() > 0; }, 2.0));
+    CHECK(handled == 0);
+  }
+
   TEST_CASE("round trip over udpm:// between two processes, on a port of its own") {
     const std::string url = "udpm://239.255.76.67:7691?ttl=0";
     const pid_t child = fork();
     REQUIRE(child >= 0);
     if (child == 0) {
-      // The other process: answers each DEPTH with ECHO carrying depth + 1, until killed.
+      // The other process: answers each DEPTH with ECHO carrying depth + 1, until killed; it
+      // drops doctest's signal handlers so being killed is quiet.
+      signal(SIGTERM, SIG_DFL);
       LcmBus bus(url);
       Inbox inbox(bus);
       inbox.on<depth_t>("DEPTH", [&](const depth_t& d) { bus.send("ECHO", depthOf(d.depth_m + 1)); });
