@@ -72,7 +72,6 @@ Chart Chart::flat(double depth, double half_extent, double cell) {
   const int n = static_cast<int>(std::ceil(2 * half_extent / cell)) + 1;
   Chart chart(n, n, cell, -half_extent, -half_extent,
               std::vector<float>(static_cast<std::size_t>(n) * n, static_cast<float>(depth)));
-  chart.setSource("flat seabed, " + std::to_string(depth) + " m");
   return chart;
 }
 
@@ -109,8 +108,6 @@ double Chart::depthAt(double x, double y) const {
   }
   return depth;
 }
-
-bool Chart::isKnown(double x, double y) const { return std::isfinite(depthAt(x, y)); }
 
 bool Chart::inForbiddenZone(double x, double y) const {
   return std::any_of(zones_.begin(), zones_.end(), [&](const ForbiddenZone& z) { return z.contains(x, y); });
@@ -158,7 +155,6 @@ std::optional<Chart> Chart::parse(const std::string& text, const std::string& fi
   int line_no = 0;
   double lat = 1.3171, lon = 103.7482, cell = 0, origin_x = 0, origin_y = 0;
   long rows = 0, cols = 0;
-  std::string source;
   std::vector<ForbiddenZone> zones;
   std::vector<float> depths;
   long row = 0;
@@ -168,10 +164,7 @@ std::optional<Chart> Chart::parse(const std::string& text, const std::string& fi
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty()) continue;
     if (line[0] == '#') {
-      if (line.rfind("# source", 0) == 0 || line.rfind("#source", 0) == 0) {
-        source = line.substr(line.find("source") + 7);
-        continue;
-      }
+      if (line.rfind("# source", 0) == 0 || line.rfind("#source", 0) == 0) continue;  // free text
       if (line.find("forbidden") != std::string::npos && line.find("forbidden") < 4) {
         if (auto zone = parseZone(line, file, line_no, out)) zones.push_back(*zone);
         else ok = false;
@@ -224,7 +217,6 @@ std::optional<Chart> Chart::parse(const std::string& text, const std::string& fi
   if (!ok) return std::nullopt;
   Chart chart(static_cast<int>(rows), static_cast<int>(cols), cell, origin_x, origin_y, std::move(depths));
   chart.setDatum(lat, lon);
-  chart.setSource(source);
   for (auto& zone : zones) chart.addForbiddenZone(std::move(zone));
   return chart;
 }

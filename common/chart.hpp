@@ -31,7 +31,6 @@ class Chart {
 
   // Bilinear depth at (x, y); NaN outside the grid or next to a no-data cell.
   double depthAt(double x, double y) const;
-  bool isKnown(double x, double y) const;
   bool inForbiddenZone(double x, double y) const;
   // First intersection of a ray with the seabed, marching the grid with a step bounded by the
   // chart's steepest slope (no seabed can be skipped). Origin and direction: x north, y east, z up.
@@ -48,12 +47,10 @@ class Chart {
   double datumLatitude() const { return datum_lat_; }
   double datumLongitude() const { return datum_lon_; }
   double deepest() const { return deepest_; }
-  const std::string& source() const { return source_; }
   float cellDepth(int row, int col) const { return depths_[static_cast<std::size_t>(row) * cols_ + col]; }
   const std::vector<ForbiddenZone>& forbiddenZones() const { return zones_; }
   void addForbiddenZone(ForbiddenZone zone) { zones_.push_back(std::move(zone)); }
   void setDatum(double lat, double lon) { datum_lat_ = lat, datum_lon_ = lon; }
-  void setSource(std::string source) { source_ = std::move(source); }
 
  private:
   void computeSlopeBound();
@@ -64,7 +61,6 @@ class Chart {
   double datum_lat_ = 1.3171, datum_lon_ = 103.7482;  // Pandan Reservoir (shared CCL.md default)
   double deepest_ = 0;
   double max_slope_ = 1;  // |d depth / d horizontal| bound for ray marching
-  std::string source_;
   std::vector<float> depths_;
   std::vector<ForbiddenZone> zones_;
 };

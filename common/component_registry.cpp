@@ -20,7 +20,7 @@ std::vector<std::unique_ptr<Container>> ComponentRegistry::build(const VehicleCo
       auto it = factories_.find(component.type);
       if (it == factories_.end()) {
         std::string known;
-        for (const auto& [type, factory] : factories_) known += (known.empty() ? "" : ", ") + type;
+        for (const std::string& type : types()) known += (known.empty() ? "" : ", ") + type;
         out.error(config.file, component.line, "unknown component type '" + component.type + "' (known: " + known + ")");
         continue;
       }

@@ -17,7 +17,6 @@ class ComponentRegistry {
   using Factory = std::function<std::unique_ptr<C2Component>(const std::string& name, ComponentContext&,
                                                              const ComponentSettings&, const VehicleConfig&)>;
   void add(const std::string& type, Factory factory);
-  bool has(const std::string& type) const { return factories_.contains(type); }
   std::vector<std::string> types() const;
   // Builds the named containers (all when `only` is empty); errors name FILE:LINE.
   std::vector<std::unique_ptr<Container>> build(const VehicleConfig& config, MessageBus& bus, Diagnostics& out,

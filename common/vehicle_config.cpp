@@ -114,13 +114,6 @@ ComponentConfig* VehicleConfig::findComponentOfType(const std::string& type) {
   return nullptr;
 }
 
-std::vector<std::string> VehicleConfig::componentNames() const {
-  std::vector<std::string> names;
-  for (const auto& c : containers)
-    for (const auto& component : c.components) names.push_back(component.name);
-  return names;
-}
-
 bool VehicleConfig::hasClockDriver() const {
   for (const auto& c : containers)
     if (c.drives_clock) return true;

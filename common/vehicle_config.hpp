@@ -72,7 +72,6 @@ struct VehicleConfig {
   const ContainerConfig* findContainer(const std::string& name) const;
   // The first component of this type, to adjust its settings before building (nullptr if none).
   ComponentConfig* findComponentOfType(const std::string& type);
-  std::vector<std::string> componentNames() const;
   bool hasClockDriver() const;
 };
 

@@ -51,12 +51,9 @@ class SensorSuite {
   void sample(TimeUs now, const SensedWorld& world, const Environment& environment, const Emit& emit);
 
   static const std::vector<std::string>& names();
-  bool known(const std::string& sensor) const { return sensors_.contains(sensor); }
   void setStuck(const std::string& sensor, bool stuck);
   void setDropout(const std::string& sensor, TimeUs until);
   void setNoiseFactor(const std::string& sensor, double factor);
-  // Ray count per FLS scan, for the benchmark's figures.
-  int raysPerScan() const { return sonar_.beams * sonar_.rays_per_beam; }
 
  private:
   struct Sensor {

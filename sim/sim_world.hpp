@@ -45,8 +45,6 @@ class SimWorld {
   ground_truth_t truth() const;
   TimeUs now() const { return now_; }
   const Environment& environment() const { return environment_; }
-  double physicsDt() const { return dt_; }
-  const SensorSuite& sensors() const { return sensors_; }
 
  private:
   void injectFaults(const Emit& emit);

@@ -56,7 +56,6 @@ class PathExecutor {
   leg_progress_t progress() const { return progress_; }
   bool complete() const { return progress_.path_complete; }
   bool noProgress() const { return progress_.no_progress; }
-  Eigen::Vector2d currentEstimate() const { return current_.current(); }
   // Waypoint index just reached, once per waypoint (for events).
   std::optional<int> takeReachedWaypoint();
 
