@@ -255,6 +255,4 @@ const char* nameOf(MissionTask::Type type) {
   return "?";
 }
 
-const char* nameOf(LegType type) { return type == LegType::Steer ? "STEER" : "STATIONKEEPING"; }
-
 }  // namespace starfish

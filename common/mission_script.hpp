@@ -63,6 +63,5 @@ struct MissionTask {
 
 std::vector<MissionTask> toTaskSequence(const Mission& mission);
 const char* nameOf(MissionTask::Type type);
-const char* nameOf(LegType type);
 
 }  // namespace starfish

@@ -5,16 +5,6 @@
 
 namespace starfish {
 
-std::string_view nameOf(Reply::Status status) {
-  switch (status) {
-    case Reply::Status::Ok: return "ok";
-    case Reply::Status::Timeout: return "timeout";
-    case Reply::Status::UnknownTopic: return "unknown topic";
-    case Reply::Status::Unavailable: return "unavailable";
-  }
-  return "unknown";
-}
-
 Requester::Requester(std::string self, ComponentContext& context) : self_(std::move(self)), context_(context) {
   context_.inbox.on<reply_t>(context_.channels.of(channel::kReplyPrefix, self_), [this](const reply_t& reply) {
     auto it = pending_.find(reply.correlation_id);

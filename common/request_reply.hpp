@@ -22,8 +22,6 @@ struct Reply {
   }
 };
 
-std::string_view nameOf(Reply::Status status);
-
 // Request side: asks a named component for a topic and calls back exactly once.
 class Requester {
  public:

@@ -115,10 +115,6 @@ double MissionEvaluator::maxTurnPerWaypointDeg() const {
   return most * 180 / std::numbers::pi;
 }
 
-double MissionEvaluator::speedOverGround() const {
-  return last_ ? std::hypot(last_->velocity_m_s[0], last_->velocity_m_s[1]) : 0.0;
-}
-
 std::vector<MissionEvaluator::StationKeeping> MissionEvaluator::stationKeeping() const {
   std::vector<StationKeeping> out;
   for (const Episode& e : episodes_)

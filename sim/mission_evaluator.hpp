@@ -52,7 +52,6 @@ class MissionEvaluator {
   std::vector<StationKeeping> stationKeeping() const;
   const std::vector<Event>& events() const { return events_; }
   const mission_state_t& state() const { return state_; }
-  double speedOverGround() const;
   // Where the vehicle was when the mission was aborted (north, east), if it was.
   const std::optional<std::pair<double, double>>& abortPosition() const { return abort_position_; }
 

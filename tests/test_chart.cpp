@@ -4,6 +4,7 @@
 #include <filesystem>
 
 #include "common/chart.hpp"
+#include "common/geodesy.hpp"
 #include "test_support.hpp"
 
 using namespace starfish;
@@ -90,6 +91,21 @@ TEST_SUITE("test_chart") {
     const double d_mid = chart->depthAt(300, 200);
     CHECK(d_mid > 9.5);
     CHECK(d_mid < 19.5);
+  }
+
+  TEST_CASE("local metres and latitude/longitude convert both ways on the datum's tangent plane") {
+    LocalFrame frame(1.3171, 103.7482);  // Pandan Reservoir, the default datum
+    double lat = 0, lon = 0;
+    frame.toGeodetic(1000, 0, lat, lon);  // 1 km north
+    CHECK(lat - 1.3171 == doctest::Approx(1000 / 110574.0).epsilon(0.002));
+    CHECK(lon == doctest::Approx(103.7482).epsilon(1e-9));
+    frame.toGeodetic(0, 1000, lat, lon);  // 1 km east
+    CHECK(lon - 103.7482 == doctest::Approx(1000 / (111320.0 * std::cos(1.3171 * M_PI / 180))).epsilon(0.003));
+    double x = 0, y = 0;
+    frame.toGeodetic(-399, 947, lat, lon);
+    frame.toLocal(lat, lon, x, y);
+    CHECK(x == doctest::Approx(-399).epsilon(1e-6));
+    CHECK(y == doctest::Approx(947).epsilon(1e-6));
   }
 
   TEST_CASE("every shipped chart loads") {
