@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <filesystem>
+#include <numbers>
 
 #include "common/chart.hpp"
 #include "common/geodesy.hpp"
@@ -100,7 +101,7 @@ TEST_SUITE("test_chart") {
     CHECK(lat - 1.3171 == doctest::Approx(1000 / 110574.0).epsilon(0.002));
     CHECK(lon == doctest::Approx(103.7482).epsilon(1e-9));
     frame.toGeodetic(0, 1000, lat, lon);  // 1 km east
-    CHECK(lon - 103.7482 == doctest::Approx(1000 / (111320.0 * std::cos(1.3171 * M_PI / 180))).epsilon(0.003));
+    CHECK(lon - 103.7482 == doctest::Approx(1000 / (111320.0 * std::cos(1.3171 * std::numbers::pi / 180))).epsilon(0.003));
     double x = 0, y = 0;
     frame.toGeodetic(-399, 947, lat, lon);
     frame.toLocal(lat, lon, x, y);
