@@ -173,6 +173,22 @@ TEST_SUITE("test_scenarios") {
     CHECK(counts["SIM_TRUTH"] == doctest::Approx(600).epsilon(0.02));  // 10 Hz for 60 s
   }
 
+  TEST_CASE("the whole stack is deterministic for a seed: the same run twice gives the same summary") {
+    auto summary = [](const std::string& seed) {
+      const auto r = test::runCommand(test::starfishBinary() + " sim " + test::sourcePath("missions/default.xml") + " --chart " +
+                                      test::sourcePath("missions/charts/terrain-15m.grid") +
+                                      " --current 0.5@45 --current-variation 0.05 --max-time 600 --json --seed " + seed);
+      auto json = nlohmann::json::parse(r.output, nullptr, false);
+      REQUIRE_FALSE(json.is_discarded());
+      json.erase("wall_time_s");
+      json.erase("real_time_factor");
+      return json;
+    };
+    const auto a = summary("3"), b = summary("3"), c = summary("4");
+    CHECK(a == b);
+    CHECK(a["final_position"] != c["final_position"]);
+  }
+
   TEST_CASE("starfish sim rejects bad arguments with one line and exit 2") {
     const std::string sim = test::starfishBinary() + " sim " + test::sourcePath("missions/default.xml");
     const std::vector<std::pair<std::string, std::string>> cases{
