@@ -44,10 +44,19 @@ bool parseXml(tinyxml2::XMLDocument& doc, const std::string& text, const std::st
     return false;
   }
   if (doc.Parse(text.data(), text.size()) != tinyxml2::XML_SUCCESS) {
-    std::string message = doc.ErrorStr() ? doc.ErrorStr() : "parse error";
+    std::string detail = doc.ErrorStr() ? doc.ErrorStr() : "";
     // tinyxml2 prefixes "Error=XML_ERROR_... ErrorID=N (0xN) Line number=N: "; keep the useful tail.
-    if (auto colon = message.find(": "); colon != std::string::npos) message = message.substr(colon + 2);
-    out.error(file, doc.ErrorLineNum(), "not well-formed XML: " + message);
+    if (auto colon = detail.find(": "); colon != std::string::npos) detail = detail.substr(colon + 2);
+    std::string message;
+    switch (doc.ErrorID()) {
+      case tinyxml2::XML_ERROR_MISMATCHED_ELEMENT:
+        message = "an element is not closed before its parent ends (" + detail + ")";
+        break;
+      case tinyxml2::XML_ERROR_EMPTY_DOCUMENT: message = "the document is empty"; break;
+      case tinyxml2::XML_ERROR_PARSING_ATTRIBUTE: message = "bad attribute syntax (" + detail + ")"; break;
+      default: message = std::string(doc.ErrorName()) + (detail.empty() ? "" : " (" + detail + ")");
+    }
+    out.error(file, std::max(doc.ErrorLineNum(), 1), "not well-formed XML: " + message);
     return false;
   }
   return true;
