@@ -36,13 +36,13 @@ constexpr CommandName kCommands[] = {
 class OperatorScript final : public Tickable {
  public:
   OperatorScript(MessageBus& bus, std::string channel, std::vector<TimedCommand> commands)
-      : bus_(bus), channel_(std::move(channel)), commands_(std::move(commands)) {}
+      : bus_(bus), channel_(std::move(channel)), commands_(std::move(commands)) {
+    std::stable_sort(commands_.begin(), commands_.end(), [](const TimedCommand& a, const TimedCommand& b) { return a.at < b.at; });
+  }
   void tick(TimeUs now) override {
-    for (auto& c : commands_) {
-      if (c.at > now || sent_.contains(&c)) continue;
-      c.command.utime = now;
-      bus_.send(channel_, c.command);
-      sent_.insert(&c);
+    for (; next_ < commands_.size() && commands_[next_].at <= now; ++next_) {
+      commands_[next_].command.utime = now;
+      bus_.send(channel_, commands_[next_].command);
     }
   }
   TimeUs period() const override { return 100'000; }
@@ -52,7 +52,7 @@ class OperatorScript final : public Tickable {
   MessageBus& bus_;
   std::string channel_;
   std::vector<TimedCommand> commands_;
-  std::set<const TimedCommand*> sent_;
+  std::size_t next_ = 0;  // commands_ is in time order; everything before next_ was sent
   std::string name_ = "operator";
 };
 

@@ -23,6 +23,10 @@ void Captain::order(const std::string& target, Event event, const std::string& r
   orders_.commands.push_back(c);
 }
 
+bool Captain::missionActive() const {
+  return state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING;
+}
+
 void Captain::setMode(std::int8_t mode, const std::string& reason) {
   state_.mode = mode;
   state_.reason = reason;
@@ -43,7 +47,7 @@ void Captain::onStatus(const std::string& component, State state) {
 void Captain::onOperator(const operator_command_t& command, TimeUs now) {
   if (command.message_id != 0 && command.message_id == state_.last_command_id) return;  // acted on once
   state_.last_command_id = command.message_id;
-  const bool active = state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING;
+  const bool active = missionActive();
   switch (command.command) {
     case operator_command_t::START:
       if (active || pending_start_ || state_.mode == mission_state_t::ABORTING) {
@@ -122,8 +126,7 @@ std::optional<std::pair<double, double>> Captain::abortTarget(std::int8_t mode) 
 }
 
 void Captain::abort(std::int8_t mode, const std::string& reason, TimeUs) {
-  const bool active = state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING;
-  if (!active) return;
+  if (!missionActive()) return;
   mission_command_t m{};
   m.command = mission_command_t::ABORT;
   m.abort_mode = mode;
@@ -175,8 +178,7 @@ Captain::Orders Captain::tick(TimeUs now) {
     }
   }
   superviseFailures(now);
-  const bool active = state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING;
-  if (active && progress_) {
+  if (missionActive() && progress_) {
     state_.leg = progress_->leg;
     if (progress_->path_complete) {
       order(settings_.path_executor, Event::Complete, "mission complete");
@@ -191,7 +193,7 @@ Captain::Orders Captain::tick(TimeUs now) {
                                                                             : mission_state_t::RUNNING;
     }
   }
-  if ((state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING) && tasks_ &&
+  if (missionActive() && tasks_ &&
       toSeconds(now - mission_started_) > tasks_->timeout_s)
     abort(mission_state_t::ABORT_IMMEDIATE, "mission time-out", now);
   state_.utime = now;

@@ -51,6 +51,7 @@ class Captain {
   void abort(std::int8_t mode, const std::string& reason, TimeUs now);
   void order(const std::string& target, Event event, const std::string& reason, int argument = 0);
   void setMode(std::int8_t mode, const std::string& reason);
+  bool missionActive() const;  // running or keeping station
   std::optional<std::pair<double, double>> abortTarget(std::int8_t mode) const;
   void superviseFailures(TimeUs now);
 
