@@ -1,5 +1,6 @@
 add_library(starfish_common STATIC
   bus.cpp channels.cpp chart.cpp geodesy.cpp clock.cpp component.cpp component_registry.cpp container.cpp diagnostics.cpp
+  numbers.cpp
   inbox.cpp lcm_bus.cpp log_recorder.cpp message.cpp mission_script.cpp request_reply.cpp scheduler.cpp
   state_machine.cpp threaded_runner.cpp vehicle_config.cpp xml_input.cpp)
 target_include_directories(starfish_common PUBLIC ${PROJECT_SOURCE_DIR})

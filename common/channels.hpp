@@ -1,59 +1,163 @@
 #pragma once
 #include <string>
 #include <string_view>
+#include <vector>
+
+#include <starfish/actuator_status_t.hpp>
+#include <starfish/altimeter_t.hpp>
+#include <starfish/attitude_t.hpp>
+#include <starfish/ballast_release_t.hpp>
+#include <starfish/battery_t.hpp>
+#include <starfish/component_command_t.hpp>
+#include <starfish/component_status_t.hpp>
+#include <starfish/depth_t.hpp>
+#include <starfish/dvl_t.hpp>
+#include <starfish/fin_cmd_t.hpp>
+#include <starfish/gps_fix_t.hpp>
+#include <starfish/ground_truth_t.hpp>
+#include <starfish/health_report_t.hpp>
+#include <starfish/imu_t.hpp>
+#include <starfish/leak_t.hpp>
+#include <starfish/leg_progress_t.hpp>
+#include <starfish/mission_command_t.hpp>
+#include <starfish/mission_path_t.hpp>
+#include <starfish/mission_state_t.hpp>
+#include <starfish/mission_tasks_t.hpp>
+#include <starfish/modem_frame_t.hpp>
+#include <starfish/nav_state_t.hpp>
+#include <starfish/obstacle_report_t.hpp>
+#include <starfish/operator_command_t.hpp>
+#include <starfish/payload_cmd_t.hpp>
+#include <starfish/plan_status_t.hpp>
+#include <starfish/power_cut_t.hpp>
+#include <starfish/reply_t.hpp>
+#include <starfish/request_t.hpp>
+#include <starfish/sim_clock_t.hpp>
+#include <starfish/sim_event_t.hpp>
+#include <starfish/sonar_scan_t.hpp>
+#include <starfish/temperature_t.hpp>
+#include <starfish/thruster_cmd_t.hpp>
 
 namespace starfish {
 
-// Channel names of the whole stack (documented in docs/channels.md). A vehicle's prefix
-// ("SF1_") lets two vehicles share one LCM network.
+// How a channel's messages survive a lost datagram between processes.
+enum class Delivery {
+  Periodic,      // samples or state sent at a rate: the next one replaces a lost one
+  Latched,       // sent once: the sender re-sends its last message every second until it sends a
+                 // newer one; receivers drop the repeats
+  Acknowledged,  // the sender repeats until the receiver's state shows it was acted on
+  RequestReply,  // the requester times out and may ask again
+  BestEffort,    // notes for the log and the summary; a lost one is not repaired
+};
+std::string_view nameOf(Delivery delivery);
+
+// What `starfish describe` prints about a channel.
+struct ChannelInfo {
+  std::string name;  // without the vehicle prefix; per-component families end in <NAME>
+  std::string type;
+  Delivery delivery;
+  std::string description;
+};
+
+// A channel's name and its message type together: subscribing or sending the wrong type on it
+// does not compile.
+template <class M>
+struct Channel {
+  using Message = M;
+  std::string_view name;
+  Delivery delivery;
+  std::string_view description;
+  ChannelInfo info() const { return {std::string(name), M::getTypeName(), delivery, std::string(description)}; }
+};
+
+// A family of per-component channels, e.g. C2_STATUS_<NAME>: one per component name.
+template <class M>
+struct ComponentChannel {
+  using Message = M;
+  std::string_view prefix;
+  Delivery delivery;
+  std::string_view description;
+  ChannelInfo info() const {
+    return {std::string(prefix) + "<NAME>", M::getTypeName(), delivery, std::string(description)};
+  }
+};
+
+// Every channel of the stack; docs/channels.md is generated from these and the components'
+// declarations (`starfish describe --channels --markdown`).
 namespace channel {
-inline constexpr std::string_view kDepth = "DEPTH";
-inline constexpr std::string_view kAltimeter = "ALTIMETER";
-inline constexpr std::string_view kAttitude = "ATTITUDE";
-inline constexpr std::string_view kImu = "IMU";
-inline constexpr std::string_view kDvl = "DVL";
-inline constexpr std::string_view kGps = "GPS";
-inline constexpr std::string_view kSonar = "FLS";
-inline constexpr std::string_view kLeak = "LEAK";
-inline constexpr std::string_view kTemperature = "TEMPERATURE";
-inline constexpr std::string_view kBattery = "BATTERY";
-inline constexpr std::string_view kThrusterCmd = "THRUSTER_CMD";
-inline constexpr std::string_view kFinCmd = "FIN_CMD";
-inline constexpr std::string_view kActuators = "ACTUATORS";
-inline constexpr std::string_view kBallastRelease = "BALLAST_RELEASE";
-inline constexpr std::string_view kPowerCut = "POWER_CUT";
-inline constexpr std::string_view kNavState = "NAV_STATE";
-inline constexpr std::string_view kOperatorCommand = "OPERATOR_COMMAND";
-inline constexpr std::string_view kMissionTasks = "MISSION_TASKS";
-inline constexpr std::string_view kMissionPath = "MISSION_PATH";
-inline constexpr std::string_view kMissionState = "MISSION_STATE";
-inline constexpr std::string_view kMissionCommand = "MISSION_COMMAND";
-inline constexpr std::string_view kPlanStatus = "PLAN_STATUS";
-inline constexpr std::string_view kLegProgress = "LEG_PROGRESS";
-inline constexpr std::string_view kObstacles = "OBSTACLES";
-inline constexpr std::string_view kPathObstacles = "PATH_OBSTACLES";
-inline constexpr std::string_view kHealth = "HEALTH";
-inline constexpr std::string_view kPayloadCmd = "PAYLOAD_CMD";
-inline constexpr std::string_view kModemTx = "MODEM_TX";
-inline constexpr std::string_view kModemRx = "MODEM_RX";
-inline constexpr std::string_view kSimClock = "SIM_CLOCK";
-inline constexpr std::string_view kGroundTruth = "SIM_TRUTH";
-inline constexpr std::string_view kEvents = "EVENTS";
-inline constexpr std::string_view kStatusPrefix = "C2_STATUS_";
-inline constexpr std::string_view kCommandPrefix = "C2_COMMAND_";
-inline constexpr std::string_view kRequestPrefix = "C2_REQUEST_";
-inline constexpr std::string_view kReplyPrefix = "C2_REPLY_";
+using D = Delivery;
+inline constexpr Channel<depth_t> kDepth{"DEPTH", D::Periodic, "pressure depth"};
+inline constexpr Channel<altimeter_t> kAltimeter{"ALTIMETER", D::Periodic, "altitude above the seabed"};
+inline constexpr Channel<attitude_t> kAttitude{"ATTITUDE", D::Periodic, "compass heading, pitch and roll"};
+inline constexpr Channel<imu_t> kImu{"IMU", D::Periodic, "body rates and accelerations"};
+inline constexpr Channel<dvl_t> kDvl{"DVL", D::Periodic, "velocity over ground (bottom lock) or through water"};
+inline constexpr Channel<gps_fix_t> kGps{"GPS", D::Periodic, "GPS fix at the surface"};
+inline constexpr Channel<sonar_scan_t> kSonar{"FLS", D::Periodic, "forward-looking sonar scan (thesis 3.5.1)"};
+inline constexpr Channel<leak_t> kLeak{"LEAK", D::Periodic, "leak detectors, one message per hull section"};
+inline constexpr Channel<temperature_t> kTemperature{"TEMPERATURE", D::Periodic, "internal temperature per section"};
+inline constexpr Channel<battery_t> kBattery{"BATTERY", D::Periodic, "battery gauge"};
+inline constexpr Channel<actuator_status_t> kActuators{"ACTUATORS", D::Periodic,
+                                                       "actuator feedback: thruster, rudder, elevator"};
+inline constexpr Channel<thruster_cmd_t> kThrusterCmd{"THRUSTER_CMD", D::Periodic,
+                                                      "thruster setpoint with its authority, re-sent every control tick"};
+inline constexpr Channel<fin_cmd_t> kFinCmd{"FIN_CMD", D::Periodic,
+                                            "rudder and elevator setpoints with their authority, every control tick"};
+inline constexpr Channel<ballast_release_t> kBallastRelease{"BALLAST_RELEASE", D::Latched,
+                                                            "drop the emergency ballast (irreversible)"};
+inline constexpr Channel<power_cut_t> kPowerCut{"POWER_CUT", D::Latched, "cut vehicle power (irreversible)"};
+inline constexpr Channel<nav_state_t> kNavState{"NAV_STATE", D::Periodic, "the Navigator's estimate of the vehicle"};
+inline constexpr Channel<operator_command_t> kOperatorCommand{
+    "OPERATOR_COMMAND", D::Acknowledged,
+    "operator command; acknowledged by MISSION_STATE.last_command_id, repeats are acted on once"};
+inline constexpr Channel<mission_tasks_t> kMissionTasks{"MISSION_TASKS", D::Latched, "the planned mission's tasks"};
+inline constexpr Channel<mission_path_t> kMissionPath{"MISSION_PATH", D::Latched, "the planned path, with its revision"};
+inline constexpr Channel<mission_state_t> kMissionState{"MISSION_STATE", D::Periodic,
+                                                        "the Captain's mission mode, on each change and at 1 Hz"};
+inline constexpr Channel<mission_command_t> kMissionCommand{
+    "MISSION_COMMAND", D::Latched, "the Captain's orders to the vehicle level: CONTINUE, ABORT with mode and target"};
+inline constexpr Channel<plan_status_t> kPlanStatus{"PLAN_STATUS", D::Latched,
+                                                    "after each START: the path found, or why not"};
+inline constexpr Channel<leg_progress_t> kLegProgress{"LEG_PROGRESS", D::Periodic,
+                                                      "progress along the path, waypoints reached"};
+inline constexpr Channel<obstacle_report_t> kObstacles{"OBSTACLES", D::Periodic, "obstacles detected"};
+inline constexpr Channel<obstacle_report_t> kPathObstacles{"PATH_OBSTACLES", D::Periodic, "obstacles on the path"};
+inline constexpr Channel<health_report_t> kHealth{"HEALTH", D::Periodic, "one health record per device"};
+inline constexpr Channel<payload_cmd_t> kPayloadCmd{"PAYLOAD_CMD", D::Latched, "payload orders"};
+inline constexpr Channel<modem_frame_t> kModemTx{"MODEM_TX", D::BestEffort, "frames to the acoustic modem"};
+inline constexpr Channel<modem_frame_t> kModemRx{"MODEM_RX", D::BestEffort, "frames from the acoustic modem"};
+inline constexpr Channel<sim_clock_t> kSimClock{"SIM_CLOCK", D::Periodic, "simulated time, every physics tick"};
+inline constexpr Channel<ground_truth_t> kGroundTruth{"SIM_TRUTH", D::Periodic,
+                                                      "ground truth, for evaluation only: never a C2 input"};
+inline constexpr Channel<sim_event_t> kEvents{"EVENTS", D::BestEffort, "notable events, for the log and the summary"};
+inline constexpr ComponentChannel<component_status_t> kStatus{
+    "C2_STATUS_", D::Periodic, "the component's state, on each transition and at 1 Hz"};
+inline constexpr ComponentChannel<component_command_t> kCommand{"C2_COMMAND_", D::Latched,
+                                                                "state-change orders to the component"};
+inline constexpr ComponentChannel<request_t> kRequest{"C2_REQUEST_", D::RequestReply, "GET requests to the component"};
+inline constexpr ComponentChannel<reply_t> kReply{"C2_REPLY_", D::RequestReply, "answers to the component's requests"};
 }  // namespace channel
 
+// Every channel above, for `starfish describe --channels`.
+std::vector<ChannelInfo> allChannels();
+
+// Turns channel descriptors into the names on the wire: the vehicle's prefix ("SF1_") lets two
+// vehicles share one LCM network.
 class Channels {
  public:
   explicit Channels(std::string prefix = "") : prefix_(std::move(prefix)) {}
-  std::string operator()(std::string_view base) const { return prefix_ + std::string(base); }
+  template <class M>
+  std::string operator()(const Channel<M>& channel) const {
+    return prefix_ + std::string(channel.name);
+  }
   // Per-component channels, e.g. C2_STATUS_SAFETY_OFFICER.
-  std::string of(std::string_view base, std::string_view component) const;
+  template <class M>
+  std::string of(const ComponentChannel<M>& family, std::string_view component) const {
+    return member(family.prefix, component);
+  }
   const std::string& prefix() const { return prefix_; }
 
  private:
+  std::string member(std::string_view prefix, std::string_view component) const;
   std::string prefix_;
 };
 

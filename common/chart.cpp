@@ -4,6 +4,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/numbers.hpp"
 #include "common/xml_input.hpp"
 
 namespace starfish {
@@ -21,9 +22,9 @@ std::vector<std::pair<std::string, std::string>> headerPairs(const std::string& 
 }
 
 bool parseDouble(const std::string& text, double& out) {
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return !text.empty() && *end == '\0';
+  const auto value = parseReal(text);
+  if (value) out = *value;
+  return value.has_value();
 }
 
 std::optional<ForbiddenZone> parseZone(const std::string& line, const std::string& file, int line_no, Diagnostics& out) {

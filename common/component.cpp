@@ -2,24 +2,45 @@
 
 #include <spdlog/spdlog.h>
 
-#include <starfish/component_command_t.hpp>
-#include <starfish/component_status_t.hpp>
+#include <algorithm>
 
 namespace starfish {
 namespace {
 constexpr TimeUs kStatusPeriod = kMicrosPerSecond;
+constexpr TimeUs kLatchPeriod = kMicrosPerSecond;  // how often a Latched message is re-sent
+
+void addOnce(std::vector<PortInfo>& ports, PortInfo port) {
+  const bool known = std::any_of(ports.begin(), ports.end(), [&](const PortInfo& p) {
+    return p.channel.name == port.channel.name && p.member == port.member;
+  });
+  if (!known) ports.push_back(std::move(port));
+}
+}  // namespace
+
+void ComponentInterface::subscribe(PortInfo port) { addOnce(subscribes, std::move(port)); }
+void ComponentInterface::publish(PortInfo port) { addOnce(publishes, std::move(port)); }
+
+C2Component::C2Component(std::string name, ComponentContext& context)
+    : name_(std::move(name)),
+      context_(context),
+      status_out_(*this, context.channels.of(channel::kStatus, name_), channel::kStatus.delivery),
+      events_out_(publishes(channel::kEvents)) {
+  interface_.publish({channel::kStatus.info(), name_});
+  subscribe(channel::kCommand, name_, [this](const component_command_t& command) { onCommand(command); });
 }
 
-C2Component::C2Component(std::string name, ComponentContext& context) : name_(std::move(name)), context_(context) {
-  context_.inbox.on<component_command_t>(
-      context_.channels.of(channel::kCommandPrefix, name_), [this](const component_command_t& command) {
-        if (command.event < 0 || command.event >= kEventCount) {
-          publishStatus("refused: unknown event " + std::to_string(command.event) + " from " + command.source);
-          return;
-        }
-        command_argument_ = command.argument;
-        apply(static_cast<Event>(command.event), command.source + ": " + command.reason);
-      });
+C2Component::~C2Component() { context_.inbox.forget(this); }
+
+void C2Component::onCommand(const component_command_t& command) {
+  // A Latched command is re-sent every second: one sent before this component existed was
+  // meant for its predecessor (e.g. the RESTART that rebuilt it).
+  if (command.utime < born_) return;
+  if (command.event < 0 || command.event >= kEventCount) {
+    publishStatus("refused: unknown event " + std::to_string(command.event) + " from " + command.source);
+    return;
+  }
+  command_argument_ = command.argument;
+  apply(static_cast<Event>(command.event), command.source + ": " + command.reason);
 }
 
 bool C2Component::apply(Event event, const std::string& reason) {
@@ -37,12 +58,19 @@ bool C2Component::apply(Event event, const std::string& reason) {
                              std::string(nameOf(event)) + " (" + reason + ")";
   spdlog::info("[{:.3f}] {}: {}", toSeconds(now_), name_, detail);
   publishStatus(detail);
+  if (event == Event::Reset || event == Event::Restart) clear();
+  if (event == Event::Restart) wants_rebuild_ = true;
   entered(from, event);
   return true;
 }
 
-void C2Component::tick(TimeUs now) {
+void C2Component::beginTick(TimeUs now) {
   now_ = now;
+  if (born_ < 0) born_ = now;
+}
+
+void C2Component::tick(TimeUs now) {
+  beginTick(now);
   switch (state_) {
     case State::Init: initialise(now); break;
     case State::Standby: standby(now); break;
@@ -53,18 +81,38 @@ void C2Component::tick(TimeUs now) {
     case State::Stop: stopped(now); break;
   }
   if (now_ >= next_status_) publishStatus(last_detail_);
+  resendLatched();
+}
+
+void C2Component::publish(const std::string& channel, std::shared_ptr<const AnyMessage> message, Delivery delivery) {
+  if (delivery == Delivery::Latched) latched_[channel] = Latched{message, now_};
+  context_.bus.publish(channel, std::move(message));
+}
+
+void C2Component::resendLatched() {
+  for (auto& [channel, latched] : latched_) {
+    if (now_ - latched.sent < kLatchPeriod) continue;
+    latched.sent = now_;
+    context_.bus.publish(channel, latched.message);
+  }
+}
+
+void C2Component::event(const std::string& text) {
+  sim_event_t e{};
+  e.source = name_;
+  e.event = text;
+  events_out_.send(std::move(e));
 }
 
 void C2Component::publishStatus(const std::string& detail) {
   component_status_t status;
-  status.utime = now_;
   status.name = name_;
   status.state = static_cast<std::int8_t>(state_);
   status.detail = detail;
   status.sequence = status_sequence_++;
   last_detail_ = detail;
   next_status_ = now_ + kStatusPeriod;
-  context_.bus.send(context_.channels.of(channel::kStatusPrefix, name_), status);
+  status_out_.send(std::move(status));
 }
 
 }  // namespace starfish

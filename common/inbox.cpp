@@ -1,11 +1,39 @@
 #include "common/inbox.hpp"
 
+#include <algorithm>
 #include <spdlog/spdlog.h>
 
 namespace starfish {
+namespace {
+
+// FNV-1a: a content hash of the encoded message, to recognise a re-sent Latched message.
+std::uint64_t contentHash(const std::vector<std::uint8_t>& bytes) {
+  std::uint64_t hash = 14695981039346656037ULL;
+  for (std::uint8_t b : bytes) hash = (hash ^ b) * 1099511628211ULL;
+  return hash;
+}
+
+}  // namespace
+
 void Inbox::push(const std::string& channel, std::shared_ptr<const AnyMessage> message) {
   std::lock_guard lock(mutex_);
   queue_.emplace_back(channel, std::move(message));
+}
+
+void Inbox::forget(const void* owner) {
+  for (auto& [channel, route] : routes_)
+    std::erase_if(route.handlers, [owner](const Handler& h) { return h.owner == owner; });
+}
+
+bool Inbox::isRepeat(Route& route, const AnyMessage& message) {
+  const std::uint64_t hash = contentHash(message.encode());
+  if (std::find(route.recent.begin(), route.recent.end(), hash) != route.recent.end()) {
+    ++repeats_dropped_;
+    return true;
+  }
+  route.recent.push_back(hash);
+  if (route.recent.size() > kRepeatMemory) route.recent.pop_front();
+  return false;
 }
 
 std::size_t Inbox::drain() {
@@ -15,9 +43,11 @@ std::size_t Inbox::drain() {
     batch.swap(queue_);
   }
   for (const auto& [channel, message] : batch) {
-    auto it = handlers_.find(channel);
-    if (it == handlers_.end()) continue;
-    for (const auto& handler : it->second) handler(*message);
+    auto it = routes_.find(channel);
+    if (it == routes_.end()) continue;
+    Route& route = it->second;
+    if (route.drops_repeats && isRepeat(route, *message)) continue;
+    for (const Handler& handler : route.handlers) handler.call(*message);
   }
   return batch.size();
 }

@@ -5,8 +5,13 @@
 
 namespace starfish {
 
-Requester::Requester(std::string self, ComponentContext& context) : self_(std::move(self)), context_(context) {
-  context_.inbox.on<reply_t>(context_.channels.of(channel::kReplyPrefix, self_), [this](const reply_t& reply) {
+Requester::Requester(std::string self, ComponentContext& context, ComponentInterface* declare)
+    : self_(std::move(self)), context_(context) {
+  if (declare) {
+    declare->subscribe({channel::kReply.info(), self_});
+    declare->publish({channel::kRequest.info(), "the asked component"});
+  }
+  context_.inbox.on<reply_t>(context_.channels.of(channel::kReply, self_), [this](const reply_t& reply) {
     auto it = pending_.find(reply.correlation_id);
     if (it == pending_.end()) return;  // late reply to a request that already timed out
     Reply result;
@@ -19,7 +24,7 @@ Requester::Requester(std::string self, ComponentContext& context) : self_(std::m
     auto done = std::move(it->second.done);
     pending_.erase(it);
     done(result);
-  });
+  }, channel::kReply.delivery, this);
 }
 
 void Requester::ask(const std::string& target, const std::string& topic, TimeUs now, TimeUs timeout,
@@ -31,7 +36,7 @@ void Requester::ask(const std::string& target, const std::string& topic, TimeUs 
   request.target = target;
   request.topic = topic;
   pending_[request.correlation_id] = Pending{now + timeout, std::move(done)};
-  context_.bus.send(context_.channels.of(channel::kRequestPrefix, target), request);
+  context_.bus.send(context_.channels.of(channel::kRequest, target), request);
 }
 
 void Requester::expire(TimeUs now) {
@@ -46,8 +51,13 @@ void Requester::expire(TimeUs now) {
   }
 }
 
-Responder::Responder(std::string self, ComponentContext& context) : self_(std::move(self)), context_(context) {
-  context_.inbox.on<request_t>(context_.channels.of(channel::kRequestPrefix, self_), [this](const request_t& request) {
+Responder::Responder(std::string self, ComponentContext& context, ComponentInterface* declare)
+    : self_(std::move(self)), context_(context) {
+  if (declare) {
+    declare->subscribe({channel::kRequest.info(), self_});
+    declare->publish({channel::kReply.info(), "the requester"});
+  }
+  context_.inbox.on<request_t>(context_.channels.of(channel::kRequest, self_), [this](const request_t& request) {
     reply_t reply;
     reply.utime = request.utime;
     reply.correlation_id = request.correlation_id;
@@ -63,8 +73,8 @@ Responder::Responder(std::string self, ComponentContext& context) : self_(std::m
       reply.status = reply_t::UNAVAILABLE;
     }
     reply.size = static_cast<std::int32_t>(reply.payload.size());
-    context_.bus.send(context_.channels.of(channel::kReplyPrefix, request.requester), reply);
-  });
+    context_.bus.send(context_.channels.of(channel::kReply, request.requester), reply);
+  }, channel::kRequest.delivery, this);
 }
 
 }  // namespace starfish

@@ -25,7 +25,11 @@ struct Reply {
 // Request side: asks a named component for a topic and calls back exactly once.
 class Requester {
  public:
-  Requester(std::string self, ComponentContext& context);
+  // `declare`, when given, records the request and reply channels in a component's interface.
+  Requester(std::string self, ComponentContext& context, ComponentInterface* declare = nullptr);
+  ~Requester() { context_.inbox.forget(this); }
+  Requester(const Requester&) = delete;
+  Requester& operator=(const Requester&) = delete;
   void ask(const std::string& target, const std::string& topic, TimeUs now, TimeUs timeout,
            std::function<void(const Reply&)> done);
   // Fails every request whose deadline has passed; call on each tick.
@@ -46,7 +50,10 @@ class Requester {
 // Serving side: the thesis's GET method, answering requests by topic.
 class Responder {
  public:
-  Responder(std::string self, ComponentContext& context);
+  Responder(std::string self, ComponentContext& context, ComponentInterface* declare = nullptr);
+  ~Responder() { context_.inbox.forget(this); }
+  Responder(const Responder&) = delete;
+  Responder& operator=(const Responder&) = delete;
 
   template <class M>
   void serve(const std::string& topic, std::function<std::optional<M>()> get) {

@@ -1,10 +1,11 @@
 #include "common/vehicle_config.hpp"
 
+#include <algorithm>
 #include <cmath>
-#include <cstdlib>
 #include <filesystem>
 
 #include "common/channels.hpp"
+#include "common/numbers.hpp"
 #include "common/xml_input.hpp"
 
 namespace starfish {
@@ -76,23 +77,81 @@ std::optional<ContainerConfig> readContainer(const XMLElement& element, const st
 ComponentSettings::ComponentSettings(std::string file, int line, std::map<std::string, std::string> values)
     : file_(std::move(file)), line_(line), values_(std::move(values)) {}
 
-double ComponentSettings::number(const std::string& key, double fallback) const {
-  read_.insert(key);
-  auto it = values_.find(key);
-  if (it == values_.end()) return fallback;
-  char* end = nullptr;
-  const double value = std::strtod(it->second.c_str(), &end);
-  if (it->second.empty() || *end != '\0' || !std::isfinite(value)) {
-    invalid(key + "='" + it->second + "' is not a finite number");
-    return fallback;
-  }
-  return value;
+const std::string* ComponentSettings::lookup(const ParameterSpec& spec) const {
+  read_.insert(spec.name);
+  const bool known = std::any_of(declared_.begin(), declared_.end(),
+                                 [&](const ParameterSpec& d) { return d.name == spec.name; });
+  if (!known) declared_.push_back(spec);
+  auto it = values_.find(spec.name);
+  return it == values_.end() ? nullptr : &it->second;
 }
 
-std::string ComponentSettings::text(const std::string& key, const std::string& fallback) const {
-  read_.insert(key);
-  auto it = values_.find(key);
-  return it == values_.end() ? fallback : it->second;
+namespace {
+std::string rangeText(double minimum, double maximum, std::string_view unit) {
+  std::string text = "[" + formatNumber(minimum) + ", " + formatNumber(maximum) + "]";
+  return unit.empty() ? text : text + " " + std::string(unit);
+}
+}  // namespace
+
+double ComponentSettings::real(const RealParameter& p) const {
+  ParameterSpec spec{std::string(p.name), ParameterSpec::Kind::Real, std::string(p.unit), formatNumber(p.fallback),
+                     p.minimum, p.maximum, {}, std::string(p.description)};
+  const std::string* value = lookup(spec);
+  if (value == nullptr) return p.fallback;
+  const auto parsed = parseReal(*value);
+  if (!parsed) invalid(spec.name + "='" + *value + "' is not a finite number");
+  else if (*parsed < p.minimum || *parsed > p.maximum)
+    invalid(spec.name + "=" + *value + " is out of range " + rangeText(p.minimum, p.maximum, p.unit));
+  else return *parsed;
+  return p.fallback;
+}
+
+std::int64_t ComponentSettings::integer(const IntegerParameter& p) const {
+  ParameterSpec spec{std::string(p.name), ParameterSpec::Kind::Integer, std::string(p.unit), std::to_string(p.fallback),
+                     static_cast<double>(p.minimum), static_cast<double>(p.maximum), {}, std::string(p.description)};
+  const std::string* value = lookup(spec);
+  if (value == nullptr) return p.fallback;
+  const auto parsed = parseInteger(*value);
+  if (!parsed) invalid(spec.name + "='" + *value + "' is not an integer");
+  else if (*parsed < p.minimum || *parsed > p.maximum)
+    invalid(spec.name + "=" + *value + " is out of range " +
+            rangeText(static_cast<double>(p.minimum), static_cast<double>(p.maximum), p.unit));
+  else return *parsed;
+  return p.fallback;
+}
+
+std::string ComponentSettings::choice(const ChoiceParameter& p) const {
+  ParameterSpec spec{std::string(p.name), ParameterSpec::Kind::Choice, "", std::string(p.choices.front()), 0, 0, {},
+                     std::string(p.description)};
+  std::string options;
+  for (std::string_view c : p.choices) {
+    spec.choices.emplace_back(c);
+    options += (options.empty() ? "" : ", ") + std::string(c);
+  }
+  const std::string* value = lookup(spec);
+  if (value == nullptr) return spec.default_text;
+  if (std::find(spec.choices.begin(), spec.choices.end(), *value) != spec.choices.end()) return *value;
+  invalid(spec.name + "='" + *value + "' is not one of " + options);
+  return spec.default_text;
+}
+
+std::string ComponentSettings::path(const PathParameter& p) const {
+  ParameterSpec spec{std::string(p.name), ParameterSpec::Kind::Path, "", std::string(p.fallback), 0, 0, {},
+                     std::string(p.description)};
+  const std::string* value = lookup(spec);
+  return resolveFrom(file_, value ? *value : spec.default_text);
+}
+
+std::string ComponentSettings::text(const TextParameter& p) const {
+  ParameterSpec spec{std::string(p.name), ParameterSpec::Kind::Text, "", std::string(p.fallback), 0, 0, {},
+                     std::string(p.description)};
+  const std::string* value = lookup(spec);
+  return value ? *value : spec.default_text;
+}
+
+std::string resolveFrom(const std::string& file, const std::string& path) {
+  if (path.empty() || std::filesystem::path(path).is_absolute() || file.empty()) return path;
+  return (std::filesystem::path(file).parent_path() / path).string();
 }
 
 void ComponentSettings::report(const std::string& component, Diagnostics& out) const {
@@ -143,10 +202,7 @@ std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const s
   reader.warnUnknownAttributes();
   if (!config.channel_prefix.empty() && !isValidChannelName(config.channel_prefix))
     reader.error("attribute 'channel_prefix' must use only A-Z, 0-9 and _");
-  if (!config.mission_script.empty()) {
-    std::filesystem::path script(config.mission_script);
-    if (script.is_relative()) config.mission_script = (std::filesystem::path(file).parent_path() / script).string();
-  }
+  config.mission_script = resolveFrom(file, config.mission_script);
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string name = e->Name();
     if (name == "limits") {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "common/diagnostics.hpp"
+#include "common/parameters.hpp"
 
 namespace starfish {
 
@@ -22,27 +23,41 @@ struct VehicleLimits {
   double minimum_battery_fraction = 0.1;
 };
 
-// A component's own settings: XML attributes read on demand, so unread ones can be reported.
+// A component's own settings: XML attributes read through declarations (common/parameters.hpp),
+// so every value is checked against its kind and range, unread keys can be reported, and
+// `starfish describe` can list what a component accepts.
 class ComponentSettings {
  public:
   ComponentSettings() = default;
   ComponentSettings(std::string file, int line, std::map<std::string, std::string> values);
-  double number(const std::string& key, double fallback) const;
-  std::string text(const std::string& key, const std::string& fallback) const;
+  double real(const RealParameter& parameter) const;
+  std::int64_t integer(const IntegerParameter& parameter) const;
+  std::string choice(const ChoiceParameter& parameter) const;
+  // "" stays ""; a relative path is taken from the configuration file's folder.
+  std::string path(const PathParameter& parameter) const;
+  std::string text(const TextParameter& parameter) const;
   bool has(const std::string& key) const { return values_.contains(key); }
   void set(const std::string& key, const std::string& value) { values_[key] = value; }
   // A value that parsed but makes no sense; reported as an error at the component's line.
   void invalid(const std::string& message) const { bad_.push_back(message); }
-  // FILE:LINE warnings for keys nobody read, errors for values that failed to parse.
+  // FILE:LINE warnings for keys nobody read, errors for values that failed their declaration.
   void report(const std::string& component, Diagnostics& out) const;
+  const std::vector<ParameterSpec>& declared() const { return declared_; }
+  const std::string& file() const { return file_; }
 
  private:
+  const std::string* lookup(const ParameterSpec& spec) const;
+
   std::string file_;
   int line_ = 0;
   std::map<std::string, std::string> values_;
   mutable std::set<std::string> read_;
   mutable std::vector<std::string> bad_;
+  mutable std::vector<ParameterSpec> declared_;
 };
+
+// A path named in `file` (a configuration or script), taken from the file's folder when relative.
+std::string resolveFrom(const std::string& file, const std::string& path);
 
 struct ComponentConfig {
   std::string type;

@@ -1,5 +1,7 @@
 #include "common/xml_input.hpp"
 
+#include "common/numbers.hpp"
+
 #include <algorithm>
 #include <cerrno>
 #include <cmath>
@@ -75,32 +77,19 @@ const char* XmlElementReader::raw(const char* name, bool required) {
 std::optional<double> XmlElementReader::number(const char* name, bool required) {
   const char* value = raw(name, required);
   if (value == nullptr) return std::nullopt;
-  const std::string text = trimmed(value);
-  char* end = nullptr;
-  errno = 0;
-  const double parsed = std::strtod(text.c_str(), &end);
-  if (text.empty() || end != text.c_str() + text.size()) {
-    error(std::string("attribute '") + name + "' is not a number: '" + value + "'");
-    return std::nullopt;
-  }
-  if (!std::isfinite(parsed) || errno == ERANGE) {
-    error(std::string("attribute '") + name + "' is not a finite number: '" + value + "'");
-    return std::nullopt;
-  }
+  bool not_finite = false;
+  const auto parsed = parseReal(value, &not_finite);
+  if (!parsed)
+    error(std::string("attribute '") + name + (not_finite ? "' is not a finite number: '" : "' is not a number: '") +
+          value + "'");
   return parsed;
 }
 
 std::optional<long> XmlElementReader::integer(const char* name, bool required) {
   const char* value = raw(name, required);
   if (value == nullptr) return std::nullopt;
-  const std::string text = trimmed(value);
-  char* end = nullptr;
-  errno = 0;
-  const long parsed = std::strtol(text.c_str(), &end, 10);
-  if (text.empty() || end != text.c_str() + text.size() || errno == ERANGE) {
-    error(std::string("attribute '") + name + "' is not an integer: '" + value + "'");
-    return std::nullopt;
-  }
+  const auto parsed = parseInteger(value);
+  if (!parsed) error(std::string("attribute '") + name + "' is not an integer: '" + value + "'");
   return parsed;
 }
 

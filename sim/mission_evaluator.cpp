@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/numbers.hpp"
+
 namespace starfish::sim {
 namespace {
 
@@ -13,8 +15,6 @@ double segmentDistance(double px, double py, double ax, double ay, double bx, do
   const double t = length2 > 0 ? std::clamp(((px - ax) * dx + (py - ay) * dy) / length2, 0.0, 1.0) : 0.0;
   return std::hypot(px - (ax + t * dx), py - (ay + t * dy));
 }
-
-double wrap(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 
 }  // namespace
 
@@ -58,16 +58,14 @@ void MissionEvaluator::onProgress(const leg_progress_t& p) {
   if (keeping && (!was_keeping || episodes_.empty() || episodes_.back().waypoint != p.waypoint))
     episodes_.push_back({p.waypoint, t, t});
   if (keeping) episodes_.back().end_s = t;
+  // Waypoints are reached in order, so this path's first waypoints_reached ones are behind it.
+  for (int w = 0; w < p.waypoints_reached; ++w)
+    if (std::find(reached_.begin(), reached_.end(), w) == reached_.end()) reached_.push_back(w);
   progress_ = p;
 }
 
 void MissionEvaluator::onEvent(const sim_event_t& e) {
   events_.push_back({toSeconds(e.utime), e.source, e.event});
-  const std::string prefix = "waypoint ";
-  if (e.event.rfind(prefix, 0) == 0 && e.event.find(" reached") != std::string::npos) {
-    const int index = std::atoi(e.event.c_str() + prefix.size());
-    if (std::find(reached_.begin(), reached_.end(), index) == reached_.end()) reached_.push_back(index);
-  }
 }
 
 void MissionEvaluator::onTruth(const ground_truth_t& truth) {
@@ -84,8 +82,8 @@ void MissionEvaluator::onTruth(const ground_truth_t& truth) {
     cross_track_sum_sq_ += d * d;
     cross_track_max_ = std::max(cross_track_max_, d);
     ++cross_track_samples_;
-    bearing_error_sum_ += std::abs(wrap(progress_->bearing_setpoint_rad - truth.euler_rad[2]));
-    if (last_heading_) turn_per_waypoint_[progress_->waypoint] += std::abs(wrap(truth.euler_rad[2] - *last_heading_));
+    bearing_error_sum_ += std::abs(wrapAngle(progress_->bearing_setpoint_rad - truth.euler_rad[2]));
+    if (last_heading_) turn_per_waypoint_[progress_->waypoint] += std::abs(wrapAngle(truth.euler_rad[2] - *last_heading_));
     last_heading_ = truth.euler_rad[2];
     ++bearing_samples_;
     return;

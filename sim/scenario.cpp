@@ -4,15 +4,16 @@
 #include <cstdlib>
 #include <sstream>
 
+#include "common/numbers.hpp"
 #include "sensors.hpp"
 
 namespace starfish::sim {
 namespace {
 
 bool number(const std::string& text, double& out) {
-  char* end = nullptr;
-  out = std::strtod(text.c_str(), &end);
-  return !text.empty() && *end == '\0' && std::isfinite(out);
+  const auto value = parseReal(text);
+  if (value) out = *value;
+  return value.has_value();
 }
 
 std::optional<std::vector<double>> numbers(const std::string& text, std::size_t count, const char* what,

@@ -61,11 +61,11 @@ void SensorSuite::setNoiseFactor(const std::string& sensor, double factor) { sen
 double SensorSuite::noise(Sensor& sensor, double sigma) { return sigma * sensor.noise_factor * normal_(sensor.rng); }
 
 template <class M>
-void SensorSuite::publish(Sensor& sensor, std::string_view channel, M message, TimeUs now, const Emit& emit) {
+void SensorSuite::publish(Sensor& sensor, const Channel<M>& channel, M message, TimeUs now, const Emit& emit) {
   if (sensor.stuck && sensor.last.has_value()) message = std::any_cast<M>(sensor.last);
   else sensor.last = message;
   message.utime = now;
-  emit(channel, AnyMessage::of(std::move(message)));
+  emit(channel.name, AnyMessage::of(std::move(message)));
 }
 
 void SensorSuite::sample(TimeUs now, const SensedWorld& w, const Environment& env, const Emit& emit) {
@@ -171,7 +171,7 @@ void SensorSuite::sample(TimeUs now, const SensedWorld& w, const Environment& en
       m.measured = on ? measured : 0.0;
       m.current_a = on ? current : 0.0;
       m.valid = on;
-      emit(channel::kActuators, AnyMessage::of(m));
+      emit(channel::kActuators.name, AnyMessage::of(m));
     };
     actuator("thruster", w.thruster_command_percent, w.thruster_measured_percent, w.thruster_current_a);
     actuator("rudder", w.rudder_command_rad, w.rudder_rad, 0.3);

@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "common/channels.hpp"
 #include "common/geodesy.hpp"
 #include "common/message.hpp"
 #include "common/time.hpp"
@@ -67,7 +68,7 @@ class SensorSuite {
   };
   double noise(Sensor& sensor, double sigma);
   template <class M>
-  void publish(Sensor& sensor, std::string_view channel, M message, TimeUs now, const Emit& emit);
+  void publish(Sensor& sensor, const Channel<M>& channel, M message, TimeUs now, const Emit& emit);
   void sampleFls(Sensor& s, TimeUs now, const SensedWorld& world, const Environment& environment, const Emit& emit);
 
   const LocalFrame& frame_;

@@ -59,7 +59,7 @@ void SimWorld::event(const Emit& emit, const std::string& text) {
   e.utime = now_;
   e.source = "sim";
   e.event = text;
-  emit(channel::kEvents, AnyMessage::of(e));
+  emit(channel::kEvents.name, AnyMessage::of(e));
 }
 
 void SimWorld::injectFaults(const Emit& emit) {

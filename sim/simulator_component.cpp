@@ -6,7 +6,7 @@
 #include <starfish/sim_clock_t.hpp>
 #include <starfish/thruster_cmd_t.hpp>
 
-#include <filesystem>
+#include <limits>
 
 #include "sim_world.hpp"
 
@@ -21,11 +21,16 @@ class SimulatorComponent final : public C2Component {
  public:
   SimulatorComponent(const std::string& name, ComponentContext& context, SimSettings settings, double warp)
       : C2Component(name, context), world_(std::move(settings)), warp_(warp) {
-    subscribe<thruster_cmd_t>(channel::kThrusterCmd, [this](const thruster_cmd_t& m) { world_.commandThruster(m.percent); });
-    subscribe<fin_cmd_t>(channel::kFinCmd, [this](const fin_cmd_t& m) { world_.commandFins(m.rudder_rad, m.elevator_rad); });
-    subscribe<ballast_release_t>(channel::kBallastRelease,
-                                 [this](const ballast_release_t& m) { world_.releaseBallast(m.source + ": " + m.reason); });
-    subscribe<power_cut_t>(channel::kPowerCut, [this](const power_cut_t& m) { world_.cutPower(m.source + ": " + m.reason); });
+    subscribe(channel::kThrusterCmd, [this](const thruster_cmd_t& m) { world_.commandThruster(m.percent); });
+    subscribe(channel::kFinCmd, [this](const fin_cmd_t& m) { world_.commandFins(m.rudder_rad, m.elevator_rad); });
+    subscribe(channel::kBallastRelease, [this](const ballast_release_t& m) { world_.releaseBallast(m.source + ": " + m.reason); });
+    subscribe(channel::kPowerCut, [this](const power_cut_t& m) { world_.cutPower(m.source + ": " + m.reason); });
+    // The sensor suite emits by name; these are the channels it uses.
+    for (const ChannelInfo& sensor :
+         {channel::kDepth.info(), channel::kAltimeter.info(), channel::kAttitude.info(), channel::kImu.info(),
+          channel::kDvl.info(), channel::kGps.info(), channel::kSonar.info(), channel::kLeak.info(),
+          channel::kTemperature.info(), channel::kBattery.info(), channel::kActuators.info()})
+      declarations().publish({sensor, ""});
   }
 
  protected:
@@ -38,57 +43,63 @@ class SimulatorComponent final : public C2Component {
   void suspended(TimeUs now) override { simulate(now); }
   void failed(TimeUs now) override { simulate(now); }
   void aborting(TimeUs now) override { simulate(now); }
+  // RESET keeps the world: the sea and the vehicle in it are not the simulator's own data.
+  // RESTART rebuilds it from its settings, which starts a new run (docs/component-model.md).
 
  private:
   void simulate(TimeUs now) {
     auto& ctx = context();
     world_.advanceTo(now, [&ctx](std::string_view channel, std::shared_ptr<const AnyMessage> message) {
-      ctx.bus.publish(ctx.channels(channel), std::move(message));
+      ctx.bus.publish(ctx.channels.prefix() + std::string(channel), std::move(message));
     });
     sim_clock_t clock{};
-    clock.utime = world_.now();
     clock.warp = warp_;
-    ctx.bus.send(ctx.channels(channel::kSimClock), clock);
+    clock_out_.sendAt(world_.now(), clock);
     if (world_.now() >= next_truth_) {
       next_truth_ = world_.now() + kTruthPeriod;
-      ctx.bus.send(ctx.channels(channel::kGroundTruth), world_.truth());
+      truth_out_.sendAt(world_.now(), world_.truth());
     }
   }
 
   SimWorld world_;
   double warp_;
   TimeUs next_truth_ = 0;
+  Output<sim_clock_t> clock_out_ = publishes(channel::kSimClock);
+  Output<ground_truth_t> truth_out_ = publishes(channel::kGroundTruth);
 };
 
 // Reads the component's settings into SimSettings; problems are reported as configuration errors.
 SimSettings settingsFrom(const ComponentSettings& s, const VehicleConfig& config) {
   SimSettings settings;
   std::string error;
-  std::string chart = s.text("chart", "");
-  if (!chart.empty() && std::filesystem::path(chart).is_relative())
-    chart = (std::filesystem::path(config.file).parent_path() / chart).string();
+  const std::string chart = s.path({"chart", "", "seabed chart (docs/charts.md); none: a flat seabed"});
+  const double seabed_depth = s.real({"seabed_depth", "m", 50, 0.5, 11000, "flat seabed depth when no chart is given"});
   if (!chart.empty()) {
     Diagnostics d;
     if (auto loaded = Chart::load(chart, d)) settings.chart = std::move(*loaded);
     for (const auto& item : d.all()) s.invalid("chart: " + item.str());
   } else {
-    settings.chart = Chart::flat(s.number("seabed_depth", 50));
+    settings.chart = Chart::flat(seabed_depth);
   }
-  if (auto current = parseCurrent(s.text("current", "0@0"), error)) settings.current = *current;
+  if (auto current = parseCurrent(s.text({"current", "0@0", "sea current as KNOTS@BEARING_DEG"}), error))
+    settings.current = *current;
   else s.invalid(error);
-  settings.current.variation_m_s = s.number("current_variation", 0);
-  if (auto start = parseStartPose(s.text("start", "0,0,0,0"), error)) settings.start = *start;
+  settings.current.variation_m_s =
+      s.real({"current_variation", "m/s", 0, 0, 2, "Gauss-Markov variation of the current"});
+  if (auto start = parseStartPose(s.text({"start", "0,0,0,0", "start pose as X,Y,Z,HEADING_DEG (z up)"}), error))
+    settings.start = *start;
   else s.invalid(error);
-  for (const std::string& text : splitList(s.text("obstacles", ""), ';')) {
+  for (const std::string& text : splitList(s.text({"obstacles", "", "X,Y,RADIUS,HEIGHT;..."}), ';')) {
     if (auto o = parseObstacle(text, error)) settings.obstacles.push_back(*o);
     else s.invalid(error);
   }
-  for (const std::string& text : splitList(s.text("faults", ""), ';')) {
+  for (const std::string& text : splitList(s.text({"faults", "", "KIND[:ARG]@T;... (docs/simulator.md)"}), ';')) {
     if (auto f = parseFault(text, error)) settings.faults.push_back(*f);
     else s.invalid(error);
   }
-  settings.seed = static_cast<std::uint64_t>(s.number("seed", 1));
-  settings.physics_hz = s.number("physics_hz", 50);
+  settings.seed = static_cast<std::uint64_t>(
+      s.integer({"seed", "", 1, 0, std::numeric_limits<std::int64_t>::max(), "random seed of sensors and current"}));
+  settings.physics_hz = s.real({"physics_hz", "Hz", 50, 10, 1000, "physics step rate"});
   settings.max_fin_deg = config.limits.maximum_fin_deg;
   return settings;
 }
@@ -101,10 +112,14 @@ std::unique_ptr<C2Component> makeSimulatorComponent(const std::string& name, Com
 }
 
 void registerSimComponents(ComponentRegistry& registry) {
-  registry.add("Simulator", [](const std::string& name, ComponentContext& context, const ComponentSettings& s,
-                               const VehicleConfig& config) -> std::unique_ptr<C2Component> {
-    return makeSimulatorComponent(name, context, settingsFrom(s, config), s.number("warp", 0));
-  });
+  registry.add("Simulator",
+               "the simulated vehicle and sea: ODE hull, current, chart seabed, sensors with faults; drives SIM_CLOCK",
+               [](const std::string& name, ComponentContext& context, const ComponentSettings& s,
+                  const VehicleConfig& config) -> std::unique_ptr<C2Component> {
+                 SimSettings settings = settingsFrom(s, config);
+                 const double warp = s.real({"warp", "", 0, 0, 1e6, "reported on SIM_CLOCK; the runner sets the pace"});
+                 return makeSimulatorComponent(name, context, std::move(settings), warp);
+               });
 }
 
 }  // namespace starfish::sim

@@ -108,8 +108,12 @@ TEST_SUITE("test_captain") {
     stuck.captain.onProgress(q);
     orders = stuck.captain.tick(kMicrosPerSecond);
     CHECK(stuck.captain.missionState().mode == +mission_state_t::ABORTING);
-    CHECK(ordered(orders, "Path_Executor", Event::Abort));
+    CHECK(stuck.captain.missionState().cause == +mission_state_t::CAUSE_NO_PROGRESS);
+    // The abort and its target reach the Path_Executor in one MISSION_COMMAND, not as a second order.
+    CHECK_FALSE(ordered(orders, "Path_Executor", Event::Abort));
+    CHECK(ordered(orders, "Task_Planner", Event::Abort));
     REQUIRE(orders.mission.size() == 1);
+    CHECK(orders.mission[0].command == +mission_command_t::ABORT);
     CHECK(orders.mission[0].abort_mode == +mission_state_t::ABORT_IMMEDIATE);
 
     Fixture late;
@@ -118,6 +122,7 @@ TEST_SUITE("test_captain") {
     CHECK(late.captain.missionState().mode == +mission_state_t::RUNNING);
     late.captain.tick(601 * kMicrosPerSecond);
     CHECK(late.captain.missionState().reason == "mission time-out");
+    CHECK(late.captain.missionState().cause == +mission_state_t::CAUSE_TIMEOUT);
     // The abort ends when the Path_Executor has surfaced and is back in STANDBY.
     late.captain.onStatus("Path_Executor", State::Abort);
     late.captain.onStatus("Path_Executor", State::Standby);
@@ -153,5 +158,39 @@ TEST_SUITE("test_captain") {
     f.captain.tick(3 * kMicrosPerSecond);
     CHECK(f.captain.missionState().mode == +mission_state_t::ABORTING);
     CHECK(f.captain.missionState().reason == "Navigator keeps failing");
+  }
+
+  TEST_CASE("after an operator STOP, a new START restarts the stopped components and then starts") {
+    Fixture f;
+    f.startAndPlan();
+    f.captain.onOperator(command(operator_command_t::STOP, 2), kMicrosPerSecond);
+    auto orders = f.captain.tick(kMicrosPerSecond);
+    CHECK(ordered(orders, "Path_Executor", Event::Stop));
+    CHECK(f.captain.missionState().mode == +mission_state_t::IDLE);
+    CHECK(f.captain.missionState().cause == +mission_state_t::CAUSE_OPERATOR);
+    f.captain.onStatus("Path_Executor", State::Stop);
+    f.captain.onStatus("Task_Planner", State::Standby);
+
+    f.captain.onOperator(command(operator_command_t::START, 3, 1), 2 * kMicrosPerSecond);
+    orders = f.captain.tick(2 * kMicrosPerSecond);
+    CHECK(ordered(orders, "Path_Executor", Event::Restart));
+    CHECK_FALSE(ordered(orders, "Task_Planner", Event::Start));
+    // Ordered once, not on every tick while it comes back.
+    CHECK_FALSE(ordered(f.captain.tick(2 * kMicrosPerSecond + 200'000), "Path_Executor", Event::Restart));
+    f.captain.onStatus("Path_Executor", State::Init);
+    f.captain.onStatus("Path_Executor", State::Standby);
+    orders = f.captain.tick(3 * kMicrosPerSecond);
+    CHECK(ordered(orders, "Task_Planner", Event::Start));
+    CHECK(f.captain.missionState().mode == +mission_state_t::RUNNING);
+  }
+
+  TEST_CASE("START is refused while a mission runs and after an emergency") {
+    Fixture f;
+    f.startAndPlan();
+    f.captain.onOperator(command(operator_command_t::START, 2, 1), kMicrosPerSecond);
+    const auto orders = f.captain.tick(kMicrosPerSecond);
+    CHECK_FALSE(ordered(orders, "Task_Planner", Event::Start));
+    REQUIRE_FALSE(orders.events.empty());
+    CHECK(orders.events[0] == "START refused: mission 1 is RUNNING");
   }
 }

@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <cmath>
+
 #include <starfish/health_report_t.hpp>
 #include <starfish/leak_t.hpp>
 #include <starfish/depth_t.hpp>
@@ -13,30 +15,114 @@
 using namespace starfish;
 
 TEST_SUITE("test_health_monitor") {
-  TEST_CASE("records follow reports and go NO_DATA when a device falls silent") {
-    HealthMonitor monitor;
-    monitor.expect("depth", {health_record_t::ABORT, 2 * kMicrosPerSecond});
-    auto before = monitor.records(0);
-    REQUIRE(before.size() == 1);
-    CHECK(before[0].health == +health_record_t::NO_DATA);
-    monitor.report("depth", kMicrosPerSecond, true);
-    CHECK(monitor.records(2 * kMicrosPerSecond)[0].health == +health_record_t::HEALTHY);
-    CHECK(monitor.records(4 * kMicrosPerSecond)[0].health == +health_record_t::NO_DATA);
-    CHECK(monitor.records(4 * kMicrosPerSecond)[0].severity == +health_record_t::ABORT);
-    monitor.report("depth", 5 * kMicrosPerSecond, false, "no reading");
-    CHECK(monitor.records(5 * kMicrosPerSecond)[0].health == +health_record_t::FAILED);
+  const health_record_t* find(const std::vector<health_record_t>& records, const std::string& device) {
+    for (const auto& r : records)
+      if (r.device == device) return &r;
+    return nullptr;
+  }
+
+  TEST_CASE("the STARFISH devices are expected with their severities, NO_DATA until they report") {
+    HealthMonitor monitor({});
+    const auto records = monitor.records(0);
+    for (const char* device : {"depth", "attitude", "imu", "battery", "fls", "thruster", "rudder", "elevator"}) {
+      CAPTURE(device);
+      const auto* r = find(records, device);
+      REQUIRE(r != nullptr);
+      CHECK(r->health == +health_record_t::NO_DATA);
+      CHECK(r->severity == +health_record_t::ABORT);
+    }
+    for (const char* device : {"altimeter", "dvl", "gps"}) {
+      CAPTURE(device);
+      const auto* r = find(records, device);
+      REQUIRE(r != nullptr);
+      CHECK(r->severity == +health_record_t::INFO);
+    }
+    CHECK(records.size() == 11);
+  }
+
+  TEST_CASE("a sensor is healthy while valid, FAILED when not, NO_DATA once silent for the timeout") {
+    HealthMonitor::Thresholds t;
+    t.device_timeout = 2 * kMicrosPerSecond;
+    HealthMonitor monitor(t);
+    monitor.onSensor("depth", kMicrosPerSecond, true);
+    CHECK(find(monitor.records(2 * kMicrosPerSecond), "depth")->health == +health_record_t::HEALTHY);
+    CHECK(find(monitor.records(3 * kMicrosPerSecond), "depth")->health == +health_record_t::HEALTHY);
+    const auto* silent = find(monitor.records(3 * kMicrosPerSecond + 1), "depth");
+    CHECK(silent->health == +health_record_t::NO_DATA);
+    CHECK(silent->severity == +health_record_t::ABORT);
+    monitor.onSensor("depth", 5 * kMicrosPerSecond, false);
+    const auto* failed = find(monitor.records(5 * kMicrosPerSecond), "depth");
+    CHECK(failed->health == +health_record_t::FAILED);
+    CHECK(failed->detail == "no reading");
+  }
+
+  TEST_CASE("water in a section is an EMERGENCY, a dead detector an ABORT") {
+    HealthMonitor monitor({});
+    monitor.onLeak("nose", 0, true, false);
+    monitor.onLeak("tail", 0, true, true);
+    monitor.onLeak("mid", 0, false, false);
+    const auto records = monitor.records(0);
+    CHECK(find(records, "leak.nose")->health == +health_record_t::HEALTHY);
+    CHECK(find(records, "leak.nose")->severity == +health_record_t::EMERGENCY);
+    CHECK(find(records, "leak.tail")->health == +health_record_t::FAILED);
+    CHECK(find(records, "leak.tail")->severity == +health_record_t::EMERGENCY);
+    CHECK(find(records, "leak.tail")->detail == "water in tail");
+    CHECK(find(records, "leak.mid")->health == +health_record_t::FAILED);
+    CHECK(find(records, "leak.mid")->severity == +health_record_t::ABORT);
+  }
+
+  TEST_CASE("a temperature over the limit is DEGRADED and demands an ABORT; an unreadable one is INFO") {
+    HealthMonitor::Thresholds t;
+    t.maximum_temperature_c = 60;
+    HealthMonitor monitor(t);
+    monitor.onTemperature("cpu", 0, true, 60);
+    CHECK(find(monitor.records(0), "temperature.cpu")->health == +health_record_t::HEALTHY);
+    monitor.onTemperature("cpu", 0, true, 61);
+    CHECK(find(monitor.records(0), "temperature.cpu")->health == +health_record_t::DEGRADED);
+    CHECK(find(monitor.records(0), "temperature.cpu")->severity == +health_record_t::ABORT);
+    monitor.onTemperature("cpu", 0, true, std::nan(""));
+    CHECK(find(monitor.records(0), "temperature.cpu")->health == +health_record_t::FAILED);
+    CHECK(find(monitor.records(0), "temperature.cpu")->severity == +health_record_t::INFO);
+  }
+
+  TEST_CASE("a battery below its minimum charge is DEGRADED, an unreadable gauge FAILED") {
+    HealthMonitor::Thresholds t;
+    t.minimum_battery_fraction = 0.1;
+    HealthMonitor monitor(t);
+    monitor.onBattery(0, true, 0.1);
+    CHECK(find(monitor.records(0), "battery")->health == +health_record_t::HEALTHY);
+    monitor.onBattery(0, true, 0.09);
+    CHECK(find(monitor.records(0), "battery")->health == +health_record_t::DEGRADED);
+    CHECK(find(monitor.records(0), "battery")->detail == "9% left");
+    monitor.onBattery(0, false, 0.5);
+    CHECK(find(monitor.records(0), "battery")->health == +health_record_t::FAILED);
   }
 
   TEST_CASE("an actuator that does not follow its command fails after the grace time") {
-    HealthMonitor monitor;
-    const TimeUs grace = 2 * kMicrosPerSecond;
-    monitor.reportActuator("thruster", 0, true, true, grace);
-    monitor.reportActuator("thruster", kMicrosPerSecond, true, false, grace);
-    CHECK(monitor.records(kMicrosPerSecond)[0].health == +health_record_t::HEALTHY);
-    monitor.reportActuator("thruster", 3 * kMicrosPerSecond, true, false, grace);
-    CHECK(monitor.records(3 * kMicrosPerSecond)[0].health == +health_record_t::FAILED);
-    monitor.reportActuator("thruster", 4 * kMicrosPerSecond, true, true, grace);
-    CHECK(monitor.records(4 * kMicrosPerSecond)[0].health == +health_record_t::HEALTHY);
+    HealthMonitor::Thresholds t;
+    t.actuator_grace = 2 * kMicrosPerSecond;
+    HealthMonitor monitor(t);
+    auto health = [&](TimeUs now) { return find(monitor.records(now), "thruster")->health; };
+    monitor.onActuator("thruster", 0, true, 80, 40);  // turning at half its command: following
+    monitor.onActuator("thruster", kMicrosPerSecond, true, 80, 10);  // under a fifth: not following
+    CHECK(health(kMicrosPerSecond) == +health_record_t::HEALTHY);
+    monitor.onActuator("thruster", 3 * kMicrosPerSecond, true, 80, 10);
+    CHECK(health(3 * kMicrosPerSecond) == +health_record_t::FAILED);
+    monitor.onActuator("thruster", 4 * kMicrosPerSecond, true, 5, 0);  // idle: anything follows
+    CHECK(health(4 * kMicrosPerSecond) == +health_record_t::HEALTHY);
+    monitor.onActuator("thruster", 5 * kMicrosPerSecond, false, 0, 0);
+    CHECK(health(5 * kMicrosPerSecond) == +health_record_t::FAILED);
+    CHECK(find(monitor.records(5 * kMicrosPerSecond), "thruster")->detail == "driver not answering");
+  }
+
+  TEST_CASE("a fin follows within its tolerance") {
+    HealthMonitor::Thresholds t;
+    t.actuator_grace = 0;
+    HealthMonitor monitor(t);
+    monitor.onActuator("rudder", 0, true, 0.2, 0.2 - 0.08);
+    CHECK(find(monitor.records(0), "rudder")->health == +health_record_t::HEALTHY);
+    monitor.onActuator("rudder", 0, true, 0.2, 0.2 - 0.09);
+    CHECK(find(monitor.records(0), "rudder")->health == +health_record_t::FAILED);
   }
 
   TEST_CASE("the component answers GET health with a leak as an EMERGENCY record") {

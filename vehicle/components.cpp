@@ -9,11 +9,20 @@
 namespace starfish {
 
 void registerVehicleComponents(ComponentRegistry& registry) {
-  registry.add("Captain", makeCaptainComponent);
-  registry.add("Health_Monitor", makeHealthMonitorComponent);
-  registry.add("Navigator", makeNavigatorComponent);
-  registry.add("Path_Executor", makePathExecutorComponent);
-  registry.add("Task_Planner", makeTaskPlannerComponent);
+  registry.add("Captain",
+               "supervisory level (thesis 3.3.1): starts the mission when every component is ready, oversees it "
+               "and decides aborts with IF-THEN rules",
+               makeCaptainComponent);
+  registry.add("Health_Monitor",
+               "vehicle level (thesis 3.5.5): one health record per device, published and served as GET health",
+               makeHealthMonitorComponent);
+  registry.add("Navigator", "vehicle level: DVL dead reckoning reset by GPS fixes at the surface", makeNavigatorComponent);
+  registry.add("Path_Executor",
+               "vehicle level (thesis 3.5.3): SteerToXY with current compensation, MaintainPosition, abort manoeuvres",
+               makePathExecutorComponent);
+  registry.add("Task_Planner",
+               "mission level (thesis 3.4.1): mission script to tasks, and the path over the chart",
+               makeTaskPlannerComponent);
 }
 
 }  // namespace starfish

@@ -7,6 +7,7 @@
 #include "common/component_registry.hpp"
 #include "common/log_recorder.hpp"
 #include "common/mission_script.hpp"
+#include "common/numbers.hpp"
 #include "common/scheduler.hpp"
 #include "sim/simulator_component.hpp"
 #include "vehicle/components.hpp"
@@ -47,6 +48,7 @@ class OperatorScript final : public Tickable {
   }
   TimeUs period() const override { return 100'000; }
   const std::string& name() const override { return name_; }
+  bool finished() const { return next_ >= commands_.size(); }
 
  private:
   MessageBus& bus_;
@@ -60,12 +62,12 @@ class OperatorScript final : public Tickable {
 class EvaluatorTap final : public Tickable {
  public:
   EvaluatorTap(MessageBus& bus, const Channels& ch, sim::MissionEvaluator& e) : inbox_(bus) {
-    inbox_.on<ground_truth_t>(ch(channel::kGroundTruth), [&e](const ground_truth_t& m) { e.onTruth(m); });
-    inbox_.on<mission_path_t>(ch(channel::kMissionPath), [&e](const mission_path_t& m) { e.onPath(m); });
-    inbox_.on<mission_tasks_t>(ch(channel::kMissionTasks), [&e](const mission_tasks_t& m) { e.onTasks(m); });
-    inbox_.on<leg_progress_t>(ch(channel::kLegProgress), [&e](const leg_progress_t& m) { e.onProgress(m); });
-    inbox_.on<mission_state_t>(ch(channel::kMissionState), [&e](const mission_state_t& m) { e.onState(m); });
-    inbox_.on<sim_event_t>(ch(channel::kEvents), [&e](const sim_event_t& m) { e.onEvent(m); });
+    inbox_.on(ch, channel::kGroundTruth, [&e](const ground_truth_t& m) { e.onTruth(m); });
+    inbox_.on(ch, channel::kMissionPath, [&e](const mission_path_t& m) { e.onPath(m); });
+    inbox_.on(ch, channel::kMissionTasks, [&e](const mission_tasks_t& m) { e.onTasks(m); });
+    inbox_.on(ch, channel::kLegProgress, [&e](const leg_progress_t& m) { e.onProgress(m); });
+    inbox_.on(ch, channel::kMissionState, [&e](const mission_state_t& m) { e.onState(m); });
+    inbox_.on(ch, channel::kEvents, [&e](const sim_event_t& m) { e.onEvent(m); });
   }
   void tick(TimeUs) override { inbox_.drain(); }
   TimeUs period() const override { return 20'000; }
@@ -99,12 +101,17 @@ std::optional<TimedCommand> parseTimedCommand(const std::string& text, int defau
   std::string name = text.substr(0, at);
   int mission = default_mission;
   if (auto colon = name.find(':'); colon != std::string::npos) {
-    mission = std::atoi(name.c_str() + colon + 1);
+    const auto number = parseInteger(name.substr(colon + 1));
+    if (!number || *number < 1 || *number > 255) {
+      error = "command '" + text + "': the mission number must be 1..255";
+      return std::nullopt;
+    }
+    mission = static_cast<int>(*number);
     name = name.substr(0, colon);
   }
-  char* end = nullptr;
-  const double seconds = std::strtod(text.c_str() + at + 1, &end);
-  if (at + 1 >= text.size() || *end != '\0' || !(seconds >= 0) || seconds > 1e7) {
+  const auto parsed = parseReal(text.substr(at + 1));
+  const double seconds = parsed.value_or(-1);
+  if (!parsed || seconds < 0 || seconds > 1e7) {
     error = "command '" + text + "': the time must be non-negative seconds";
     return std::nullopt;
   }
@@ -215,7 +222,9 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     const bool ended = mode == mission_state_t::COMPLETED || mode == mission_state_t::SURFACED ||
                        mode == mission_state_t::FAULT || mode == mission_state_t::EMERGENCY ||
                        (mode == mission_state_t::IDLE && result.evaluation.state().mission != 0);
-    if (ended && finished_at < 0) finished_at = now;
+    // The run ends when the mission has ended and the operator has nothing more to say.
+    if (ended && operator_script.finished() && finished_at < 0) finished_at = now;
+    if (!ended) finished_at = -1;
     // Let a stopped or completed vehicle settle for a few seconds so the end state is in the log.
     return finished_at < 0 || now - finished_at < 3 * kMicrosPerSecond;
   });
@@ -234,7 +243,7 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
       result.abort_mode = "stop";
       break;
     default:
-      result.outcome = state.reason.find("time-out") != std::string::npos ? "TIMEOUT" : "ABORTED";
+      result.outcome = state.cause == mission_state_t::CAUSE_TIMEOUT ? "TIMEOUT" : "ABORTED";
   }
   if (hit_limit) {
     result.outcome = "TIMEOUT";

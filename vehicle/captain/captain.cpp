@@ -27,38 +27,43 @@ bool Captain::missionActive() const {
   return state_.mode == mission_state_t::RUNNING || state_.mode == mission_state_t::STATION_KEEPING;
 }
 
-void Captain::setMode(std::int8_t mode, const std::string& reason) {
-  state_.mode = mode;
+bool Captain::transition(MissionEvent event, std::int8_t cause, const std::string& reason) {
+  const auto to = nextMissionMode(state_.mode, event);
+  if (!to) return false;
+  state_.mode = *to;
+  state_.cause = cause;
   state_.reason = reason;
+  return true;
 }
 
 void Captain::onStatus(const std::string& component, State state) {
   const auto previous = states_.find(component);
   const bool changed = previous == states_.end() || previous->second != state;
   states_[component] = state;
+  if (state != State::Stop) restart_ordered_.erase(component);
   if (!changed) return;
   // IF the Path_Executor finished its abort manoeuvre THEN the vehicle is surfaced and stopped.
-  if (component == settings_.path_executor && state == State::Standby && state_.mode == mission_state_t::ABORTING) {
-    setMode(mission_state_t::SURFACED, state_.reason);
+  if (component == settings_.path_executor && state == State::Standby &&
+      transition(MissionEvent::AbortFinished, state_.cause, state_.reason))
     orders_.events.push_back("surfaced after abort (" + state_.reason + ")");
-  }
 }
 
 void Captain::onOperator(const operator_command_t& command, TimeUs now) {
   if (command.message_id != 0 && command.message_id == state_.last_command_id) return;  // acted on once
   state_.last_command_id = command.message_id;
-  const bool active = missionActive();
+  const auto abort_by_operator = [this](std::int8_t mode) { abort(mode, mission_state_t::CAUSE_OPERATOR, "operator ABORT"); };
   switch (command.command) {
     case operator_command_t::START:
-      if (active || pending_start_ || state_.mode == mission_state_t::ABORTING) {
-        orders_.events.push_back("START refused: mission " + std::to_string(state_.mission) + " is running");
+      if (pending_start_ || !allows(MissionEvent::Start)) {
+        orders_.events.push_back("START refused: mission " + std::to_string(state_.mission) + " is " +
+                                 std::string(missionModeName(state_.mode)));
       } else {
         pending_start_ = command.mission;
         pending_since_ = now;
       }
       break;
     case operator_command_t::CONTINUE:
-      if (active) {
+      if (missionActive()) {
         mission_command_t m{};
         m.command = mission_command_t::CONTINUE;
         m.reason = "operator CONTINUE";
@@ -66,15 +71,14 @@ void Captain::onOperator(const operator_command_t& command, TimeUs now) {
         orders_.events.push_back("CONTINUE passed to " + settings_.path_executor);
       }
       break;
-    case operator_command_t::ABORT_IMMEDIATE: abort(mission_state_t::ABORT_IMMEDIATE, "operator ABORT", now); break;
-    case operator_command_t::ABORT_NEXT_POINT: abort(mission_state_t::ABORT_NEXT_POINT, "operator ABORT", now); break;
-    case operator_command_t::ABORT_TO_START: abort(mission_state_t::ABORT_START, "operator ABORT", now); break;
-    case operator_command_t::ABORT_TO_DESTINATION: abort(mission_state_t::ABORT_DESTINATION, "operator ABORT", now); break;
+    case operator_command_t::ABORT_IMMEDIATE: abort_by_operator(mission_state_t::ABORT_IMMEDIATE); break;
+    case operator_command_t::ABORT_NEXT_POINT: abort_by_operator(mission_state_t::ABORT_NEXT_POINT); break;
+    case operator_command_t::ABORT_TO_START: abort_by_operator(mission_state_t::ABORT_START); break;
+    case operator_command_t::ABORT_TO_DESTINATION: abort_by_operator(mission_state_t::ABORT_DESTINATION); break;
     case operator_command_t::STOP:
-      if (active || state_.mode == mission_state_t::ABORTING) {
+      if (transition(MissionEvent::Stop, mission_state_t::CAUSE_OPERATOR, "stopped by the operator")) {
         order(settings_.path_executor, Event::Stop, "operator STOP");
         order(settings_.task_planner, Event::Complete, "operator STOP");
-        setMode(mission_state_t::IDLE, "stopped by the operator");
         orders_.events.push_back("mission stopped by the operator");
       }
       break;
@@ -92,7 +96,7 @@ void Captain::startMission(int mission, TimeUs now) {
   progress_.reset();
   start_position_ = position_;
   mission_started_ = now;
-  setMode(mission_state_t::RUNNING, "planning mission " + std::to_string(mission));
+  transition(MissionEvent::Start, mission_state_t::CAUSE_NONE, "planning mission " + std::to_string(mission));
   order(settings_.task_planner, Event::Start, "mission " + std::to_string(mission), mission);
   orders_.events.push_back("mission " + std::to_string(mission) + " started");
 }
@@ -102,7 +106,7 @@ void Captain::onPlan(const plan_status_t& plan, TimeUs now) {
   if (!plan.ok) {
     // IF no feasible path THEN abort with the planner's reason; the vehicle never moved.
     order(settings_.task_planner, Event::Abort, plan.reason);
-    setMode(mission_state_t::SURFACED, "no feasible path: " + plan.reason);
+    transition(MissionEvent::PlanFailed, mission_state_t::CAUSE_NO_PATH, "no feasible path: " + plan.reason);
     state_.abort_mode = mission_state_t::ABORT_IMMEDIATE;
     orders_.events.push_back("mission aborted: no feasible path: " + plan.reason);
     return;
@@ -125,23 +129,24 @@ std::optional<std::pair<double, double>> Captain::abortTarget(std::int8_t mode) 
   return std::nullopt;
 }
 
-void Captain::abort(std::int8_t mode, const std::string& reason, TimeUs) {
-  if (!missionActive()) return;
+// The abort mode and its target go to the Path_Executor in one MISSION_COMMAND, which moves it
+// into ABORT; only the Task_Planner gets a separate ABORT order.
+void Captain::abort(std::int8_t abort_mode, std::int8_t cause, const std::string& reason) {
+  if (!allows(MissionEvent::Abort)) return;
   mission_command_t m{};
   m.command = mission_command_t::ABORT;
-  m.abort_mode = mode;
+  m.abort_mode = abort_mode;
   m.reason = reason;
-  if (auto target = abortTarget(mode)) {
+  if (auto target = abortTarget(abort_mode)) {
     m.target_x_m = target->first;
     m.target_y_m = target->second;
   } else {
     m.abort_mode = mission_state_t::ABORT_IMMEDIATE;
   }
   orders_.mission.push_back(m);
-  order(settings_.path_executor, Event::Abort, reason);
   order(settings_.task_planner, Event::Abort, reason);
   state_.abort_mode = m.abort_mode;
-  setMode(mission_state_t::ABORTING, reason);
+  transition(MissionEvent::Abort, cause, reason);
   orders_.events.push_back(std::string("mission aborted (") + kAbortNames[m.abort_mode] + "): " + reason);
 }
 
@@ -155,14 +160,25 @@ void Captain::superviseFailures(TimeUs now) {
     times.push_back(now);
     if (times.size() == 1) order(name, Event::Reset, "recovering from ERROR");
     else if (times.size() == 2) order(name, Event::Restart, "failed again within the window");
-    else abort(mission_state_t::ABORT_IMMEDIATE, name + " keeps failing", now);
+    else abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_COMPONENT_FAILURE, name + " keeps failing");
     orders_.events.push_back(name + " in ERROR: " + (times.size() == 1 ? "reset" : times.size() == 2 ? "restart" : "abort"));
     state = State::Init;  // until its next status says otherwise
   }
 }
 
+void Captain::restartStopped() {
+  for (const auto& name : supervised_) {
+    auto it = states_.find(name);
+    if (it == states_.end() || it->second != State::Stop || restart_ordered_.contains(name)) continue;
+    restart_ordered_.insert(name);
+    order(name, Event::Restart, "stopped by the last mission; restarting for a new START");
+    orders_.events.push_back(name + " in STOP: restart before the new mission");
+  }
+}
+
 Captain::Orders Captain::tick(TimeUs now) {
   if (pending_start_) {
+    restartStopped();
     std::string not_ready;
     for (const auto& name : supervised_) {
       auto it = states_.find(name);
@@ -170,10 +186,11 @@ Captain::Orders Captain::tick(TimeUs now) {
         not_ready += (not_ready.empty() ? "" : ", ") + name + " " +
                      (it == states_.end() ? std::string("unknown") : std::string(nameOf(it->second)));
     }
-    if (not_ready.empty()) startMission(*pending_start_, now);
-    else if (toSeconds(now - pending_since_) > settings_.start_wait_s) {
+    if (not_ready.empty()) {
+      startMission(*pending_start_, now);
+    } else if (toSeconds(now - pending_since_) > settings_.start_wait_s) {
       orders_.events.push_back("START refused: not in STANDBY: " + not_ready);
-      setMode(mission_state_t::FAULT, "START refused: not in STANDBY: " + not_ready);
+      transition(MissionEvent::StartRefused, mission_state_t::CAUSE_START_REFUSED, "START refused: not in STANDBY: " + not_ready);
       pending_start_.reset();
     }
   }
@@ -183,19 +200,19 @@ Captain::Orders Captain::tick(TimeUs now) {
     if (progress_->path_complete) {
       order(settings_.path_executor, Event::Complete, "mission complete");
       order(settings_.task_planner, Event::Complete, "mission complete");
-      setMode(mission_state_t::COMPLETED, "all mission points reached");
+      transition(MissionEvent::PathComplete, mission_state_t::CAUSE_PATH_COMPLETE, "all mission points reached");
       orders_.events.push_back("mission " + std::to_string(state_.mission) + " completed");
     } else if (progress_->no_progress) {
-      abort(mission_state_t::ABORT_IMMEDIATE, "no progress towards waypoint " + std::to_string(progress_->waypoint) +
-                                                  " (current stronger than the vehicle?)", now);
+      abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_NO_PROGRESS,
+            "no progress towards waypoint " + std::to_string(progress_->waypoint) + " (current stronger than the vehicle?)");
+    } else if (progress_->behaviour == leg_progress_t::STATIONKEEPING) {
+      transition(MissionEvent::KeepingBegan, state_.cause, state_.reason);
     } else {
-      state_.mode = progress_->behaviour == leg_progress_t::STATIONKEEPING ? mission_state_t::STATION_KEEPING
-                                                                            : mission_state_t::RUNNING;
+      transition(MissionEvent::KeepingEnded, state_.cause, state_.reason);
     }
   }
-  if (missionActive() && tasks_ &&
-      toSeconds(now - mission_started_) > tasks_->timeout_s)
-    abort(mission_state_t::ABORT_IMMEDIATE, "mission time-out", now);
+  if (missionActive() && tasks_ && toSeconds(now - mission_started_) > tasks_->timeout_s)
+    abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_TIMEOUT, "mission time-out");
   state_.utime = now;
   Orders out;
   std::swap(out, orders_);

@@ -1,6 +1,7 @@
 #pragma once
 #include <map>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -14,6 +15,7 @@
 #include <starfish/plan_status_t.hpp>
 
 #include "common/state_machine.hpp"
+#include "mission_mode.hpp"
 #include "common/time.hpp"
 
 namespace starfish {
@@ -48,10 +50,15 @@ class Captain {
 
  private:
   void startMission(int mission, TimeUs now);
-  void abort(std::int8_t mode, const std::string& reason, TimeUs now);
+  void abort(std::int8_t abort_mode, std::int8_t cause, const std::string& reason);
   void order(const std::string& target, Event event, const std::string& reason, int argument = 0);
-  void setMode(std::int8_t mode, const std::string& reason);
+  // Moves the mission mode by the table (mission_mode.cpp); false, and nothing changes, when the
+  // event does not apply in the current mode.
+  bool transition(MissionEvent event, std::int8_t cause, const std::string& reason);
+  bool allows(MissionEvent event) const { return nextMissionMode(state_.mode, event).has_value(); }
   bool missionActive() const;  // running or keeping station
+  // Components left in STOP by an earlier mission are restarted before a new START.
+  void restartStopped();
   std::optional<std::pair<double, double>> abortTarget(std::int8_t mode) const;
   void superviseFailures(TimeUs now);
 
@@ -61,6 +68,7 @@ class Captain {
   std::map<std::string, std::vector<TimeUs>> failures_;
   mission_state_t state_{};
   std::optional<int> pending_start_;
+  std::set<std::string> restart_ordered_;
   TimeUs pending_since_ = 0;
   TimeUs mission_started_ = 0;
   std::optional<mission_tasks_t> tasks_;

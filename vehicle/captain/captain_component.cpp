@@ -1,9 +1,5 @@
 #include "captain_component.hpp"
 
-#include <starfish/component_status_t.hpp>
-#include <starfish/nav_state_t.hpp>
-#include <starfish/sim_event_t.hpp>
-
 #include "captain.hpp"
 
 namespace starfish {
@@ -16,18 +12,22 @@ constexpr TimeUs kStatePeriod = kMicrosPerSecond;
 class CaptainComponent final : public C2Component {
  public:
   CaptainComponent(const std::string& name, ComponentContext& context, Captain::Settings settings,
-                   const std::vector<std::string>& supervised)
-      : C2Component(name, context), captain_(std::move(settings), supervised) {
-    for (const std::string& component : supervised)
-      context.inbox.on<component_status_t>(context.channels.of(channel::kStatusPrefix, component),
-                                           [this](const component_status_t& s) {
-                                             if (s.state >= 0 && s.state < kStateCount) captain_.onStatus(s.name, static_cast<State>(s.state));
-                                           });
-    subscribe<operator_command_t>(channel::kOperatorCommand, [this](const operator_command_t& m) { captain_.onOperator(m, now()); });
-    subscribe<plan_status_t>(channel::kPlanStatus, [this](const plan_status_t& m) { captain_.onPlan(m, now()); });
-    subscribe<mission_tasks_t>(channel::kMissionTasks, [this](const mission_tasks_t& m) { captain_.onTasks(m); });
-    subscribe<leg_progress_t>(channel::kLegProgress, [this](const leg_progress_t& m) { captain_.onProgress(m); });
-    subscribe<nav_state_t>(channel::kNavState, [this](const nav_state_t& m) { captain_.onPosition(m.position_m[0], m.position_m[1]); });
+                   std::vector<std::string> supervised)
+      : C2Component(name, context), settings_(std::move(settings)), supervised_(std::move(supervised)),
+        captain_(settings_, supervised_) {
+    declarations().subscribe({channel::kStatus.info(), "each supervised component"});
+    for (const std::string& component : supervised_)
+      context.inbox.on<component_status_t>(
+          context.channels.of(channel::kStatus, component),
+          [this](const component_status_t& s) {
+            if (s.state >= 0 && s.state < kStateCount) captain_.onStatus(s.name, static_cast<State>(s.state));
+          },
+          channel::kStatus.delivery, this);
+    subscribe(channel::kOperatorCommand, [this](const operator_command_t& m) { captain_.onOperator(m, now()); });
+    subscribe(channel::kPlanStatus, [this](const plan_status_t& m) { captain_.onPlan(m, now()); });
+    subscribe(channel::kMissionTasks, [this](const mission_tasks_t& m) { captain_.onTasks(m); });
+    subscribe(channel::kLegProgress, [this](const leg_progress_t& m) { captain_.onProgress(m); });
+    subscribe(channel::kNavState, [this](const nav_state_t& m) { captain_.onPosition(m.position_m[0], m.position_m[1]); });
   }
 
  protected:
@@ -35,30 +35,32 @@ class CaptainComponent final : public C2Component {
   // The Captain supervises in STANDBY too: that is where it receives START.
   void standby(TimeUs now) override { supervise(now); }
   void run(TimeUs now) override { supervise(now); }
+  // RESET forgets the mission: IDLE, no mission, no component states until they report again.
+  void clear() override {
+    captain_ = Captain(settings_, supervised_);
+    next_state_ = 0;
+  }
 
  private:
   void supervise(TimeUs now) {
     const std::int8_t mode_before = captain_.missionState().mode;
     Captain::Orders orders = captain_.tick(now);
-    for (const mission_command_t& m : orders.mission) send(channel::kMissionCommand, m);
-    for (component_command_t& c : orders.commands) {
-      c.utime = now;
-      context().bus.send(context().channels.of(channel::kCommandPrefix, c.target), c);
-    }
-    for (const std::string& text : orders.events) {
-      sim_event_t e{};
-      e.source = name();
-      e.event = text;
-      send(channel::kEvents, e);
-    }
+    for (const mission_command_t& m : orders.mission) mission_out_.send(m);
+    for (const component_command_t& c : orders.commands) command_out_.send(c.target, c);
+    for (const std::string& text : orders.events) event(text);
     if (captain_.missionState().mode != mode_before || now >= next_state_) {
       next_state_ = now + kStatePeriod;
-      send(channel::kMissionState, captain_.missionState());
+      state_out_.send(captain_.missionState());
     }
   }
 
+  Captain::Settings settings_;
+  std::vector<std::string> supervised_;
   Captain captain_;
   TimeUs next_state_ = 0;
+  Output<mission_command_t> mission_out_ = publishes(channel::kMissionCommand);
+  FamilyOutput<component_command_t> command_out_ = publishes(channel::kCommand, "each supervised component");
+  Output<mission_state_t> state_out_ = publishes(channel::kMissionState);
 };
 
 }  // namespace
@@ -66,9 +68,12 @@ class CaptainComponent final : public C2Component {
 std::unique_ptr<C2Component> makeCaptainComponent(const std::string& name, ComponentContext& context,
                                                   const ComponentSettings& settings, const VehicleConfig& config) {
   Captain::Settings s;
-  s.task_planner = settings.text("task_planner", s.task_planner);
-  s.path_executor = settings.text("path_executor", s.path_executor);
-  s.start_wait_s = settings.number("start_wait_s", s.start_wait_s);
+  s.task_planner = settings.text({"task_planner", s.task_planner, "name of the Task_Planner component"});
+  s.path_executor = settings.text({"path_executor", s.path_executor, "name of the Path_Executor component"});
+  s.start_wait_s = settings.real({"start_wait_s", "s", s.start_wait_s, 1, 600,
+                                  "how long START waits for every component to reach STANDBY"});
+  s.failure_window_s = settings.real({"failure_window_s", "s", s.failure_window_s, 1, 3600,
+                                      "a second failure within this window escalates RESET to RESTART"});
   std::vector<std::string> supervised;
   for (const auto& container : config.containers)
     for (const auto& component : container.components)

@@ -1,24 +1,26 @@
 #include "health_monitor.hpp"
 
+#include <cmath>
+
 namespace starfish {
 
-void HealthMonitor::expect(const std::string& device, DevicePolicy policy) {
-  Device& d = devices_[device];
-  d.policy = policy;
-  d.severity = policy.severity;
+HealthMonitor::HealthMonitor(Thresholds thresholds) : thresholds_(thresholds) {
+  for (const char* device : {"depth", "attitude", "imu", "battery", "fls", "thruster", "rudder", "elevator"})
+    expect(device, health_record_t::ABORT);
+  for (const char* device : {"altimeter", "dvl", "gps"}) expect(device, health_record_t::INFO);
 }
 
-void HealthMonitor::report(const std::string& device, TimeUs t, bool healthy, const std::string& detail,
-                           std::int8_t health_when_bad) {
+void HealthMonitor::expect(const std::string& device, std::int8_t severity) {
+  Device& d = devices_[device];
+  d.usual_severity = severity;
+  d.severity = severity;
+}
+
+void HealthMonitor::record(const std::string& device, TimeUs t, std::int8_t health, std::int8_t severity,
+                           const std::string& detail) {
   auto [it, added] = devices_.try_emplace(device);
   Device& d = it->second;
-  reportWithSeverity(device, t, healthy ? health_record_t::HEALTHY : health_when_bad, d.policy.severity,
-                     healthy ? "ok" : detail);
-}
-
-void HealthMonitor::reportWithSeverity(const std::string& device, TimeUs t, std::int8_t health, std::int8_t severity,
-                                       const std::string& detail) {
-  Device& d = devices_[device];
+  if (added) d.usual_severity = severity;
   d.seen = true;
   d.last = t;
   d.health = health;
@@ -26,13 +28,50 @@ void HealthMonitor::reportWithSeverity(const std::string& device, TimeUs t, std:
   d.detail = detail;
 }
 
-void HealthMonitor::reportActuator(const std::string& device, TimeUs t, bool valid, bool following, TimeUs grace) {
+void HealthMonitor::recordUsual(const std::string& device, TimeUs t, bool healthy, const std::string& detail,
+                                std::int8_t health_when_bad) {
+  auto [it, added] = devices_.try_emplace(device);
+  record(device, t, healthy ? health_record_t::HEALTHY : health_when_bad, it->second.usual_severity,
+         healthy ? "ok" : detail);
+}
+
+void HealthMonitor::onSensor(const std::string& device, TimeUs t, bool valid) { recordUsual(device, t, valid, "no reading"); }
+
+void HealthMonitor::onLeak(const std::string& section, TimeUs t, bool valid, bool leak) {
+  const std::string device = "leak." + section;
+  if (!valid) record(device, t, health_record_t::FAILED, health_record_t::ABORT, "detector dead");
+  else if (leak) record(device, t, health_record_t::FAILED, health_record_t::EMERGENCY, "water in " + section);
+  else record(device, t, health_record_t::HEALTHY, health_record_t::EMERGENCY, "dry");
+}
+
+void HealthMonitor::onTemperature(const std::string& section, TimeUs t, bool valid, double celsius) {
+  const std::string device = "temperature." + section;
+  if (!valid || !std::isfinite(celsius)) record(device, t, health_record_t::FAILED, health_record_t::INFO, "no reading");
+  else if (celsius > thresholds_.maximum_temperature_c)
+    record(device, t, health_record_t::DEGRADED, health_record_t::ABORT,
+           std::to_string(static_cast<int>(celsius)) + " C over limit");
+  else record(device, t, health_record_t::HEALTHY, health_record_t::ABORT, "ok");
+}
+
+void HealthMonitor::onBattery(TimeUs t, bool valid, double remaining_fraction) {
+  if (!valid || !std::isfinite(remaining_fraction)) recordUsual("battery", t, false, "gauge unreadable");
+  else if (remaining_fraction < thresholds_.minimum_battery_fraction)
+    recordUsual("battery", t, false, std::to_string(static_cast<int>(remaining_fraction * 100)) + "% left",
+                health_record_t::DEGRADED);
+  else recordUsual("battery", t, true, "");
+}
+
+void HealthMonitor::onActuator(const std::string& device, TimeUs t, bool valid, double commanded, double measured) {
+  if (!valid) return recordUsual(device, t, false, "driver not answering");
+  const bool thruster = device == "thruster";
+  const bool following = thruster ? std::abs(commanded) < thresholds_.thruster_idle_percent ||
+                                        std::abs(measured) >= thresholds_.thruster_follow_fraction * std::abs(commanded)
+                                  : std::abs(commanded - measured) < thresholds_.fin_tolerance_rad;
   Device& d = devices_[device];
-  if (!valid) return report(device, t, false, "driver not answering");
   if (following) d.disagreeing_since = -1;
   else if (d.disagreeing_since < 0) d.disagreeing_since = t;
-  const bool failed = d.disagreeing_since >= 0 && t - d.disagreeing_since >= grace;
-  report(device, t, !failed, "not following its command");
+  const bool failed = d.disagreeing_since >= 0 && t - d.disagreeing_since >= thresholds_.actuator_grace;
+  recordUsual(device, t, !failed, "not following its command");
 }
 
 std::vector<health_record_t> HealthMonitor::records(TimeUs now) const {
@@ -45,9 +84,9 @@ std::vector<health_record_t> HealthMonitor::records(TimeUs now) const {
     r.health = d.health;
     r.severity = d.severity;
     r.detail = d.detail;
-    if (!d.seen || now - d.last > d.policy.timeout) {
+    if (!d.seen || now - d.last > thresholds_.device_timeout) {
       r.health = health_record_t::NO_DATA;
-      r.severity = d.policy.severity;
+      r.severity = d.usual_severity;
       r.detail = d.seen ? "silent for " + std::to_string(toSeconds(now - d.last)).substr(0, 5) + " s" : "no report yet";
     }
     out.push_back(std::move(r));

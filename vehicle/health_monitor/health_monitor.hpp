@@ -9,29 +9,42 @@
 
 namespace starfish {
 
-// Thesis 3.5.5: keeps one health record per device from what each device reports of itself.
-// A device that stops reporting for longer than its timeout is NO_DATA.
+// Thesis 3.5.5: keeps one health record per device of the STARFISH AUV from what each device
+// reports of itself, and decides each record's health and severity by the rules below. A device
+// that stops reporting for longer than the device timeout is NO_DATA. Knows nothing of the bus.
 class HealthMonitor {
  public:
-  struct DevicePolicy {
-    std::int8_t severity = health_record_t::ABORT;  // what an unhealthy state of this device demands
-    TimeUs timeout = 3 * kMicrosPerSecond;
+  struct Thresholds {
+    TimeUs device_timeout = 3 * kMicrosPerSecond;
+    double maximum_temperature_c = 60;
+    double minimum_battery_fraction = 0.1;
+    TimeUs actuator_grace = 2 * kMicrosPerSecond;  // longer than a thruster spin-up or a fin slew
+    double thruster_idle_percent = 10;             // below: any speed follows the command
+    double thruster_follow_fraction = 0.2;         // turning at a fifth of the command follows it
+    double fin_tolerance_rad = 0.0873;             // a fin within 5 degrees of its command follows it
   };
 
-  void expect(const std::string& device, DevicePolicy policy);
-  // A device's own report: healthy, or unhealthy with a reason. Unknown devices are added.
-  void report(const std::string& device, TimeUs t, bool healthy, const std::string& detail = "",
-              std::int8_t health_when_bad = health_record_t::FAILED);
-  // Overrides the device's usual severity for this report (e.g. a leak is always EMERGENCY).
-  void reportWithSeverity(const std::string& device, TimeUs t, std::int8_t health, std::int8_t severity,
-                          const std::string& detail);
-  // An actuator is failed once its feedback has disagreed with its command for `grace`.
-  void reportActuator(const std::string& device, TimeUs t, bool valid, bool following, TimeUs grace);
+  // Expects the STARFISH devices: navigation and safety sensors and the actuators demand an
+  // ABORT when unhealthy; the altimeter, DVL and GPS are INFO (navigation copes without them).
+  explicit HealthMonitor(Thresholds thresholds);
+
+  // A sensor's own validity flag: healthy when valid, FAILED with "no reading" when not.
+  void onSensor(const std::string& device, TimeUs t, bool valid);
+  // Water in a section is an EMERGENCY; a dead detector demands an ABORT.
+  void onLeak(const std::string& section, TimeUs t, bool valid, bool leak);
+  // Over the limit is DEGRADED and demands an ABORT; an unreadable sensor is only INFO.
+  void onTemperature(const std::string& section, TimeUs t, bool valid, double celsius);
+  // Below the minimum charge is DEGRADED (ABORT); an unreadable gauge is FAILED.
+  void onBattery(TimeUs t, bool valid, double remaining_fraction);
+  // An actuator fails once its feedback has disagreed with its command for the grace time.
+  void onActuator(const std::string& device, TimeUs t, bool valid, double commanded, double measured);
+
   std::vector<health_record_t> records(TimeUs now) const;
+  const Thresholds& thresholds() const { return thresholds_; }
 
  private:
   struct Device {
-    DevicePolicy policy;
+    std::int8_t usual_severity = health_record_t::ABORT;
     bool seen = false;
     TimeUs last = 0;
     std::int8_t health = health_record_t::NO_DATA;
@@ -39,6 +52,12 @@ class HealthMonitor {
     std::string detail = "no report yet";
     TimeUs disagreeing_since = -1;
   };
+  void expect(const std::string& device, std::int8_t severity);
+  void record(const std::string& device, TimeUs t, std::int8_t health, std::int8_t severity, const std::string& detail);
+  void recordUsual(const std::string& device, TimeUs t, bool healthy, const std::string& detail,
+                   std::int8_t health_when_bad = health_record_t::FAILED);
+
+  Thresholds thresholds_;
   std::map<std::string, Device> devices_;
 };
 

@@ -1,11 +1,5 @@
 #include "navigator_component.hpp"
 
-#include <starfish/altimeter_t.hpp>
-#include <starfish/attitude_t.hpp>
-#include <starfish/depth_t.hpp>
-#include <starfish/dvl_t.hpp>
-#include <starfish/gps_fix_t.hpp>
-
 #include "navigator.hpp"
 
 namespace starfish {
@@ -15,23 +9,21 @@ namespace {
 class NavigatorComponent final : public C2Component {
  public:
   NavigatorComponent(const std::string& name, ComponentContext& context, const ComponentSettings& settings)
-      : C2Component(name, context) {
-    if (settings.has("initial_x") || settings.has("initial_y"))
-      navigator_.setInitialPosition(settings.number("initial_x", 0), settings.number("initial_y", 0),
-                                    settings.number("initial_error_m", 10));
-    subscribe<attitude_t>(channel::kAttitude, [this](const attitude_t& m) {
+      : C2Component(name, context), launch_(launchFrom(settings)) {
+    clear();
+    subscribe(channel::kAttitude, [this](const attitude_t& m) {
       if (m.valid) navigator_.onAttitude(m.heading_rad, m.pitch_rad, m.roll_rad);
     });
-    subscribe<depth_t>(channel::kDepth, [this](const depth_t& m) {
+    subscribe(channel::kDepth, [this](const depth_t& m) {
       if (m.valid) navigator_.onDepth(m.depth_m);
     });
-    subscribe<altimeter_t>(channel::kAltimeter, [this](const altimeter_t& m) {
+    subscribe(channel::kAltimeter, [this](const altimeter_t& m) {
       if (m.valid) navigator_.onAltimeter(m.range_m, m.echo);
     });
-    subscribe<dvl_t>(channel::kDvl, [this](const dvl_t& m) {
+    subscribe(channel::kDvl, [this](const dvl_t& m) {
       if (m.valid) navigator_.onDvl(m.utime, m.bottom_lock, m.velocity_m_s);
     });
-    subscribe<gps_fix_t>(channel::kGps, [this](const gps_fix_t& m) {
+    subscribe(channel::kGps, [this](const gps_fix_t& m) {
       if (m.fix) navigator_.onGpsFix(m.x_m, m.y_m);
     });
   }
@@ -41,13 +33,31 @@ class NavigatorComponent final : public C2Component {
   void standby(TimeUs now) override { publish(now); }
   void run(TimeUs now) override { publish(now); }
   void suspended(TimeUs now) override { publish(now); }
+  // RESET forgets the estimate: back to the launch position as the operator entered it, if any.
+  void clear() override {
+    navigator_ = Navigator();
+    if (launch_) navigator_.setInitialPosition(launch_->x, launch_->y, launch_->error_m);
+  }
 
  private:
+  struct Launch {
+    double x, y, error_m;
+  };
+  static std::optional<Launch> launchFrom(const ComponentSettings& settings) {
+    const double x = settings.real({"initial_x", "m", 0, -1e7, 1e7, "launch position north, where no GPS fix is had"});
+    const double y = settings.real({"initial_y", "m", 0, -1e7, 1e7, "launch position east"});
+    const double error = settings.real({"initial_error_m", "m", 10, 0, 1e4, "uncertainty of the launch position"});
+    if (!settings.has("initial_x") && !settings.has("initial_y")) return std::nullopt;
+    return Launch{x, y, error};
+  }
   // Navigation is needed in every state, mission or not.
   void publish(TimeUs now) {
-    if (navigator_.propagate(now)) send(channel::kNavState, navigator_.state(now));
+    if (navigator_.propagate(now)) nav_out_.send(navigator_.state(now));
   }
+
+  std::optional<Launch> launch_;
   Navigator navigator_;
+  Output<nav_state_t> nav_out_ = publishes(channel::kNavState);
 };
 
 }  // namespace

@@ -6,12 +6,6 @@
 
 namespace starfish {
 
-double wrapAngle(double a) {
-  a = std::fmod(a + std::numbers::pi, 2 * std::numbers::pi);
-  if (a <= 0) a += 2 * std::numbers::pi;
-  return a - std::numbers::pi;
-}
-
 double HeadingController::rudder(double bearing_setpoint, double heading, double yaw_rate, double dt) {
   double setpoint_rate = 0;
   if (has_last_ && dt > 0)

@@ -1,11 +1,10 @@
 #pragma once
 #include <Eigen/Core>
 
+#include "common/numbers.hpp"
 #include "common/time.hpp"
 
 namespace starfish {
-
-double wrapAngle(double radians);  // to (-pi, pi]
 
 // Bearing to rudder: PD on the bearing error. The damping acts on the yaw rate relative to the
 // setpoint's own rate, so a steady turn (circling, a curving track) is not damped away.

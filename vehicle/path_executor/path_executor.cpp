@@ -30,6 +30,7 @@ void PathExecutor::load(const mission_tasks_t& tasks, const mission_path_t& path
   best_time_ = 0;
   progress_ = leg_progress_t{};
   progress_.path_revision = path.revision;
+  progress_.last_reached_waypoint = -1;
   progress_.path_complete = path.count == 0;
   depth_.reset();
 }
@@ -138,6 +139,8 @@ ActuatorCommand PathExecutor::keepStation(double dt, const VehicleEstimate& v, c
 
 void PathExecutor::advance(TimeUs now) {
   reached_ = waypoint_;
+  progress_.last_reached_waypoint = waypoint_;
+  ++progress_.waypoints_reached;
   segment_start_ = point(path_, waypoint_);
   ++waypoint_;
   keeping_since_ = -1;

@@ -1,13 +1,5 @@
 #include "path_executor_component.hpp"
 
-#include <starfish/fin_cmd_t.hpp>
-#include <starfish/imu_t.hpp>
-#include <starfish/mission_command_t.hpp>
-#include <starfish/mission_state_t.hpp>
-#include <starfish/nav_state_t.hpp>
-#include <starfish/sim_event_t.hpp>
-#include <starfish/thruster_cmd_t.hpp>
-
 #include "path_executor.hpp"
 
 namespace starfish {
@@ -18,8 +10,8 @@ namespace {
 class PathExecutorComponent final : public C2Component {
  public:
   PathExecutorComponent(const std::string& name, ComponentContext& context, PathExecutor::Settings settings)
-      : C2Component(name, context), executor_(settings) {
-    subscribe<nav_state_t>(channel::kNavState, [this](const nav_state_t& m) {
+      : C2Component(name, context), settings_(settings), executor_(settings) {
+    subscribe(channel::kNavState, [this](const nav_state_t& m) {
       vehicle_.position = {m.position_m[0], m.position_m[1]};
       vehicle_.depth = m.depth_m;
       vehicle_.heading = m.heading_rad;
@@ -28,22 +20,14 @@ class PathExecutorComponent final : public C2Component {
       vehicle_.velocity_valid = m.velocity_valid;
       have_nav_ = true;
     });
-    subscribe<imu_t>(channel::kImu, [this](const imu_t& m) {
+    subscribe(channel::kImu, [this](const imu_t& m) {
       if (!m.valid) return;
       vehicle_.pitch_rate = m.rate_rad_s[1];
       vehicle_.yaw_rate = m.rate_rad_s[2];
     });
-    subscribe<mission_tasks_t>(channel::kMissionTasks, [this](const mission_tasks_t& m) { tasks_ = m; });
-    subscribe<mission_path_t>(channel::kMissionPath, [this](const mission_path_t& m) { path_ = m; });
-    subscribe<mission_command_t>(channel::kMissionCommand, [this](const mission_command_t& m) {
-      if (m.command == mission_command_t::CONTINUE && !executor_.continueMission())
-        event("CONTINUE ignored: not keeping station");
-      if (m.command == mission_command_t::ABORT) {
-        abort_target_.reset();
-        if (m.abort_mode != mission_state_t::ABORT_IMMEDIATE && m.abort_mode != mission_state_t::ABORT_NONE)
-          abort_target_ = Eigen::Vector2d(m.target_x_m, m.target_y_m);
-      }
-    });
+    subscribe(channel::kMissionTasks, [this](const mission_tasks_t& m) { tasks_ = m; });
+    subscribe(channel::kMissionPath, [this](const mission_path_t& m) { path_ = m; });
+    subscribe(channel::kMissionCommand, [this](const mission_command_t& m) { onMissionCommand(m); });
   }
 
  protected:
@@ -57,7 +41,6 @@ class PathExecutorComponent final : public C2Component {
       executor_.load(*tasks_, *path_, vehicle_);
       reported_complete_ = false;
     }
-    if (state() == State::Abort) executor_.beginAbort(abort_target_);
     if (state() == State::Standby || state() == State::Stop || state() == State::Error) command({});
   }
   void run(TimeUs now) override {
@@ -69,20 +52,41 @@ class PathExecutorComponent final : public C2Component {
       reported_complete_ = true;
       event("path complete");
     }
-    send(channel::kLegProgress, executor_.progress());
+    progress_out_.send(executor_.progress());
   }
   void aborting(TimeUs now) override {
     bool done = false;
     command(executor_.stepAbort(now, dt(now), vehicle_, done));
-    send(channel::kLegProgress, executor_.progress());
+    progress_out_.send(executor_.progress());
     if (done) {
       event("abort manoeuvre finished");
       apply(Event::Complete, "abort manoeuvre finished");
     }
   }
   void suspended(TimeUs) override { command({}); }
+  // RESET forgets the mission and the vehicle estimate; the next START needs a new path.
+  void clear() override {
+    executor_ = PathExecutor(settings_);
+    vehicle_ = VehicleEstimate();
+    have_nav_ = false;
+    reported_complete_ = false;
+    tasks_.reset();
+    path_.reset();
+    last_ = -1;
+  }
 
  private:
+  // The abort and its target travel in one message: MISSION_COMMAND ABORT moves the
+  // Path_Executor into ABORT itself, so no second message can arrive first.
+  void onMissionCommand(const mission_command_t& m) {
+    if (m.command == mission_command_t::CONTINUE && !executor_.continueMission())
+      event("CONTINUE ignored: not keeping station");
+    if (m.command != mission_command_t::ABORT) return;
+    std::optional<Eigen::Vector2d> target;
+    if (m.abort_mode != mission_state_t::ABORT_IMMEDIATE && m.abort_mode != mission_state_t::ABORT_NONE)
+      target = Eigen::Vector2d(m.target_x_m, m.target_y_m);
+    if (apply(Event::Abort, m.reason)) executor_.beginAbort(target);
+  }
   double dt(TimeUs now) {
     const double seconds = last_ >= 0 ? toSeconds(now - last_) : 0.0;
     last_ = now;
@@ -92,28 +96,25 @@ class PathExecutorComponent final : public C2Component {
     thruster_cmd_t thrust{};
     thrust.percent = cmd.thrust_percent;
     thrust.source = name();
-    send(channel::kThrusterCmd, thrust);
+    thruster_out_.send(thrust);
     fin_cmd_t fins{};
     fins.rudder_rad = cmd.rudder_rad;
     fins.elevator_rad = cmd.elevator_rad;
     fins.source = name();
-    send(channel::kFinCmd, fins);
-  }
-  void event(const std::string& text) {
-    sim_event_t e{};
-    e.source = name();
-    e.event = text;
-    send(channel::kEvents, e);
+    fins_out_.send(fins);
   }
 
+  PathExecutor::Settings settings_;
   PathExecutor executor_;
   VehicleEstimate vehicle_;
   bool have_nav_ = false;
   bool reported_complete_ = false;
   std::optional<mission_tasks_t> tasks_;
   std::optional<mission_path_t> path_;
-  std::optional<Eigen::Vector2d> abort_target_;
   TimeUs last_ = -1;
+  Output<thruster_cmd_t> thruster_out_ = publishes(channel::kThrusterCmd);
+  Output<fin_cmd_t> fins_out_ = publishes(channel::kFinCmd);
+  Output<leg_progress_t> progress_out_ = publishes(channel::kLegProgress);
 };
 
 }  // namespace
@@ -121,12 +122,13 @@ class PathExecutorComponent final : public C2Component {
 std::unique_ptr<C2Component> makePathExecutorComponent(const std::string& name, ComponentContext& context,
                                                        const ComponentSettings& settings, const VehicleConfig& config) {
   PathExecutor::Settings s;
-  const std::string navigation = settings.text("navigation", "path");
+  const std::string navigation = settings.choice(
+      {"navigation", {"path", "waypoint"}, "path following (eqs 3.5.7-3.5.8) or steering straight at each waypoint"});
   if (navigation == "waypoint") s.navigation = PathExecutor::Navigation::Waypoint;
-  else if (navigation != "path") settings.invalid("navigation must be path or waypoint");
   s.top_speed_m_s = config.limits.maximum_speed_m_s;
-  s.lookahead_m = settings.number("lookahead_m", s.lookahead_m);
-  s.no_progress_window_s = settings.number("no_progress_window_s", s.no_progress_window_s);
+  s.lookahead_m = settings.real({"lookahead_m", "m", s.lookahead_m, 1, 500, "line-of-sight distance along the track"});
+  s.no_progress_window_s = settings.real({"no_progress_window_s", "s", s.no_progress_window_s, 10, 3600,
+                                          "no 2 m of headway for this long reports lack of progress"});
   return std::make_unique<PathExecutorComponent>(name, context, s);
 }
 

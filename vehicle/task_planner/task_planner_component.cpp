@@ -1,10 +1,7 @@
 #include "task_planner_component.hpp"
 
 #include <chrono>
-#include <filesystem>
-#include <starfish/nav_state_t.hpp>
-#include <starfish/plan_status_t.hpp>
-#include <starfish/sim_event_t.hpp>
+#include <limits>
 
 #include "task_planner.hpp"
 
@@ -18,7 +15,7 @@ class TaskPlannerComponent final : public C2Component {
   TaskPlannerComponent(const std::string& name, ComponentContext& context, std::string script,
                        std::unique_ptr<TaskPlanner> planner)
       : C2Component(name, context), script_(std::move(script)), planner_(std::move(planner)) {
-    subscribe<nav_state_t>(channel::kNavState, [this](const nav_state_t& m) { nav_ = m; });
+    subscribe(channel::kNavState, [this](const nav_state_t& m) { nav_ = m; });
   }
 
  protected:
@@ -29,6 +26,12 @@ class TaskPlannerComponent final : public C2Component {
     if (planned_) return;
     planned_ = true;
     plan(commandArgument());
+  }
+  // RESET forgets the vehicle's position and any plan in progress; revisions keep counting up
+  // so that no two paths ever share one.
+  void clear() override {
+    nav_.reset();
+    planned_ = false;
   }
 
  private:
@@ -55,16 +58,13 @@ class TaskPlannerComponent final : public C2Component {
       status.path_revision = plan.path.revision;
       status.path_length_m = plan.length_m;
       if (plan.ok) {
-        send(channel::kMissionTasks, plan.tasks);
-        send(channel::kMissionPath, plan.path);
+        tasks_out_.send(plan.tasks);
+        path_out_.send(plan.path);
       }
     }
-    send(channel::kPlanStatus, status);
-    sim_event_t event{};
-    event.source = name();
-    event.event = status.ok ? "mission " + std::to_string(mission_number) + " planned: " + status.reason
-                            : "planning failed: " + status.reason;
-    send(channel::kEvents, event);
+    plan_out_.send(status);
+    event(status.ok ? "mission " + std::to_string(mission_number) + " planned: " + status.reason
+                    : "planning failed: " + status.reason);
   }
 
   std::string script_;
@@ -72,33 +72,34 @@ class TaskPlannerComponent final : public C2Component {
   std::optional<nav_state_t> nav_;
   bool planned_ = false;
   int revision_ = 0;
+  Output<mission_tasks_t> tasks_out_ = publishes(channel::kMissionTasks);
+  Output<mission_path_t> path_out_ = publishes(channel::kMissionPath);
+  Output<plan_status_t> plan_out_ = publishes(channel::kPlanStatus);
 };
-
-std::string resolve(const std::string& path, const VehicleConfig& config) {
-  if (path.empty() || std::filesystem::path(path).is_absolute()) return path;
-  return (std::filesystem::path(config.file).parent_path() / path).string();
-}
 
 }  // namespace
 
 std::unique_ptr<C2Component> makeTaskPlannerComponent(const std::string& name, ComponentContext& context,
                                                       const ComponentSettings& settings, const VehicleConfig& config) {
   std::shared_ptr<const Chart> chart;
-  const double seabed_depth = settings.number("seabed_depth", 50);
-  const std::string chart_path = resolve(settings.text("chart", ""), config);
+  const double seabed_depth = settings.real(
+      {"seabed_depth", "m", 50, 0.5, 11000, "depth of the flat seabed planned over when no chart is given"});
+  const std::string chart_path = settings.path({"chart", "", "chart to plan over (docs/charts.md); none: flat seabed"});
   if (!chart_path.empty()) {
     Diagnostics d;
     if (auto loaded = Chart::load(chart_path, d)) chart = std::make_shared<Chart>(std::move(*loaded));
     for (const auto& item : d.all()) settings.invalid("chart: " + item.str());
   }
   if (!chart) chart = std::make_shared<Chart>(Chart::flat(seabed_depth));
-  auto algorithm = parsePlannerAlgorithm(settings.text("planner", "theta"));
-  if (!algorithm) settings.invalid("planner must be theta or particle");
+  const auto algorithm = parsePlannerAlgorithm(
+      settings.choice({"planner", {"theta", "particle"}, "Lazy Theta* or the thesis's particle planner (eqs 3.4.1-3.4.3)"}));
   ParticlePlannerSettings particle;
-  particle.seed = static_cast<std::uint64_t>(settings.number("seed", 1));
-  particle.particles = static_cast<int>(settings.number("particles", particle.particles));
-  std::string script = settings.text("mission_script", "");
-  script = script.empty() ? config.mission_script : resolve(script, config);
+  particle.seed = static_cast<std::uint64_t>(
+      settings.integer({"seed", "", 1, 0, std::numeric_limits<std::int64_t>::max(), "particle planner random seed"}));
+  particle.particles = static_cast<int>(
+      settings.integer({"particles", "", particle.particles, 4, 4096, "particle planner: particles per step"}));
+  std::string script = settings.path({"mission_script", "", "mission script; default: the vehicle's mission_script"});
+  if (script.empty()) script = config.mission_script;
   return std::make_unique<TaskPlannerComponent>(
       name, context, script,
       std::make_unique<TaskPlanner>(chart, algorithm.value_or(TaskPlanner::Algorithm::ThetaStar), particle, config.limits));
