@@ -1,6 +1,8 @@
 #include "sensors.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <starfish/actuator_status_t.hpp>
 #include <starfish/altimeter_t.hpp>
@@ -35,6 +37,10 @@ Eigen::Vector3d nedToUp(const Eigen::Vector3d& ned) { return {ned.x(), ned.y(), 
 
 }  // namespace
 
+TimeUs periodicTime(double rate_hz, std::int64_t index) {
+  return static_cast<TimeUs>(std::llround(static_cast<double>(index) * kMicrosPerSecond / rate_hz));
+}
+
 const std::vector<std::string>& SensorSuite::names() {
   static const std::vector<std::string> names = [] {
     std::vector<std::string> n;
@@ -49,9 +55,15 @@ SensorSuite::SensorSuite(std::uint64_t seed, const LocalFrame& frame, SonarGeome
   std::uint64_t index = 0;
   for (const auto& [name, rate] : kRates) {
     Sensor& s = sensors_[name];
-    s.period = fromSeconds(1.0 / (name == "fls" ? sonar_.rate_hz : rate));
+    s.rate_hz = name == "fls" ? sonar_.rate_hz : rate;
     s.rng.seed(seed * 1000003u + ++index);
   }
+}
+
+TimeUs SensorSuite::nextDue() const {
+  TimeUs earliest = std::numeric_limits<TimeUs>::max();
+  for (const auto& [name, s] : sensors_) earliest = std::min(earliest, s.next_due);
+  return earliest;
 }
 
 void SensorSuite::setStuck(const std::string& sensor, bool stuck) { sensors_.at(sensor).stuck = stuck; }
@@ -75,7 +87,11 @@ void SensorSuite::sample(TimeUs now, const SensedWorld& w, const Environment& en
   auto due = [&](const std::string& name) -> Sensor* {
     Sensor& s = sensors_.at(name);
     if (now < s.next_due) return nullptr;
-    s.next_due = now + s.period;
+    // The next slot follows this slot, not `now` (issue 7: taking it from `now` stretched every
+    // period to the next physics step, 20 Hz became 16.7 Hz). Slots a late caller missed are
+    // skipped in one jump, never emitted in a burst.
+    s.next_index = std::max(s.next_index + 1, static_cast<std::int64_t>(std::floor(toSeconds(now) * s.rate_hz)));
+    while ((s.next_due = periodicTime(s.rate_hz, s.next_index)) <= now) ++s.next_index;
     return now < s.dropout_until ? nullptr : &s;
   };
   const bool on = w.powered;

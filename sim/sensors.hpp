@@ -31,6 +31,11 @@ struct SensedWorld {
 
 using Emit = std::function<void(std::string_view channel, std::shared_ptr<const AnyMessage> message)>;
 
+// The `index`-th tick of a clock running at `rate_hz` from time zero, to the nearest microsecond.
+// Computed from the index rather than by adding a rounded period, so a rate whose period is not a
+// whole number of microseconds (30 Hz) never drifts off its schedule.
+TimeUs periodicTime(double rate_hz, std::int64_t index);
+
 // Forward-looking sonar geometry of thesis 3.5.1.
 struct SonarGeometry {
   int beams = 30;                 // 90 deg sector of 3 deg beams
@@ -48,7 +53,12 @@ struct SonarGeometry {
 class SensorSuite {
  public:
   SensorSuite(std::uint64_t seed, const LocalFrame& frame, SonarGeometry sonar = {});
+  // Publishes every sensor whose scheduled time has come, stamped `now`. Each sensor samples on a
+  // fixed schedule, k / rate from time zero; the caller (SimWorld) calls at exactly nextDue(), so
+  // `now` is the scheduled time. A late caller gets one sample and the missed slots are skipped.
   void sample(TimeUs now, const SensedWorld& world, const Environment& environment, const Emit& emit);
+  // The earliest scheduled time of any sensor's next sample.
+  TimeUs nextDue() const;
 
   static const std::vector<std::string>& names();
   void setStuck(const std::string& sensor, bool stuck);
@@ -57,8 +67,9 @@ class SensorSuite {
 
  private:
   struct Sensor {
-    TimeUs period = 0;
-    TimeUs next_due = 0;
+    double rate_hz = 0;
+    std::int64_t next_index = 0;  // the schedule slot of the next sample
+    TimeUs next_due = 0;          // periodicTime(rate_hz, next_index)
     std::mt19937_64 rng;
     bool stuck = false;
     TimeUs dropout_until = 0;

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 #include <starfish/sim_event_t.hpp>
 
 #include "common/channels.hpp"
@@ -28,8 +29,9 @@ SimWorld::SimWorld(SimSettings settings)
             settings_.start.heading_deg * kDeg),
       current_(settings_.current, settings_.seed ^ 0x5eaULL),
       sensors_(settings_.seed, frame_, settings_.sonar),
-      dt_(1.0 / settings_.physics_hz),
       battery_wh_(settings_.battery_capacity_wh) {
+  if (!(settings_.physics_hz > 0 && std::isfinite(settings_.physics_hz)))
+    throw std::invalid_argument("physics_hz must be positive");
   std::stable_sort(settings_.faults.begin(), settings_.faults.end(),
                    [](const Fault& a, const Fault& b) { return a.at < b.at; });
 }
@@ -100,42 +102,58 @@ void SimWorld::stepPower(double dt) {
   temperature_c_ += (target - temperature_c_) * dt / kThermalTimeConstantS;
 }
 
+void SimWorld::integrate(double dt) {
+  stepActuators(dt);
+  stepPower(dt);
+  current_.step(dt);
+  body_.step(dt, Actuation{thruster_, rudder_, elevator_}, current_.velocity());
+  if (body_.collisions() > reported_collisions_) {
+    reported_collisions_ = body_.collisions();
+    const auto p = body_.state().position;
+    pending_events_.push_back("collision " + std::to_string(reported_collisions_) + " at x=" +
+                              std::to_string(static_cast<int>(p.x())) + " y=" + std::to_string(static_cast<int>(p.y())));
+  }
+}
+
+SensedWorld SimWorld::sensedWorld() const {
+  SensedWorld w;
+  w.hull = body_.state();
+  w.current = current_.velocity();
+  w.powered = powered_ && battery_wh_ > 0;
+  w.gps_lost = gps_lost_;
+  w.leaking_sections = leaks_;
+  w.internal_temperature_c = temperature_c_;
+  w.battery_remaining_wh = battery_wh_;
+  w.battery_capacity_wh = settings_.battery_capacity_wh;
+  w.battery_current_a = power_w_ / kBusVoltage;
+  w.bus_voltage_v = battery_wh_ > 0 ? kBusVoltage - 4 * (1 - battery_wh_ / settings_.battery_capacity_wh) : 0.0;
+  w.thruster_command_percent = thruster_command_;
+  w.thruster_measured_percent = thruster_ * 100;
+  w.thruster_current_a = settings_.propulsion_power_w * std::pow(std::abs(thruster_), 3) / kBusVoltage;
+  w.rudder_command_rad = rudder_command_;
+  w.rudder_rad = rudder_;
+  w.elevator_command_rad = elevator_command_;
+  w.elevator_rad = elevator_;
+  return w;
+}
+
+// Sub-stepping rather than interpolating between physics steps: every sample is the integrated
+// state at its scheduled time (no interpolation error in attitude or acceleration), at the cost of
+// an extra, shorter ODE step when a sample falls inside a step (the 20 Hz IMU in 50 Hz physics).
 void SimWorld::advanceTo(TimeUs now, const Emit& emit) {
-  const TimeUs step = fromSeconds(dt_);
-  while (now_ + step <= now) {
-    now_ += step;
+  for (;;) {
+    const TimeUs next_boundary = periodicTime(settings_.physics_hz, physics_steps_ + 1);
+    const TimeUs next_sample = sensors_.nextDue();
+    const TimeUs next = std::min(next_boundary, next_sample);
+    if (next > now) break;
+    const double dt = toSeconds(next - now_);
+    now_ = next;
+    if (next == next_boundary) ++physics_steps_;
     injectFaults(emit);
-    stepActuators(dt_);
-    stepPower(dt_);
-    current_.step(dt_);
-    body_.step(dt_, Actuation{thruster_, rudder_, elevator_}, current_.velocity());
-    if (body_.collisions() > reported_collisions_) {
-      reported_collisions_ = body_.collisions();
-      const auto p = body_.state().position;
-      pending_events_.push_back("collision " + std::to_string(reported_collisions_) + " at x=" +
-                                std::to_string(static_cast<int>(p.x())) + " y=" + std::to_string(static_cast<int>(p.y())));
-    }
+    if (dt > 0) integrate(dt);  // zero only for the samples at time zero, before the first step
     for (const std::string& text : pending_events_) event(emit, text);
     pending_events_.clear();
-    SensedWorld w;
-    w.hull = body_.state();
-    w.current = current_.velocity();
-    w.powered = powered_ && battery_wh_ > 0;
-    w.gps_lost = gps_lost_;
-    w.leaking_sections = leaks_;
-    w.internal_temperature_c = temperature_c_;
-    w.battery_remaining_wh = battery_wh_;
-    w.battery_capacity_wh = settings_.battery_capacity_wh;
-    w.battery_current_a = power_w_ / kBusVoltage;
-    w.bus_voltage_v = battery_wh_ > 0 ? kBusVoltage - 4 * (1 - battery_wh_ / settings_.battery_capacity_wh) : 0.0;
-    w.thruster_command_percent = thruster_command_;
-    w.thruster_measured_percent = thruster_ * 100;
-    w.thruster_current_a = settings_.propulsion_power_w * std::pow(std::abs(thruster_), 3) / kBusVoltage;
-    w.rudder_command_rad = rudder_command_;
-    w.rudder_rad = rudder_;
-    w.elevator_command_rad = elevator_command_;
-    w.elevator_rad = elevator_;
-    sensors_.sample(now_, w, environment_, emit);
+    if (next == next_sample) sensors_.sample(now_, sensedWorld(), environment_, emit);
   }
 }
 

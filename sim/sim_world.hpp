@@ -19,7 +19,7 @@ struct SimSettings {
   StartPose start;
   std::vector<Fault> faults;
   std::uint64_t seed = 1;
-  double physics_hz = 50;
+  double physics_hz = 50;              // fixed physics step; sensor samples sub-step it (docs/simulator.md)
   double max_fin_deg = 25;
   double fin_slew_deg_s = 90;
   double thruster_time_constant_s = 0.3;
@@ -39,7 +39,9 @@ class SimWorld {
   void commandFins(double rudder_rad, double elevator_rad);
   void releaseBallast(const std::string& reason);
   void cutPower(const std::string& reason);
-  // Integrates to `now` in fixed physics steps, injects due faults, samples due sensors.
+  // Integrates to `now`, stopping at every physics step boundary and at every sensor's scheduled
+  // sample time, whichever comes first: each sample sees the state at its own scheduled time.
+  // Injects due faults at each stop.
   void advanceTo(TimeUs now, const Emit& emit);
 
   ground_truth_t truth() const;
@@ -48,6 +50,8 @@ class SimWorld {
 
  private:
   void injectFaults(const Emit& emit);
+  void integrate(double dt);
+  SensedWorld sensedWorld() const;
   void stepActuators(double dt);
   void stepPower(double dt);
   void event(const Emit& emit, const std::string& text);
@@ -58,7 +62,7 @@ class SimWorld {
   VehicleBody body_;
   SeaCurrent current_;
   SensorSuite sensors_;
-  double dt_;
+  std::int64_t physics_steps_ = 0;  // physics boundaries passed; the next is at periodicTime(physics_hz, +1)
   TimeUs now_ = 0;
   std::size_t next_fault_ = 0;
   std::vector<std::string> pending_events_;

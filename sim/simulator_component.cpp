@@ -50,7 +50,9 @@ class SimulatorComponent final : public C2Component {
     clock.warp = warp_;
     ctx.bus.send(ctx.channels(channel::kSimClock), clock);
     if (world_.now() >= next_truth_) {
-      next_truth_ = world_.now() + kTruthPeriod;
+      // A fixed 10 Hz grid, not now + period: with ticks that do not divide 100 ms (30 Hz) the
+      // latter would stretch every period to the next tick, as issue 7 found for the sensors.
+      while (next_truth_ <= world_.now()) next_truth_ += kTruthPeriod;
       ctx.bus.send(ctx.channels(channel::kGroundTruth), world_.truth());
     }
   }
@@ -89,6 +91,10 @@ SimSettings settingsFrom(const ComponentSettings& s, const VehicleConfig& config
   }
   settings.seed = static_cast<std::uint64_t>(s.number("seed", 1));
   settings.physics_hz = s.number("physics_hz", 50);
+  if (!(settings.physics_hz > 0 && settings.physics_hz <= 10'000)) {
+    s.invalid("physics_hz must be in (0, 10000]");
+    settings.physics_hz = 50;
+  }
   settings.max_fin_deg = config.limits.maximum_fin_deg;
   return settings;
 }

@@ -1,15 +1,19 @@
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <starfish/actuator_status_t.hpp>
 #include <starfish/altimeter_t.hpp>
+#include <starfish/attitude_t.hpp>
 #include <starfish/battery_t.hpp>
 #include <starfish/depth_t.hpp>
 #include <starfish/dvl_t.hpp>
 #include <starfish/gps_fix_t.hpp>
+#include <starfish/imu_t.hpp>
 #include <starfish/leak_t.hpp>
 #include <starfish/sonar_scan_t.hpp>
+#include <starfish/temperature_t.hpp>
 
 #include "sim_support.hpp"
 
@@ -206,5 +210,105 @@ TEST_SUITE("test_sim_sensors") {
     auto current = parseCurrent("2@334", error);
     REQUIRE(current);
     CHECK(current->speed_m_s == doctest::Approx(1.0289).epsilon(0.001));
+  }
+}
+
+namespace {
+// Each sensor's channel, configured rate and messages per sample (one leak_t per section, one
+// actuator_status_t per actuator).
+struct SensorStream {
+  const char* channel;
+  double rate_hz;
+  std::size_t per_sample;
+};
+const std::vector<SensorStream> kStreams{
+    {"DEPTH", 10, 1}, {"ALTIMETER", 5, 1}, {"ATTITUDE", 10, 1}, {"IMU", 20, 1},         {"DVL", 5, 1},
+    {"GPS", 1, 1},    {"FLS", 5, 1},       {"LEAK", 1, 4},      {"TEMPERATURE", 0.2, 1}, {"BATTERY", 1, 1},
+    {"ACTUATORS", 5, 3}};
+
+// The sample times on a channel, read from whichever message type it carries.
+std::vector<TimeUs> sampleTimes(const test::SimRecorder& sim, const std::string& channel) {
+  std::vector<TimeUs> times;
+  auto collect = [&]<class M>(M) {
+    for (const M& m : sim.all<M>(channel)) times.push_back(m.utime);
+  };
+  if (channel == "DEPTH") collect(depth_t{});
+  else if (channel == "ALTIMETER") collect(altimeter_t{});
+  else if (channel == "ATTITUDE") collect(attitude_t{});
+  else if (channel == "IMU") collect(imu_t{});
+  else if (channel == "DVL") collect(dvl_t{});
+  else if (channel == "GPS") collect(gps_fix_t{});
+  else if (channel == "FLS") collect(sonar_scan_t{});
+  else if (channel == "LEAK") collect(leak_t{});
+  else if (channel == "TEMPERATURE") collect(temperature_t{});
+  else if (channel == "BATTERY") collect(battery_t{});
+  else if (channel == "ACTUATORS") collect(actuator_status_t{});
+  return times;
+}
+}  // namespace
+
+TEST_SUITE("test_sim_sensors") {
+  TEST_CASE("every sensor keeps its configured rate exactly, whatever the physics rate (issue 7)") {
+    // 50 Hz: the 20 Hz IMU falls between steps. 30 Hz: no step is a whole number of microseconds.
+    // 47 Hz: almost no sample falls on a step.
+    for (double physics_hz : {50.0, 30.0, 47.0}) {
+      CAPTURE(physics_hz);
+      SimSettings s;
+      s.chart = Chart::flat(40, 500, 10);
+      s.physics_hz = physics_hz;
+      test::SimRecorder sim(std::move(s));
+      sim.world.commandThruster(60);
+      sim.world.commandFins(0.1, 0.05);
+      const double duration_s = 60;
+      sim.runFor(duration_s);
+      CHECK(sim.world.now() == fromSeconds(duration_s));
+      for (const SensorStream& stream : kStreams) {
+        CAPTURE(stream.channel);
+        const std::vector<TimeUs> times = sampleTimes(sim, stream.channel);
+        const TimeUs period = fromSeconds(1 / stream.rate_hz);
+        const auto in_window = std::count_if(times.begin(), times.end(), [&](TimeUs t) { return t < fromSeconds(duration_s); });
+        // Samples at 0, T, 2T, ...: exactly duration * rate of them in [0, duration).
+        CHECK(static_cast<std::size_t>(in_window) == static_cast<std::size_t>(duration_s * stream.rate_hz) * stream.per_sample);
+        bool on_schedule = true, evenly_spaced = true;
+        for (std::size_t i = 0; i < times.size(); ++i) {
+          on_schedule = on_schedule && times[i] % period == 0;
+          const std::size_t sample = i / stream.per_sample;
+          evenly_spaced = evenly_spaced && times[i] == static_cast<TimeUs>(sample) * period;
+        }
+        CHECK(on_schedule);
+        CHECK(evenly_spaced);
+      }
+    }
+  }
+
+  TEST_CASE("a rate whose period is not a whole number of microseconds stays on its schedule") {
+    SimSettings s;
+    s.chart = Chart::flat(40, 500, 10);
+    s.sonar.rate_hz = 3;  // period 333333.3 us: adding a rounded period would drift 60 us a minute
+    test::SimRecorder sim(std::move(s));
+    sim.runFor(60);
+    const std::vector<TimeUs> times = sampleTimes(sim, "FLS");
+    REQUIRE(times.size() == 181);  // 0 .. 60 s inclusive
+    for (std::size_t k = 0; k < times.size(); ++k) {
+      CAPTURE(k);
+      CHECK(times[k] == (static_cast<TimeUs>(k) * 1'000'000 + 1) / 3);  // k / 3 s to the nearest microsecond
+    }
+  }
+
+  TEST_CASE("a late call gets one sample and the schedule does not slip") {
+    Environment env(Chart::flat(30, 500, 10), {});
+    LocalFrame frame(1.3171, 103.7482);
+    SensorSuite suite(1, frame);
+    std::size_t depth_samples = 0;
+    const Emit count_depth = [&](std::string_view channel, std::shared_ptr<const AnyMessage>) {
+      depth_samples += channel == "DEPTH";
+    };
+    const SensedWorld w = restingAt(5, 0);
+    suite.sample(0, w, env, count_depth);
+    CHECK(depth_samples == 1);
+    CHECK(suite.nextDue() == 50'000);  // the IMU's next slot
+    suite.sample(1'000'010, w, env, count_depth);  // ten depth slots missed, and late by 10 us
+    CHECK(depth_samples == 2);
+    CHECK(suite.nextDue() == 1'050'000);  // still on the grid, not 10 us late
   }
 }
