@@ -1,7 +1,7 @@
 add_library(starfish_common STATIC
   bus.cpp channels.cpp chart.cpp geodesy.cpp clock.cpp component.cpp component_registry.cpp container.cpp diagnostics.cpp
   inbox.cpp lcm_bus.cpp log_recorder.cpp message.cpp mission_script.cpp request_reply.cpp scheduler.cpp
-  state_machine.cpp threaded_runner.cpp vehicle_config.cpp xml_input.cpp)
+  state_machine.cpp threaded_runner.cpp vehicle_config.cpp xml_input.cpp actuator_arbiter.cpp)
 target_include_directories(starfish_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(starfish_common PUBLIC starfish_lcmtypes lcm::lcm tinyxml2::tinyxml2 spdlog::spdlog
   Threads::Threads ${GeographicLib_LIBRARIES})

@@ -22,6 +22,7 @@ inline constexpr std::string_view kFinCmd = "FIN_CMD";
 inline constexpr std::string_view kActuators = "ACTUATORS";
 inline constexpr std::string_view kBallastRelease = "BALLAST_RELEASE";
 inline constexpr std::string_view kPowerCut = "POWER_CUT";
+inline constexpr std::string_view kActuatorInhibit = "ACTUATOR_INHIBIT";
 inline constexpr std::string_view kNavState = "NAV_STATE";
 inline constexpr std::string_view kOperatorCommand = "OPERATOR_COMMAND";
 inline constexpr std::string_view kMissionTasks = "MISSION_TASKS";
