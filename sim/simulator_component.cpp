@@ -1,13 +1,16 @@
 #include "simulator_component.hpp"
 
+#include <starfish/actuator_inhibit_t.hpp>
 #include <starfish/ballast_release_t.hpp>
 #include <starfish/fin_cmd_t.hpp>
 #include <starfish/power_cut_t.hpp>
 #include <starfish/sim_clock_t.hpp>
+#include <starfish/sim_event_t.hpp>
 #include <starfish/thruster_cmd_t.hpp>
 
 #include <filesystem>
 
+#include "common/actuator_arbiter.hpp"
 #include "sim_world.hpp"
 
 namespace starfish::sim {
@@ -15,17 +18,42 @@ namespace {
 
 constexpr TimeUs kTruthPeriod = 100'000;  // 10 Hz
 
-// Wiring only: actuator channels into the SimWorld, its sensor messages, the sim clock and the
-// ground truth onto the bus. It simulates in every state: the sea does not stop for a mission.
+// The arbiter's authorities are the wire's.
+static_assert(thruster_cmd_t::AUTHORITY_CONTROLLER == static_cast<std::int8_t>(Authority::Controller));
+static_assert(thruster_cmd_t::AUTHORITY_SAFETY == static_cast<std::int8_t>(Authority::Safety));
+static_assert(fin_cmd_t::AUTHORITY_SAFETY == static_cast<std::int8_t>(Authority::Safety));
+static_assert(actuator_inhibit_t::AUTHORITY_SAFETY == static_cast<std::int8_t>(Authority::Safety));
+static_assert(ballast_release_t::AUTHORITY_SAFETY == static_cast<std::int8_t>(Authority::Safety));
+static_assert(power_cut_t::AUTHORITY_SAFETY == static_cast<std::int8_t>(Authority::Safety));
+
+// Wiring only: actuator channels through the ActuatorArbiter into the SimWorld (the simulator is
+// the actuator driver, docs/actuator-authority.md), its sensor messages, the arbiter's decisions,
+// the sim clock and the ground truth onto the bus. It simulates in every state: the sea does not
+// stop for a mission.
 class SimulatorComponent final : public C2Component {
  public:
   SimulatorComponent(const std::string& name, ComponentContext& context, SimSettings settings, double warp)
       : C2Component(name, context), world_(std::move(settings)), warp_(warp) {
-    subscribe<thruster_cmd_t>(channel::kThrusterCmd, [this](const thruster_cmd_t& m) { world_.commandThruster(m.percent); });
-    subscribe<fin_cmd_t>(channel::kFinCmd, [this](const fin_cmd_t& m) { world_.commandFins(m.rudder_rad, m.elevator_rad); });
-    subscribe<ballast_release_t>(channel::kBallastRelease,
-                                 [this](const ballast_release_t& m) { world_.releaseBallast(m.source + ": " + m.reason); });
-    subscribe<power_cut_t>(channel::kPowerCut, [this](const power_cut_t& m) { world_.cutPower(m.source + ": " + m.reason); });
+    subscribe<thruster_cmd_t>(channel::kThrusterCmd, [this](const thruster_cmd_t& m) {
+      arbiter_.commandThruster(world_.now(), m.authority, m.source, m.percent);
+      actuate();
+    });
+    subscribe<fin_cmd_t>(channel::kFinCmd, [this](const fin_cmd_t& m) {
+      arbiter_.commandFins(world_.now(), m.authority, m.source, m.rudder_rad, m.elevator_rad);
+      actuate();
+    });
+    subscribe<actuator_inhibit_t>(channel::kActuatorInhibit, [this](const actuator_inhibit_t& m) {
+      arbiter_.setThrusterInhibit(world_.now(), m.authority, m.source, m.thruster_inhibited, m.reason);
+      actuate();
+    });
+    subscribe<ballast_release_t>(channel::kBallastRelease, [this](const ballast_release_t& m) {
+      arbiter_.releaseBallast(world_.now(), m.authority, m.source, m.reason);
+      actuate();
+    });
+    subscribe<power_cut_t>(channel::kPowerCut, [this](const power_cut_t& m) {
+      arbiter_.cutPower(world_.now(), m.authority, m.source, m.reason);
+      actuate();
+    });
   }
 
  protected:
@@ -57,7 +85,24 @@ class SimulatorComponent final : public C2Component {
     }
   }
 
+  // The arbiter's outputs onto the hull, and its decisions onto EVENTS.
+  void actuate() {
+    world_.commandThruster(arbiter_.thrusterPercent());
+    world_.commandFins(arbiter_.rudderRad(), arbiter_.elevatorRad());
+    if (arbiter_.ballastReleased()) world_.releaseBallast(arbiter_.ballastReason());  // both only once
+    if (arbiter_.powerCut()) world_.cutPower(arbiter_.powerCutReason());
+    auto& ctx = context();
+    for (const ArbitrationDecision& decision : arbiter_.takeDecisions()) {
+      sim_event_t e{};
+      e.utime = decision.utime;
+      e.source = "actuators";
+      e.event = decision.text;
+      ctx.bus.send(ctx.channels(channel::kEvents), e);
+    }
+  }
+
   SimWorld world_;
+  ActuatorArbiter arbiter_;
   double warp_;
   TimeUs next_truth_ = 0;
 };

@@ -3,7 +3,17 @@
 #include <cmath>
 #include <limits>
 
+#include <starfish/actuator_inhibit_t.hpp>
+#include <starfish/actuator_status_t.hpp>
+#include <starfish/fin_cmd_t.hpp>
+#include <starfish/ground_truth_t.hpp>
+#include <starfish/sim_event_t.hpp>
+#include <starfish/thruster_cmd_t.hpp>
+
 #include "common/actuator_arbiter.hpp"
+#include "common/container.hpp"
+#include "sim/simulator_component.hpp"
+#include "test_support.hpp"
 
 using namespace starfish;
 
@@ -172,5 +182,69 @@ TEST_SUITE("test_actuator_arbiter") {
     log = arbiter.takeDecisions();
     REQUIRE(log.size() == 1);
     CHECK(log[0].utime == 4 * kTick);
+  }
+
+  TEST_CASE("through the simulator: the hull's thruster stays stopped while a controller keeps commanding") {
+    InMemoryBus bus;
+    Container container("sim", 50, bus, Channels());
+    sim::SimSettings settings;
+    settings.chart = Chart::flat(40, 500, 10);
+    settings.start = {0, 0, -20, 0};
+    container.add(sim::makeSimulatorComponent("Simulator", container.context(), std::move(settings), 0));
+    test::Capture<actuator_status_t> actuators(bus, "ACTUATORS");
+    test::Capture<ground_truth_t> truth(bus, "SIM_TRUTH");
+    test::Capture<sim_event_t> events(bus, "EVENTS");
+
+    const TimeUs inhibit_at = 20'000'000, end = 60'000'000;
+    double speed_at_inhibit = 0, speed_at_end = 0;
+    for (TimeUs t = 0; t <= end; t += 20'000) {
+      if (t % kTick == 0) {  // a Path_Executor: full ahead and a little rudder, every tick, whatever happens
+        thruster_cmd_t thrust{};
+        thrust.utime = t;
+        thrust.percent = 100;
+        thrust.source = "Path_Executor";
+        bus.send("THRUSTER_CMD", thrust);
+        fin_cmd_t fins{};
+        fins.utime = t;
+        fins.rudder_rad = t < inhibit_at ? 0.0 : 0.2;
+        fins.source = "Path_Executor";
+        bus.send("FIN_CMD", fins);
+      }
+      if (t == inhibit_at) {
+        actuator_inhibit_t inhibit{};
+        inhibit.utime = t;
+        inhibit.source = "Safety_Officer";
+        inhibit.authority = actuator_inhibit_t::AUTHORITY_SAFETY;
+        inhibit.thruster_inhibited = true;
+        inhibit.reason = "pitch out of limits";
+        bus.send("ACTUATOR_INHIBIT", inhibit);
+      }
+      container.tick(t);
+      const auto& truths = truth.messages();
+      if (!truths.empty()) {
+        const double speed = std::hypot(truths.back().velocity_m_s[0], truths.back().velocity_m_s[1]);
+        if (t == inhibit_at) speed_at_inhibit = speed;
+        speed_at_end = speed;
+      }
+    }
+
+    bool spinning_before = false, stopped_after = true, rudder_followed = false;
+    for (const actuator_status_t& a : actuators.messages()) {
+      if (a.device == "thruster" && a.utime < inhibit_at) spinning_before = spinning_before || a.measured > 90;
+      if (a.device == "thruster" && a.utime > inhibit_at + 2'000'000) stopped_after = stopped_after && std::abs(a.measured) < 1;
+      if (a.device == "rudder" && a.utime > inhibit_at + 2'000'000) rudder_followed = std::abs(a.measured - 0.2) < 1e-6;
+    }
+    CHECK(spinning_before);
+    CHECK(stopped_after);
+    CHECK(rudder_followed);  // fins stay with the controller under the inhibit
+    CHECK(speed_at_inhibit > 1.5);
+    CHECK(speed_at_end < 0.5 * speed_at_inhibit);
+
+    std::vector<ArbitrationDecision> decisions;
+    for (const sim_event_t& e : events.messages())
+      if (e.source == "actuators") decisions.push_back({e.utime, e.event});
+    CHECK(countContaining(decisions, "thruster inhibit latched by Safety_Officer: pitch out of limits") == 1);
+    CHECK(countContaining(decisions, "overriding thruster commands, first 100.0 % from Path_Executor") == 1);
+    CHECK(decisions.size() == 2);
   }
 }
