@@ -20,7 +20,7 @@ std::vector<ChannelInfo> allChannels() {
   return {kDepth.info(),          kAltimeter.info(),    kAttitude.info(),       kImu.info(),
           kDvl.info(),            kGps.info(),          kSonar.info(),          kLeak.info(),
           kTemperature.info(),    kBattery.info(),      kActuators.info(),      kThrusterCmd.info(),
-          kFinCmd.info(),         kBallastRelease.info(), kPowerCut.info(),     kNavState.info(),
+          kFinCmd.info(),         kBallastRelease.info(), kPowerCut.info(),     kActuatorInhibit.info(), kNavState.info(),
           kOperatorCommand.info(), kMissionTasks.info(), kMissionPath.info(),   kMissionState.info(),
           kMissionCommand.info(), kPlanStatus.info(),   kLegProgress.info(),    kObstacles.info(),
           kPathObstacles.info(),  kHealth.info(),       kPayloadCmd.info(),     kModemTx.info(),

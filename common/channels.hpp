@@ -3,6 +3,7 @@
 #include <string_view>
 #include <vector>
 
+#include <starfish/actuator_inhibit_t.hpp>
 #include <starfish/actuator_status_t.hpp>
 #include <starfish/altimeter_t.hpp>
 #include <starfish/attitude_t.hpp>
@@ -105,10 +106,12 @@ inline constexpr Channel<fin_cmd_t> kFinCmd{"FIN_CMD", D::Periodic,
 inline constexpr Channel<ballast_release_t> kBallastRelease{"BALLAST_RELEASE", D::Latched,
                                                             "drop the emergency ballast (irreversible)"};
 inline constexpr Channel<power_cut_t> kPowerCut{"POWER_CUT", D::Latched, "cut vehicle power (irreversible)"};
+inline constexpr Channel<actuator_inhibit_t> kActuatorInhibit{
+    "ACTUATOR_INHIBIT", D::Latched, "the safety authority latches or clears the thruster inhibit"};
 inline constexpr Channel<nav_state_t> kNavState{"NAV_STATE", D::Periodic, "the Navigator's estimate of the vehicle"};
 inline constexpr Channel<operator_command_t> kOperatorCommand{
     "OPERATOR_COMMAND", D::Acknowledged,
-    "operator command; acknowledged by MISSION_STATE.last_command_id, repeats are acted on once"};
+    "operator command, from the Signalling_Officer (today `starfish sim --command`); repeats are acted on once"};
 inline constexpr Channel<mission_tasks_t> kMissionTasks{"MISSION_TASKS", D::Latched, "the planned mission's tasks"};
 inline constexpr Channel<mission_path_t> kMissionPath{"MISSION_PATH", D::Latched, "the planned path, with its revision"};
 inline constexpr Channel<mission_state_t> kMissionState{"MISSION_STATE", D::Periodic,
@@ -125,10 +128,10 @@ inline constexpr Channel<health_report_t> kHealth{"HEALTH", D::Periodic, "one he
 inline constexpr Channel<payload_cmd_t> kPayloadCmd{"PAYLOAD_CMD", D::Latched, "payload orders"};
 inline constexpr Channel<modem_frame_t> kModemTx{"MODEM_TX", D::BestEffort, "frames to the acoustic modem"};
 inline constexpr Channel<modem_frame_t> kModemRx{"MODEM_RX", D::BestEffort, "frames from the acoustic modem"};
-inline constexpr Channel<sim_clock_t> kSimClock{"SIM_CLOCK", D::Periodic, "simulated time, every physics tick"};
+inline constexpr Channel<sim_clock_t> kSimClock{"SIM_CLOCK", D::Periodic, "simulated time, every simulator tick; the runners of containers that follow sim time read it"};
 inline constexpr Channel<ground_truth_t> kGroundTruth{"SIM_TRUTH", D::Periodic,
-                                                      "ground truth, for evaluation only: never a C2 input"};
-inline constexpr Channel<sim_event_t> kEvents{"EVENTS", D::BestEffort, "notable events, for the log and the summary"};
+                                                      "ground truth for the run evaluator and the log, never a C2 input"};
+inline constexpr Channel<sim_event_t> kEvents{"EVENTS", D::BestEffort, "notable events, for the log and the run summary"};
 inline constexpr ComponentChannel<component_status_t> kStatus{
     "C2_STATUS_", D::Periodic, "the component's state, on each transition and at 1 Hz"};
 inline constexpr ComponentChannel<component_command_t> kCommand{"C2_COMMAND_", D::Latched,

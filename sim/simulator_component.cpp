@@ -1,13 +1,16 @@
 #include "simulator_component.hpp"
 
+#include <starfish/actuator_inhibit_t.hpp>
 #include <starfish/ballast_release_t.hpp>
 #include <starfish/fin_cmd_t.hpp>
 #include <starfish/power_cut_t.hpp>
 #include <starfish/sim_clock_t.hpp>
+#include <starfish/sim_event_t.hpp>
 #include <starfish/thruster_cmd_t.hpp>
 
 #include <limits>
 
+#include "common/actuator_arbiter.hpp"
 #include "sim_world.hpp"
 
 namespace starfish::sim {
@@ -15,16 +18,42 @@ namespace {
 
 constexpr TimeUs kTruthPeriod = 100'000;  // 10 Hz
 
-// Wiring only: actuator channels into the SimWorld, its sensor messages, the sim clock and the
-// ground truth onto the bus. It simulates in every state: the sea does not stop for a mission.
+// The arbiter's authorities are the wire's.
+static_assert(thruster_cmd_t::AUTHORITY_CONTROLLER == static_cast<std::int8_t>(Authority::Controller));
+static_assert(thruster_cmd_t::AUTHORITY_SAFETY == static_cast<std::int8_t>(Authority::Safety));
+static_assert(fin_cmd_t::AUTHORITY_SAFETY == static_cast<std::int8_t>(Authority::Safety));
+static_assert(actuator_inhibit_t::AUTHORITY_SAFETY == static_cast<std::int8_t>(Authority::Safety));
+static_assert(ballast_release_t::AUTHORITY_SAFETY == static_cast<std::int8_t>(Authority::Safety));
+static_assert(power_cut_t::AUTHORITY_SAFETY == static_cast<std::int8_t>(Authority::Safety));
+
+// Wiring only: actuator channels through the ActuatorArbiter into the SimWorld (the simulator is
+// the actuator driver, docs/actuator-authority.md), its sensor messages, the arbiter's decisions,
+// the sim clock and the ground truth onto the bus. It simulates in every state: the sea does not
+// stop for a mission.
 class SimulatorComponent final : public C2Component {
  public:
   SimulatorComponent(const std::string& name, ComponentContext& context, SimSettings settings, double warp)
       : C2Component(name, context), world_(std::move(settings)), warp_(warp) {
-    subscribe(channel::kThrusterCmd, [this](const thruster_cmd_t& m) { world_.commandThruster(m.percent); });
-    subscribe(channel::kFinCmd, [this](const fin_cmd_t& m) { world_.commandFins(m.rudder_rad, m.elevator_rad); });
-    subscribe(channel::kBallastRelease, [this](const ballast_release_t& m) { world_.releaseBallast(m.source + ": " + m.reason); });
-    subscribe(channel::kPowerCut, [this](const power_cut_t& m) { world_.cutPower(m.source + ": " + m.reason); });
+    subscribe(channel::kThrusterCmd, [this](const thruster_cmd_t& m) {
+      arbiter_.commandThruster(world_.now(), m.authority, m.source, m.percent);
+      actuate();
+    });
+    subscribe(channel::kFinCmd, [this](const fin_cmd_t& m) {
+      arbiter_.commandFins(world_.now(), m.authority, m.source, m.rudder_rad, m.elevator_rad);
+      actuate();
+    });
+    subscribe(channel::kActuatorInhibit, [this](const actuator_inhibit_t& m) {
+      arbiter_.setThrusterInhibit(world_.now(), m.authority, m.source, m.thruster_inhibited, m.reason);
+      actuate();
+    });
+    subscribe(channel::kBallastRelease, [this](const ballast_release_t& m) {
+      arbiter_.releaseBallast(world_.now(), m.authority, m.source, m.reason);
+      actuate();
+    });
+    subscribe(channel::kPowerCut, [this](const power_cut_t& m) {
+      arbiter_.cutPower(world_.now(), m.authority, m.source, m.reason);
+      actuate();
+    });
     // The sensor suite emits by name; these are the channels it uses.
     for (const ChannelInfo& sensor :
          {channel::kDepth.info(), channel::kAltimeter.info(), channel::kAttitude.info(), channel::kImu.info(),
@@ -56,16 +85,34 @@ class SimulatorComponent final : public C2Component {
     clock.warp = warp_;
     clock_out_.sendAt(world_.now(), clock);
     if (world_.now() >= next_truth_) {
-      next_truth_ = world_.now() + kTruthPeriod;
+      // A fixed 10 Hz grid, not now + period: with ticks that do not divide 100 ms (30 Hz) the
+      // latter would stretch every period to the next tick, as issue 7 found for the sensors.
+      while (next_truth_ <= world_.now()) next_truth_ += kTruthPeriod;
       truth_out_.sendAt(world_.now(), world_.truth());
     }
   }
 
+  // The arbiter's outputs onto the hull, and its decisions onto EVENTS.
+  void actuate() {
+    world_.commandThruster(arbiter_.thrusterPercent());
+    world_.commandFins(arbiter_.rudderRad(), arbiter_.elevatorRad());
+    if (arbiter_.ballastReleased()) world_.releaseBallast(arbiter_.ballastReason());  // both only once
+    if (arbiter_.powerCut()) world_.cutPower(arbiter_.powerCutReason());
+    for (const ArbitrationDecision& decision : arbiter_.takeDecisions()) {
+      sim_event_t e{};
+      e.source = "actuators";
+      e.event = decision.text;
+      actuator_events_.sendAt(decision.utime, e);
+    }
+  }
+
   SimWorld world_;
+  ActuatorArbiter arbiter_;
   double warp_;
   TimeUs next_truth_ = 0;
   Output<sim_clock_t> clock_out_ = publishes(channel::kSimClock);
   Output<ground_truth_t> truth_out_ = publishes(channel::kGroundTruth);
+  Output<sim_event_t> actuator_events_ = publishes(channel::kEvents);
 };
 
 // Reads the component's settings into SimSettings; problems are reported as configuration errors.
@@ -99,7 +146,7 @@ SimSettings settingsFrom(const ComponentSettings& s, const VehicleConfig& config
   }
   settings.seed = static_cast<std::uint64_t>(
       s.integer({"seed", "", 1, 0, std::numeric_limits<std::int64_t>::max(), "random seed of sensors and current"}));
-  settings.physics_hz = s.real({"physics_hz", "Hz", 50, 10, 1000, "physics step rate"});
+  settings.physics_hz = s.real({"physics_hz", "Hz", 50, 10, 10'000, "physics step rate"});
   settings.max_fin_deg = config.limits.maximum_fin_deg;
   return settings;
 }

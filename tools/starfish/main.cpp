@@ -13,6 +13,7 @@ int main(int argc, char** argv) {
   starfish::cli::addMissionCommand(app, run);
   starfish::cli::addRunnerCommands(app, run);
   starfish::cli::addSimCommand(app, run);
+  starfish::cli::addDescribeCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
