@@ -29,6 +29,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(Threads REQUIRED)
 
 enable_testing()
+include(starfish_boundaries)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(common)

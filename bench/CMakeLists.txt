@@ -1,11 +1,11 @@
 add_executable(sim_bench sim_bench.cpp)
-target_link_libraries(sim_bench PRIVATE starfish_sim starfish_vehicle starfish_common)
+target_link_libraries(sim_bench PRIVATE starfish_source_root starfish_sim starfish_vehicle starfish_common)
 
 add_executable(planner_bench planner_bench.cpp)
-target_link_libraries(planner_bench PRIVATE starfish_vehicle starfish_common)
+target_link_libraries(planner_bench PRIVATE starfish_source_root starfish_vehicle starfish_common)
 
 add_executable(stack_bench stack_bench.cpp)
-target_link_libraries(stack_bench PRIVATE starfish_headless)
+target_link_libraries(stack_bench PRIVATE starfish_source_root starfish_headless)
 
 foreach(bench sim_bench planner_bench stack_bench)
   target_compile_definitions(${bench} PRIVATE STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")

@@ -1,9 +1,24 @@
-add_library(starfish_vehicle STATIC
-  components.cpp
-  captain/captain.cpp captain/captain_component.cpp
-  health_monitor/health_monitor.cpp health_monitor/health_monitor_component.cpp
-  navigator/navigator.cpp navigator/navigator_component.cpp
+# One static library per component folder. Each links only starfish_common (and the message types
+# through it) plus Eigen where it needs it, and sees only its own folder and `common`, so including
+# another component's header fails to build (cmake/starfish_boundaries.cmake, tests/boundary/).
+starfish_add_component(starfish_captain vehicle/captain
+  captain/captain.cpp captain/captain_component.cpp)
+starfish_add_component(starfish_health_monitor vehicle/health_monitor
+  health_monitor/health_monitor.cpp health_monitor/health_monitor_component.cpp)
+starfish_add_component(starfish_navigator vehicle/navigator
+  navigator/navigator.cpp navigator/navigator_component.cpp)
+starfish_add_component(starfish_path_executor vehicle/path_executor
   path_executor/control.cpp path_executor/path_executor.cpp path_executor/path_executor_component.cpp
+  LINKS Eigen3::Eigen)
+starfish_add_component(starfish_task_planner vehicle/task_planner
   task_planner/particle_planner.cpp task_planner/planning_grid.cpp task_planner/task_planner.cpp
   task_planner/task_planner_component.cpp task_planner/theta_star.cpp)
-target_link_libraries(starfish_vehicle PUBLIC starfish_common Eigen3::Eigen)
+
+set(STARFISH_VEHICLE_COMPONENTS
+  starfish_captain starfish_health_monitor starfish_navigator starfish_path_executor starfish_task_planner
+  PARENT_SCOPE)
+
+# The registry of factories: the one place in vehicle/ that sees every component.
+add_library(starfish_vehicle STATIC components.cpp)
+target_link_libraries(starfish_vehicle PUBLIC starfish_source_root starfish_captain starfish_health_monitor
+  starfish_navigator starfish_path_executor starfish_task_planner starfish_common)

@@ -1,0 +1,16 @@
+# Fails when a source of common/, a component in vehicle/ or sim/ has a quoted include with `..` in it.
+# -DSOURCE_DIR
+file(GLOB_RECURSE sources ${SOURCE_DIR}/common/*.?pp ${SOURCE_DIR}/vehicle/*.?pp ${SOURCE_DIR}/sim/*.?pp)
+set(bad "")
+foreach(source ${sources})
+  file(STRINGS ${source} lines REGEX "^[ \t]*#[ \t]*include[ \t]*\"[^\"]*\\.\\.[^\"]*\"")
+  foreach(line ${lines})
+    file(RELATIVE_PATH rel ${SOURCE_DIR} ${source})
+    string(APPEND bad "\n  ${rel}: ${line}")
+  endforeach()
+endforeach()
+list(LENGTH sources n)
+if(bad)
+  message(FATAL_ERROR "quoted includes that climb out of their folder:${bad}")
+endif()
+message(STATUS "${n} sources checked: no `..` in a quoted include")
