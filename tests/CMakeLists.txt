@@ -2,13 +2,29 @@ add_executable(starfish_tests
   test_main.cpp test_support.cpp test_state_machine.cpp test_bus.cpp test_container.cpp test_request_reply.cpp
   test_mission_script.cpp test_vehicle_config.cpp test_lcm.cpp test_health_monitor.cpp
   test_sim_dynamics.cpp test_sim_sensors.cpp test_chart.cpp test_scenarios.cpp test_navigation.cpp
-  test_planners.cpp test_captain.cpp)
-target_link_libraries(starfish_tests PRIVATE starfish_source_root starfish_headless starfish_vehicle starfish_sim starfish_common doctest::doctest
-  nlohmann_json::nlohmann_json)
+  test_planners.cpp test_captain.cpp test_shared_data.cpp)
+target_link_libraries(starfish_tests PRIVATE starfish_source_root starfish_headless starfish_vehicle starfish_sim
+  starfish_common doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(starfish_tests PRIVATE
   STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STARFISH_BINARY="$<TARGET_FILE:starfish>")
 add_dependencies(starfish_tests starfish)
 include(${PROJECT_SOURCE_DIR}/cmake/doctest_ctest.cmake)
 starfish_add_doctests(starfish_tests)
+
+# The rules of the doctest main (tests/test_main.cpp), shown on the real test binary.
+set(expect_run ${CMAKE_CURRENT_SOURCE_DIR}/expect_run.cmake)
+add_test(NAME doctest_unknown_suite_fails
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:starfish_tests>|--test-suite=no_such_suite" -DEXPECT_CODE=1
+    "-DEXPECT_OUTPUT=no test case matches the filters" -P ${expect_run})
+add_test(NAME doctest_unknown_test_case_fails
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=$<TARGET_FILE:starfish_tests>|--test-suite=test_chart|--test-case=no such case"
+    -DEXPECT_CODE=1 "-DEXPECT_OUTPUT=no test case matches the filters" -P ${expect_run})
+# ../shared absent: skipped on a user's clone, a failure under CI=true.
+add_test(NAME shared_data_absent_is_skipped
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${CMAKE_COMMAND}|-E|env|--unset=CI|STARFISH_SHARED_DIR=${CMAKE_CURRENT_BINARY_DIR}/no-shared|$<TARGET_FILE:starfish_tests>|--test-suite=test_shared_data"
+    -DEXPECT_CODE=77 "-DEXPECT_OUTPUT=SKIPPED: .*no-shared/data/charts/portsmouth_sh2007_1m.grid is not present" -P ${expect_run})
+add_test(NAME shared_data_absent_fails_in_ci
+  COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${CMAKE_COMMAND}|-E|env|CI=true|STARFISH_SHARED_DIR=${CMAKE_CURRENT_BINARY_DIR}/no-shared|$<TARGET_FILE:starfish_tests>|--test-suite=test_shared_data"
+    -DEXPECT_CODE=1 "-DEXPECT_OUTPUT=CI=true but .*portsmouth_sh2007_1m.grid is absent" -P ${expect_run})
 
 add_subdirectory(boundary)

@@ -78,22 +78,6 @@ TEST_SUITE("test_chart") {
     CHECK(mid < 53);
   }
 
-  TEST_CASE("the Portsmouth test grid from ../shared loads (skipped where ../shared is absent)") {
-    const std::string path = test::sourcePath("../shared/data/charts/portsmouth_sh2007_1m.grid");
-    if (!std::filesystem::exists(path)) {
-      MESSAGE("skipped: " << path << " not present");
-      return;
-    }
-    Diagnostics d;
-    auto chart = Chart::load(path, d);
-    REQUIRE(chart);
-    CHECK(chart->rows() == 606);
-    CHECK(chart->cols() == 382);
-    const double d_mid = chart->depthAt(300, 200);
-    CHECK(d_mid > 9.5);
-    CHECK(d_mid < 19.5);
-  }
-
   TEST_CASE("local metres and latitude/longitude convert both ways on the datum's tangent plane") {
     LocalFrame frame(1.3171, 103.7482);  // Pandan Reservoir, the default datum
     double lat = 0, lon = 0;

@@ -110,7 +110,8 @@ TEST_SUITE("test_lcm") {
   }
 
   TEST_CASE("the log recorder writes a log that lcm::LogFile reads back") {
-    const std::string path = "/tmp/starfish_test_recorder.lcm";
+    const test::TempDir dir("recorder");
+    const std::string path = dir.file("recorder.lcm");
     {
       LogRecorder recorder(path);
       InMemoryBus bus;
@@ -141,11 +142,13 @@ TEST_SUITE("test_lcm") {
                                " --lcm-url 'udpm://239.255.76.67:7692?ttl=0' --duration 0.5");
     CHECK(ok.exit_code == 0);
 
-    std::ofstream bad("/tmp/starfish_bad_child.xml");
+    const test::TempDir dir("launch");
+    const std::string bad_config = dir.file("bad_child.xml");
+    std::ofstream bad(bad_config);
     bad << "<vehicle><container name=\"good\" rate_hz=\"2\"><component type=\"Health_Monitor\"/></container>"
            "<container name=\"broken\" rate_hz=\"2\"><component type=\"NoSuchThing\"/></container></vehicle>";
     bad.close();
-    auto died = test::runCommand(test::starfishBinary() + " launch --config /tmp/starfish_bad_child.xml"
+    auto died = test::runCommand(test::starfishBinary() + " launch --config " + bad_config +
                                  " --lcm-url 'udpm://239.255.76.67:7693?ttl=0' --duration 20");
     CHECK(died.exit_code == 1);
     CHECK(died.output.find("container broken exited with status 2") != std::string::npos);

@@ -242,10 +242,12 @@ TEST_SUITE("test_mission_script") {
     CHECK(missing.exit_code == 2);
     CHECK(missing.output.find("no mission number 9") != std::string::npos);
 
-    auto bad = test::runCommand("printf '<missions>\\n<mission no=\"1\" TimeOut=\"5\">\\n</missions>' > /tmp/starfish_bad_mission.xml && " +
-                                test::starfishBinary() + " mission check /tmp/starfish_bad_mission.xml");
+    const test::TempDir dir("mission-check");
+    const std::string bad_mission = dir.file("bad_mission.xml");
+    auto bad = test::runCommand("printf '<missions>\\n<mission no=\"1\" TimeOut=\"5\">\\n</missions>' > " + bad_mission +
+                                " && " + test::starfishBinary() + " mission check " + bad_mission);
     CHECK(bad.exit_code == 2);
-    CHECK(bad.output.find("/tmp/starfish_bad_mission.xml:") == 0);
+    CHECK(bad.output.find(bad_mission + ":") == 0);
 
     auto no_file = test::runCommand(test::starfishBinary() + " mission check /nonexistent.xml");
     CHECK(no_file.exit_code == 2);

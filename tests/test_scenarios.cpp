@@ -159,7 +159,8 @@ TEST_SUITE("test_scenarios") {
   }
 
   TEST_CASE("starfish sim records every channel in an LCM log that LogFile reads back") {
-    const std::string log = "/tmp/starfish_test_sim.lcm";
+    const test::TempDir dir("sim-log");
+    const std::string log = dir.file("sim.lcm");
     const auto r = test::runCommand(test::starfishBinary() + " sim " + test::sourcePath("missions/scenarios/hazards.xml") +
                                     " --mission 2 --seabed-depth 40 --max-time 60 --log " + log + " --json");
     CHECK(r.exit_code == 1);  // TIMEOUT at the run's limit

@@ -1,4 +1,5 @@
 #pragma once
+#include <filesystem>
 #include <string>
 #include <vector>
 
@@ -35,9 +36,40 @@ CommandResult runCommand(const std::string& command_line);
 inline std::string sourcePath(const std::string& relative) { return std::string(STARFISH_SOURCE_DIR) + "/" + relative; }
 inline std::string starfishBinary() { return STARFISH_BINARY; }
 
+// The exit code of a run in which every test case that ran was skipped; CTest's SKIP_RETURN_CODE
+// (cmake/doctest_ctest.cmake) reports such a suite as skipped.
+constexpr int kSkipExitCode = 77;
+
+// Records that the running test case is skipped (test_main.cpp); use through SKIP_TEST_CASE.
+void markSkipped();
+
+// A fresh, empty directory of its own under the system temporary directory (mkdtemp), removed
+// with everything in it when the object goes. Tests write their files here, never to fixed paths.
+class TempDir {
+ public:
+  explicit TempDir(const std::string& tag = "test");
+  ~TempDir();
+  TempDir(const TempDir&) = delete;
+  TempDir& operator=(const TempDir&) = delete;
+  const std::filesystem::path& path() const { return path_; }
+  std::string file(const std::string& name) const { return (path_ / name).string(); }
+
+ private:
+  std::filesystem::path path_;
+};
+
 }  // namespace starfish::test
 
 #include <doctest/doctest.h>
+
+// Ends the running test case as skipped, with the reason in the output. A CTest suite whose every
+// test case is skipped is reported skipped.
+#define SKIP_TEST_CASE(reason)                   \
+  do {                                           \
+    MESSAGE("SKIPPED: " << reason);              \
+    ::starfish::test::markSkipped();             \
+    return;                                      \
+  } while (false)
 
 #include "common/state_machine.hpp"
 
