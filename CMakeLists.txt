@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
 project(starfish_c2 VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -38,3 +39,5 @@ add_subdirectory(sim)
 add_subdirectory(tools)
 add_subdirectory(bench)
 add_subdirectory(tests)
+
+include(starfish_install)

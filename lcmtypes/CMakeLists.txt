@@ -19,3 +19,7 @@ add_library(starfish_lcmtypes INTERFACE)
 add_dependencies(starfish_lcmtypes starfish_lcmtypes_gen)
 target_include_directories(starfish_lcmtypes SYSTEM INTERFACE ${generated_dir})
 target_link_libraries(starfish_lcmtypes INTERFACE lcm::lcm)
+
+# Installed: the message definitions and their C++ headers (<starfish/x_t.hpp>, as in the build).
+install(FILES ${STARFISH_LCM_FILES} DESTINATION ${CMAKE_INSTALL_DATADIR}/starfish/lcmtypes)
+install(FILES ${generated_headers} DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/starfish)

@@ -28,3 +28,4 @@ add_test(NAME shared_data_absent_fails_in_ci
     -DEXPECT_CODE=1 "-DEXPECT_OUTPUT=CI=true but .*portsmouth_sh2007_1m.grid is absent" -P ${expect_run})
 
 add_subdirectory(boundary)
+add_subdirectory(install)

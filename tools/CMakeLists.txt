@@ -1,9 +1,12 @@
 add_subdirectory(headless)
 
 add_executable(starfish
-  starfish/main.cpp starfish/mission_command.cpp starfish/runner_commands.cpp starfish/signals.cpp
-  starfish/sim_command.cpp)
-target_link_libraries(starfish PRIVATE starfish_source_root starfish_headless starfish_vehicle starfish_sim starfish_common CLI11::CLI11
-  nlohmann_json::nlohmann_json)
-target_compile_definitions(starfish PRIVATE STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+  starfish/data_dir.cpp starfish/main.cpp starfish/mission_command.cpp starfish/runner_commands.cpp
+  starfish/signals.cpp starfish/sim_command.cpp)
+target_link_libraries(starfish PRIVATE starfish_source_root starfish_headless starfish_vehicle starfish_sim starfish_common
+  CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(starfish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+# No source path is compiled in: `starfish` finds its data at run time (tools/starfish/data_dir.hpp).
+# In the build tree this file, next to the binary and never installed, names the source tree.
+file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/starfish-data-dir CONTENT "${PROJECT_SOURCE_DIR}\n")
+install(TARGETS starfish RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

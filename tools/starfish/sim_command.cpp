@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "data_dir.hpp"
 #include "tools/headless/headless_run.hpp"
 
 namespace starfish::cli {
@@ -22,6 +23,9 @@ bool translate(SimOptions& o) {
     std::cerr << "starfish sim: " << message << "\n";
     return false;
   };
+  if (o.run.config_file.empty())
+    return fail("no default vehicle configuration: no data directory found (looked at " + dataDirSearchDescription() +
+                "); pass --config FILE or set STARFISH_DATA_DIR");
   if (!o.current.empty()) {
     auto c = sim::parseCurrent(o.current, error);
     if (!c) return fail(error);
@@ -129,7 +133,8 @@ int runSim(SimOptions& options) {
 
 void addSimCommand(CLI::App& app, Runner& run) {
   auto o = std::make_shared<SimOptions>();
-  o->run.config_file = STARFISH_SOURCE_DIR "/vehicle/config/starfish.xml";
+  // The default configuration comes from the data directory found at run time (data_dir.hpp).
+  if (const auto data = dataDir(); !data.empty()) o->run.config_file = (data / "vehicle/config/starfish.xml").string();
   CLI::App* sim = app.add_subcommand("sim", "run a whole simulated mission headless and print its summary");
   sim->add_option("MISSION", o->run.mission_file, "mission script (XML)")->required();
   sim->add_option("--mission", o->run.mission, "mission number")->check(CLI::Range(1, 255));
