@@ -6,6 +6,11 @@ add_test(NAME install_runs_without_source_tree
     -P ${CMAKE_CURRENT_SOURCE_DIR}/install_test.cmake)
 set_tests_properties(install_runs_without_source_tree PROPERTIES RESOURCE_LOCK starfish_build_tree LABELS install)
 
+add_test(NAME data_dir_lookup
+  COMMAND ${CMAKE_COMMAND} -DBINARY=$<TARGET_FILE:starfish> -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/data_dir_test.cmake)
+set_tests_properties(data_dir_lookup PROPERTIES LABELS install)
+
 find_program(STARFISH_DPKG_DEB dpkg-deb)
 if(STARFISH_DPKG_DEB)
   add_test(NAME package_deb
