@@ -1,5 +1,6 @@
 cmake_minimum_required(VERSION 3.22)
 project(starfish_c2 VERSION 0.1.0 LANGUAGES CXX)
+include(GNUInstallDirs)
 
 set(CMAKE_CXX_STANDARD 20)
 set(CMAKE_CXX_STANDARD_REQUIRED ON)
@@ -29,6 +30,7 @@ pkg_check_modules(ODE REQUIRED IMPORTED_TARGET ode)
 find_package(Threads REQUIRED)
 
 enable_testing()
+include(starfish_boundaries)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(common)
@@ -37,3 +39,5 @@ add_subdirectory(sim)
 add_subdirectory(tools)
 add_subdirectory(bench)
 add_subdirectory(tests)
+
+include(starfish_install)

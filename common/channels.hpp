@@ -140,6 +140,15 @@ inline constexpr ComponentChannel<request_t> kRequest{"C2_REQUEST_", D::RequestR
 inline constexpr ComponentChannel<reply_t> kReply{"C2_REPLY_", D::RequestReply, "answers to the component's requests"};
 }  // namespace channel
 
+// The one way to write a note for EVENTS.
+inline sim_event_t eventNote(std::string source, std::string text, std::int64_t utime = 0) {
+  sim_event_t e;
+  e.utime = utime;
+  e.source = std::move(source);
+  e.event = std::move(text);
+  return e;
+}
+
 // Every channel above, for `starfish describe --channels`.
 std::vector<ChannelInfo> allChannels();
 

@@ -71,6 +71,7 @@ void C2Component::beginTick(TimeUs now) {
 
 void C2Component::tick(TimeUs now) {
   beginTick(now);
+  if (wants_rebuild_) return;
   switch (state_) {
     case State::Init: initialise(now); break;
     case State::Standby: standby(now); break;
@@ -98,10 +99,7 @@ void C2Component::resendLatched() {
 }
 
 void C2Component::event(const std::string& text) {
-  sim_event_t e{};
-  e.source = name_;
-  e.event = text;
-  events_out_.send(std::move(e));
+  events_out_.send(eventNote(name_, text));
 }
 
 void C2Component::publishStatus(const std::string& detail) {

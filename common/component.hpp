@@ -85,7 +85,10 @@ class C2Component {
   bool apply(Event event, const std::string& reason);
   const ComponentInterface& interface() const { return interface_; }
   // True once a RESTART asked for the component to be rebuilt from its configuration.
+  // Until then it does nothing more: it is about to be replaced.
   bool wantsRebuild() const { return wants_rebuild_; }
+  // For a component that cannot be rebuilt: RESTART has cleared it, and it carries on.
+  void carryOnAfterRestart() { wants_rebuild_ = false; }
 
  protected:
   // Activities, one per state. INIT's default declares the component ready.

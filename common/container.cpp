@@ -27,6 +27,7 @@ void Container::add(std::unique_ptr<C2Component> component) {
 }
 
 void Container::tick(TimeUs now) {
+  if (process_restart_requested_.load()) return;  // nothing more from this process: it is replaced
   for (auto& component : components_) component->beginTick(now);
   inbox_.drain();
   for (auto& component : components_) component->tick(now);
@@ -40,7 +41,10 @@ void Container::rebuildWhereAsked() {
       process_restart_requested_ = true;
       return;
     }
-    if (!builders_[i]) continue;  // reset by clear() when it entered INIT; nothing to rebuild from
+    if (!builders_[i]) {  // cleared when it entered INIT; nothing to rebuild it from
+      components_[i]->carryOnAfterRestart();
+      continue;
+    }
     const std::string name = components_[i]->name();
     components_[i].reset();  // forgets its handlers before the new one registers its own
     components_[i] = builders_[i](context_);

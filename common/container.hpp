@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <functional>
 #include <memory>
 #include <string>
@@ -40,7 +41,7 @@ class Container final : public Tickable {
   const std::vector<std::unique_ptr<C2Component>>& components() const { return components_; }
   void setRestartBy(RestartBy how) { restart_by_ = how; }
   // NewProcess only: a component was ordered to RESTART; the runner should replace the process.
-  bool processRestartRequested() const { return process_restart_requested_; }
+  bool processRestartRequested() const { return process_restart_requested_.load(); }
 
  private:
   void rebuildWhereAsked();
@@ -52,7 +53,7 @@ class Container final : public Tickable {
   std::vector<std::unique_ptr<C2Component>> components_;
   std::vector<ComponentBuilder> builders_;  // empty where the component cannot be rebuilt
   RestartBy restart_by_ = RestartBy::Rebuild;
-  bool process_restart_requested_ = false;
+  std::atomic<bool> process_restart_requested_{false};  // read by the runner's thread
 };
 
 }  // namespace starfish

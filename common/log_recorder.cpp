@@ -1,5 +1,7 @@
 #include "common/log_recorder.hpp"
 
+#include "common/message_set.hpp"
+
 #include <lcm/lcm-cpp.hpp>
 #include <stdexcept>
 
@@ -7,6 +9,8 @@ namespace starfish {
 
 LogRecorder::LogRecorder(const std::string& path) : path_(path), file_(std::make_unique<lcm::LogFile>(path, "w")) {
   if (!file_->good()) throw std::runtime_error(path + ": cannot create log file");
+  // The first event names the message set, so a later reader can refuse the log by version.
+  record(kLogHeaderChannel, *AnyMessage::of(logHeader(0)));
 }
 
 LogRecorder::~LogRecorder() { flush(); }

@@ -88,8 +88,11 @@ const std::string* ComponentSettings::lookup(const ParameterSpec& spec) const {
 
 namespace {
 std::string rangeText(double minimum, double maximum, std::string_view unit) {
-  std::string text = "[" + formatNumber(minimum) + ", " + formatNumber(maximum) + "]";
-  return unit.empty() ? text : text + " " + std::string(unit);
+  // Appended piece by piece: GCC 12 warns falsely (-Wrestrict) on "[" + std::string&&.
+  std::string text("[");
+  text.append(formatNumber(minimum)).append(", ").append(formatNumber(maximum)).append("]");
+  if (!unit.empty()) text.append(" ").append(unit);
+  return text;
 }
 }  // namespace
 

@@ -57,11 +57,7 @@ void SimWorld::cutPower(const std::string& reason) {
 }
 
 void SimWorld::event(const Emit& emit, const std::string& text) {
-  sim_event_t e{};
-  e.utime = now_;
-  e.source = "sim";
-  e.event = text;
-  emit(channel::kEvents.name, AnyMessage::of(e));
+  emit(channel::kEvents.name, AnyMessage::of(eventNote("sim", text, now_)));
 }
 
 void SimWorld::injectFaults(const Emit& emit) {

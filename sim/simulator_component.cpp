@@ -98,12 +98,8 @@ class SimulatorComponent final : public C2Component {
     world_.commandFins(arbiter_.rudderRad(), arbiter_.elevatorRad());
     if (arbiter_.ballastReleased()) world_.releaseBallast(arbiter_.ballastReason());  // both only once
     if (arbiter_.powerCut()) world_.cutPower(arbiter_.powerCutReason());
-    for (const ArbitrationDecision& decision : arbiter_.takeDecisions()) {
-      sim_event_t e{};
-      e.source = "actuators";
-      e.event = decision.text;
-      actuator_events_.sendAt(decision.utime, e);
-    }
+    for (const ArbitrationDecision& decision : arbiter_.takeDecisions())
+      actuator_events_.sendAt(decision.utime, eventNote("actuators", decision.text));
   }
 
   SimWorld world_;

@@ -130,6 +130,25 @@ TEST_SUITE("test_scenarios") {
     }
   }
 
+  TEST_CASE("after an operator STOP a later START restarts the stopped components and completes the mission") {
+    const Scenario s = run("stop-then-start");
+    CHECK(s.exit_code == 0);
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    CHECK(s.summary["waypoints_reached"] == s.summary["waypoints_total"]);
+    bool stopped = false, restarted = false, started_twice = false;
+    int starts = 0;
+    for (const auto& e : s.summary["events"]) {
+      const std::string text = e["event"];
+      stopped |= text == "mission stopped by the operator";
+      restarted |= text == "Path_Executor in STOP: restart before the new mission" && e["t"].get<double>() >= 140;
+      starts += text == "mission 1 started";
+    }
+    started_twice = starts == 2;
+    CHECK(stopped);
+    CHECK(restarted);
+    CHECK(started_twice);
+  }
+
   TEST_CASE("a planned transit of the coastal chart, with either planner, stays clear of shoals and the reserve") {
     for (const char* name : {"coastal-theta", "coastal-particle"}) {
       CAPTURE(name);
@@ -159,7 +178,8 @@ TEST_SUITE("test_scenarios") {
   }
 
   TEST_CASE("starfish sim records every channel in an LCM log that LogFile reads back") {
-    const std::string log = "/tmp/starfish_test_sim.lcm";
+    const test::TempDir dir("sim-log");
+    const std::string log = dir.file("sim.lcm");
     const auto r = test::runCommand(test::starfishBinary() + " sim " + test::sourcePath("missions/scenarios/hazards.xml") +
                                     " --mission 2 --seabed-depth 40 --max-time 60 --log " + log + " --json");
     CHECK(r.exit_code == 1);  // TIMEOUT at the run's limit

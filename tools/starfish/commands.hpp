@@ -11,7 +11,11 @@ void addMissionCommand(CLI::App& app, Runner& run);
 void addRunnerCommands(CLI::App& app, Runner& run);
 void addSimCommand(CLI::App& app, Runner& run);
 void addDescribeCommand(CLI::App& app, Runner& run);
+void addLogCommand(CLI::App& app, Runner& run);
 
 constexpr int kExitBadInput = 2;
+// `starfish container` exits with this when one of its components was ordered to RESTART;
+// `starfish launch` then starts the container again (EX_TEMPFAIL).
+constexpr int kExitRestart = 75;
 
 }  // namespace starfish::cli

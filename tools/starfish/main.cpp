@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   starfish::cli::addRunnerCommands(app, run);
   starfish::cli::addSimCommand(app, run);
   starfish::cli::addDescribeCommand(app, run);
+  starfish::cli::addLogCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -48,6 +48,9 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   auto containers = registry.build(*config, bus, diagnostics, only);
   for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
   if (diagnostics.hasErrors()) return kExitBadInput;
+  // One container per process (under launch): RESTART means a new process.
+  if (!only.empty())
+    for (auto& c : containers) c->setRestartBy(Container::RestartBy::NewProcess);
 
   // Containers that drive the clock tick on wall time; the rest follow their SIM_CLOCK.
   const bool follow_sim = options.clock == "sim" || (options.clock == "auto" && config->hasClockDriver());
@@ -63,15 +66,22 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   }
   Clock& run_clock = sim_clock ? static_cast<Clock&>(*sim_clock) : wall;
   std::atomic<bool>& stop = stopRequested();
+  bool restart = false;
   {
     auto threads = startThreaded(members, stop);
     const TimeUs end = options.duration_s > 0 ? fromSeconds(options.duration_s) : 0;
     while (!stop.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
       if (end > 0 && run_clock.now() >= end) stop.store(true);
+      for (const auto& c : containers) restart |= c->processRestartRequested();
+      if (restart) stop.store(true);
     }
   }
   bus.stop();
+  if (restart) {
+    spdlog::warn("{}: a component was ordered to RESTART: exiting for a new process", only);
+    return kExitRestart;
+  }
   spdlog::info("{}: stopped cleanly", only.empty() ? config->name : only);
   return 0;
 }
@@ -126,6 +136,14 @@ int runLaunch(const RunnerOptions& options) {
     }
     const std::string name = children[pid];
     children.erase(pid);
+    if (WIFEXITED(status) && WEXITSTATUS(status) == kExitRestart && !stopRequested().load()) {
+      std::cerr << "starfish launch: container " << name << " restarts (RESTART of one of its components)\n";
+      const pid_t again = spawn(childArguments(options, name));
+      if (again > 0) {
+        children[again] = name;
+        continue;
+      }
+    }
     const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
     if (!clean) {
       if (WIFSIGNALED(status)) std::cerr << "starfish launch: container " << name << " killed by signal " << WTERMSIG(status) << "\n";
