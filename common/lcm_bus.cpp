@@ -1,36 +1,190 @@
 #include "common/lcm_bus.hpp"
 
+#include <poll.h>
+
 #include <algorithm>
 #include <lcm/lcm-cpp.hpp>
+#include <sstream>
 #include <stdexcept>
+#include <utility>
 
+#include "common/channels.hpp"
 #include "common/inbox.hpp"
 
 namespace starfish {
 
+// ---- lanes -----------------------------------------------------------------------------------
+
+LaneOf stackLanes(const std::string& prefix) {
+  // Channel base name -> lane; everything not listed is on lane 0.
+  static const std::vector<std::pair<std::string_view, int>> kLanes{
+      {channel::kDepth, 1},       {channel::kAltimeter, 1}, {channel::kAttitude, 1},
+      {channel::kImu, 1},         {channel::kDvl, 1},       {channel::kGps, 1},
+      {channel::kLeak, 1},        {channel::kTemperature, 1}, {channel::kBattery, 1},
+      {channel::kActuators, 1},   {channel::kGroundTruth, 1},
+      {channel::kSonar, 2},
+      {channel::kSimClock, 3},
+  };
+  return [prefix](std::string_view channel) {
+    if (!channel.starts_with(prefix)) return 0;
+    channel.remove_prefix(prefix.size());
+    for (const auto& [base, lane] : kLanes)
+      if (channel == base) return lane;
+    return 0;
+  };
+}
+
+std::string laneUrl(const std::string& url, int lane) {
+  constexpr std::string_view kScheme = "udpm://";
+  if (lane == 0 || !std::string_view(url).starts_with(kScheme)) return url;
+  const std::string rest = url.substr(kScheme.size());
+  const auto query = rest.find('?');
+  const std::string address = rest.substr(0, query);
+  const std::string options = query == std::string::npos ? "" : rest.substr(query);
+  std::string group = address;
+  int port = 7667;  // LCM's defaults for a URL that leaves them out
+  if (const auto colon = address.rfind(':'); colon != std::string::npos) {
+    group = address.substr(0, colon);
+    try {
+      port = std::stoi(address.substr(colon + 1));
+    } catch (const std::exception&) {
+      return url;  // let LCM report the URL it cannot parse
+    }
+  }
+  if (group.empty()) group = "239.255.76.67";
+  return std::string(kScheme) + group + ":" + std::to_string(port + lane) + options;
+}
+
+// ---- echo filter -----------------------------------------------------------------------------
+
+std::uint64_t EchoFilter::hashOf(std::string_view channel, const void* data, std::size_t size) {
+  // libstdc++'s string hash is 64-bit MurmurHash2 on 64-bit targets; mixing in the channel's hash
+  // keeps equal payloads on different channels apart.
+  const std::uint64_t bytes = std::hash<std::string_view>{}(std::string_view(static_cast<const char*>(data), size));
+  const std::uint64_t name = std::hash<std::string_view>{}(channel);
+  return bytes ^ (name * 0x9E3779B97F4A7C15ull + 0x7F4A7C15ull + (bytes << 6) + (bytes >> 2));
+}
+
+void EchoFilter::expire(Clock::time_point now) {
+  while (!order_.empty() && (order_.size() > capacity_ || now - order_.front().at > ttl_)) {
+    const Entry& e = order_.front();
+    if (!e.consumed) {
+      auto it = pending_.find(e.hash);
+      if (it != pending_.end() && --it->second == 0) pending_.erase(it);
+      --outstanding_;
+      ++expired_;
+    }
+    order_.pop_front();
+  }
+}
+
+void EchoFilter::remember(std::uint64_t hash, Clock::time_point now) {
+  order_.push_back({hash, now, false});
+  ++pending_[hash];
+  ++outstanding_;
+  expire(now);
+}
+
+bool EchoFilter::consume(std::uint64_t hash, Clock::time_point now) {
+  expire(now);
+  auto it = pending_.find(hash);
+  if (it == pending_.end()) return false;
+  if (--it->second == 0) pending_.erase(it);
+  --outstanding_;
+  // Echoes come back in publish order, so the entry is almost always at the front.
+  for (Entry& e : order_) {
+    if (!e.consumed && e.hash == hash) {
+      e.consumed = true;
+      break;
+    }
+  }
+  while (!order_.empty() && order_.front().consumed) order_.pop_front();
+  return true;
+}
+
+// ---- the bus ---------------------------------------------------------------------------------
+
+struct LcmBus::Lane {
+  int index = 0;
+  std::string url;
+  std::unique_ptr<lcm::LCM> lcm;
+  bool subscribed = false;  // only then does LCM open a receive socket for it
+  std::atomic<std::uint64_t> published{0};
+  std::atomic<std::uint64_t> received{0};
+  std::atomic<std::uint64_t> echoes_dropped{0};
+};
+
 struct LcmBus::Route {
   LcmBus* bus;
+  Lane* lane;
   std::string channel;
   std::vector<Inbox*> inboxes;
 };
 
-LcmBus::LcmBus(const std::string& url) : lcm_(std::make_unique<lcm::LCM>(url)) {
-  if (!lcm_->good()) throw std::runtime_error("cannot open LCM at '" + url + "'");
+LcmBus::LcmBus(const std::string& url, LcmBusOptions options)
+    : url_(url), options_(std::move(options)), echoes_(options_.echo_capacity, options_.echo_ttl) {
+  std::lock_guard lock(mutex_);
+  laneFor("");  // lane 0 now, so a bad URL is an error at once
 }
 
 LcmBus::~LcmBus() { stop(); }
 
+LcmBus::Lane& LcmBus::laneFor(const std::string& channel) {
+  int index = options_.lane_of && !channel.empty() ? std::clamp(options_.lane_of(channel), 0, kLaneCount - 1) : 0;
+  std::string url = laneUrl(url_, index);
+  if (url == url_) index = 0;  // a provider with one lane
+  auto& lane = lanes_[static_cast<std::size_t>(index)];
+  if (!lane) {
+    auto opened = std::make_unique<Lane>();
+    opened->index = index;
+    opened->url = url;
+    opened->lcm = std::make_unique<lcm::LCM>(url);
+    if (!opened->lcm->good()) throw std::runtime_error("cannot open LCM at '" + url + "'");
+    lane = std::move(opened);
+  }
+  return *lane;
+}
+
 void LcmBus::publish(const std::string& channel, std::shared_ptr<const AnyMessage> message) {
   std::vector<std::uint8_t> bytes = message->encode();
-  lcm_->publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+  std::vector<Inbox*> local;
+  Lane* lane = nullptr;
+  bool subscribed = false;
+  {
+    std::lock_guard lock(mutex_);
+    lane = &laneFor(channel);
+    if (auto it = routes_.find(channel); it != routes_.end()) {
+      subscribed = true;  // LCM will hand our own datagram back to onMessage
+      local = it->second->inboxes;
+    }
+  }
+  if (subscribed) {
+    const std::uint64_t hash = EchoFilter::hashOf(channel, bytes.data(), bytes.size());
+    std::lock_guard lock(echo_mutex_);
+    echoes_.remember(hash, EchoFilter::Clock::now());  // before it can come back
+  }
+  for (Inbox* inbox : local) inbox->push(channel, message);
+  delivered_in_process_.fetch_add(local.size(), std::memory_order_relaxed);
+  lane->lcm->publish(channel, bytes.data(), static_cast<unsigned>(bytes.size()));
+  lane->published.fetch_add(1, std::memory_order_relaxed);
 }
 
 void LcmBus::onMessage(const ::_lcm_recv_buf_t* buffer, const char* channel, void* user) {
   auto* route = static_cast<Route*>(user);
+  LcmBus& bus = *route->bus;
+  route->lane->received.fetch_add(1, std::memory_order_relaxed);
+  {
+    std::lock_guard lock(bus.echo_mutex_);
+    if (!bus.echoes_.empty() &&
+        bus.echoes_.consume(EchoFilter::hashOf(channel, buffer->data, buffer->data_size), EchoFilter::Clock::now())) {
+      route->lane->echoes_dropped.fetch_add(1, std::memory_order_relaxed);
+      return;  // delivered in process when it was published
+    }
+  }
   auto message = AnyMessage::fromBytes(buffer->data, buffer->data_size, buffer->recv_utime);
   std::vector<Inbox*> inboxes;
   {
-    std::lock_guard lock(route->bus->mutex_);
+    std::lock_guard lock(bus.mutex_);
     inboxes = route->inboxes;
   }
   for (Inbox* inbox : inboxes) inbox->push(channel, message);
@@ -40,8 +194,10 @@ void LcmBus::attach(const std::string& channel, Inbox& inbox) {
   std::lock_guard lock(mutex_);
   auto& route = routes_[channel];
   if (!route) {
-    route = std::make_unique<Route>(Route{this, channel, {}});
-    lcm_subscribe(lcm_->getUnderlyingLCM(), channel.c_str(), &LcmBus::onMessage, route.get());
+    Lane& lane = laneFor(channel);
+    route = std::make_unique<Route>(Route{this, &lane, channel, {}});
+    lane.subscribed = true;
+    lcm_subscribe(lane.lcm->getUnderlyingLCM(), channel.c_str(), &LcmBus::onMessage, route.get());
   }
   // An inbox with several handlers on one channel still gets each message once.
   if (std::find(route->inboxes.begin(), route->inboxes.end(), &inbox) == route->inboxes.end())
@@ -66,8 +222,72 @@ void LcmBus::stop() {
 }
 
 int LcmBus::handleFor(int timeout_ms) {
+  std::array<pollfd, kLaneCount> fds{};
+  std::array<Lane*, kLaneCount> polled{};
+  nfds_t count = 0;
+  {
+    std::lock_guard lock(mutex_);
+    for (auto& lane : lanes_) {
+      // Asking LCM for the descriptor of a lane nobody subscribed to would open a receive
+      // socket, and with it every datagram of that lane.
+      if (!lane || !lane->subscribed) continue;
+      fds[count] = {lane->lcm->getFileno(), POLLIN, 0};
+      polled[count++] = lane.get();
+    }
+  }
+  if (count == 0) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(timeout_ms));
+    return 0;
+  }
   // -1 with EINTR when a signal arrives: the caller re-checks its stop flag.
-  return lcm_->handleTimeout(timeout_ms);
+  const int ready = poll(fds.data(), count, timeout_ms);
+  if (ready <= 0) return ready;
+  int handled = 0;
+  for (nfds_t i = 0; i < count; ++i) {
+    if ((fds[i].revents & POLLIN) == 0) continue;
+    if (polled[i]->lcm->handle() != 0) return -1;
+    ++handled;
+  }
+  return handled;
+}
+
+LcmBusStats LcmBus::stats() const {
+  LcmBusStats s;
+  std::lock_guard lock(mutex_);
+  for (const auto& lane : lanes_) {
+    if (!lane) continue;
+    LcmLaneStats& l = s.lanes[static_cast<std::size_t>(lane->index)];
+    l.open = true;
+    l.published = lane->published.load();
+    l.received = lane->received.load();
+    l.echoes_dropped = lane->echoes_dropped.load();
+  }
+  s.delivered_in_process = delivered_in_process_.load();
+  std::lock_guard echo_lock(echo_mutex_);
+  s.echoes_expired = echoes_.expired();
+  return s;
+}
+
+std::size_t LcmBus::echoTableSize() const {
+  std::lock_guard lock(echo_mutex_);
+  return echoes_.size();
+}
+
+std::string LcmBus::urlOf(int lane) const {
+  std::string url = laneUrl(url_, lane);
+  return url;
+}
+
+std::string LcmBusStats::str() const {
+  std::ostringstream out;
+  out << "in_process=" << delivered_in_process << " echoes_expired=" << echoes_expired;
+  for (std::size_t i = 0; i < lanes.size(); ++i) {
+    const LcmLaneStats& l = lanes[i];
+    if (!l.open) continue;
+    out << " lane" << i << "{published=" << l.published << " received=" << l.received
+        << " echoes_dropped=" << l.echoes_dropped << "}";
+  }
+  return out.str();
 }
 
 }  // namespace starfish

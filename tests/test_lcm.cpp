@@ -6,6 +6,8 @@
 #include <chrono>
 #include <fstream>
 #include <starfish/depth_t.hpp>
+#include <starfish/imu_t.hpp>
+#include <starfish/nav_state_t.hpp>
 #include <thread>
 
 #include "common/inbox.hpp"
@@ -37,6 +39,14 @@ bool pumpUntil(LcmBus& bus, Inbox& inbox, const std::function<bool()>& done, dou
   }
   return false;
 }
+
+// Pumps `bus` for `seconds`, draining `inbox` each time (for "nothing more arrives" checks).
+void pumpFor(LcmBus& bus, Inbox& inbox, double seconds) {
+  pumpUntil(bus, inbox, [] { return false; }, seconds);
+}
+
+// Ports of their own: lanes use port .. port+3, so tests keep 10 apart (7700-7790).
+std::string urlOn(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
 
 }  // namespace
 
@@ -78,7 +88,7 @@ TEST_SUITE("test_lcm") {
   }
 
   TEST_CASE("round trip over udpm:// between two processes, on a port of its own") {
-    const std::string url = "udpm://239.255.76.67:7691?ttl=0";
+    const std::string url = "udpm://239.255.76.67:7730?ttl=0";
     const pid_t child = fork();
     REQUIRE(child >= 0);
     if (child == 0) {
@@ -138,7 +148,7 @@ TEST_SUITE("test_lcm") {
 
   TEST_CASE("starfish launch runs each container as a process and stops them cleanly") {
     auto ok = test::runCommand(test::starfishBinary() + " launch --config " + test::sourcePath("vehicle/config/starfish.xml") +
-                               " --lcm-url 'udpm://239.255.76.67:7692?ttl=0' --duration 0.5");
+                               " --lcm-url 'udpm://239.255.76.67:7700?ttl=0' --duration 0.5");
     CHECK(ok.exit_code == 0);
 
     std::ofstream bad("/tmp/starfish_bad_child.xml");
@@ -146,7 +156,7 @@ TEST_SUITE("test_lcm") {
            "<container name=\"broken\" rate_hz=\"2\"><component type=\"NoSuchThing\"/></container></vehicle>";
     bad.close();
     auto died = test::runCommand(test::starfishBinary() + " launch --config /tmp/starfish_bad_child.xml"
-                                 " --lcm-url 'udpm://239.255.76.67:7693?ttl=0' --duration 20");
+                                 " --lcm-url 'udpm://239.255.76.67:7710?ttl=0' --duration 20");
     CHECK(died.exit_code == 1);
     CHECK(died.output.find("container broken exited with status 2") != std::string::npos);
   }
@@ -154,7 +164,139 @@ TEST_SUITE("test_lcm") {
   TEST_CASE("starfish launch forwards SIGTERM to its children") {
     auto result = test::runCommand("( " + test::starfishBinary() + " launch --config " +
                                    test::sourcePath("vehicle/config/starfish.xml") +
-                                   " --lcm-url 'udpm://239.255.76.67:7694?ttl=0' & pid=$!; sleep 1; kill -TERM $pid; wait $pid; echo exit=$? )");
+                                   " --lcm-url 'udpm://239.255.76.67:7720?ttl=0' & pid=$!; sleep 1; kill -TERM $pid; wait $pid; echo exit=$? )");
     CHECK(result.output.find("exit=0") != std::string::npos);
+  }
+
+  TEST_CASE("a publish reaches the inboxes of this process at once, typed, without a dispatch thread") {
+    LcmBus bus(urlOn(7740));
+    Inbox inbox(bus);
+    std::vector<double> got;
+    inbox.on<depth_t>("DEPTH", [&](const depth_t& d) { got.push_back(d.depth_m); });
+    bus.send("DEPTH", depthOf(7.5));
+    CHECK(inbox.drain() == 1);  // no handleFor, no start(): delivered inside publish()
+    REQUIRE(got.size() == 1);
+    CHECK(got[0] == 7.5);
+    CHECK(bus.stats().delivered_in_process == 1);
+  }
+
+  TEST_CASE("own messages are delivered exactly once: the multicast echo is dropped") {
+    LcmBus bus(urlOn(7750));
+    Inbox inbox(bus);
+    std::vector<double> got;
+    inbox.on<depth_t>("DEPTH", [&](const depth_t& d) { got.push_back(d.depth_m); });
+    for (int i = 0; i < 20; ++i) bus.send("DEPTH", depthOf(i));
+    inbox.drain();
+    CHECK(got.size() == 20);
+    // Every echo comes back over loopback and is recognised.
+    const auto echoed = [&] { return bus.stats().lanes[0].echoes_dropped == 20; };
+    CHECK(pumpUntil(bus, inbox, echoed, 3.0));
+    pumpFor(bus, inbox, 0.2);
+    CHECK(got.size() == 20);
+    CHECK(bus.echoTableSize() == 0);
+    // Two identical publishes are two messages, and both echoes are dropped.
+    bus.send("DEPTH", depthOf(99));
+    bus.send("DEPTH", depthOf(99));
+    CHECK(pumpUntil(bus, inbox, [&] { return bus.stats().lanes[0].echoes_dropped == 22; }, 3.0));
+    pumpFor(bus, inbox, 0.2);
+    CHECK(got.size() == 22);
+  }
+
+  TEST_CASE("a second LcmBus on the same URL (another process) still receives each message once") {
+    const std::string url = urlOn(7760);
+    LcmBus first(url), second(url);
+    Inbox mine(first), theirs(second);
+    int in_first = 0, in_second = 0;
+    mine.on<depth_t>("DEPTH", [&](const depth_t&) { ++in_first; });
+    theirs.on<depth_t>("DEPTH", [&](const depth_t&) { ++in_second; });
+    for (int i = 0; i < 20; ++i) first.send("DEPTH", depthOf(i));
+    CHECK(pumpUntil(second, theirs, [&] { return in_second == 20; }, 3.0));
+    CHECK(pumpUntil(first, mine, [&] { return first.stats().lanes[0].echoes_dropped == 20; }, 3.0));
+    pumpFor(second, theirs, 0.2);
+    pumpFor(first, mine, 0.2);
+    CHECK(in_first == 20);
+    CHECK(in_second == 20);
+    CHECK(second.stats().lanes[0].echoes_dropped == 0);
+    // And the other way round.
+    second.send("DEPTH", depthOf(1));
+    CHECK(pumpUntil(first, mine, [&] { return in_first == 21; }, 3.0));
+    pumpFor(second, theirs, 0.2);
+    CHECK(in_second == 21);
+  }
+
+  TEST_CASE("the echo table stays bounded when echoes never arrive") {
+    LcmBusOptions options;
+    options.echo_capacity = 64;
+    LcmBus bus(urlOn(7770), options);
+    Inbox inbox(bus);
+    inbox.on<depth_t>("DEPTH", [](const depth_t&) {});
+    // Nobody handles the bus, so no echo is ever matched.
+    for (int i = 0; i < 1000; ++i) bus.send("DEPTH", depthOf(i));
+    CHECK(bus.echoTableSize() == 64);
+    CHECK(bus.stats().echoes_expired == 1000 - 64);
+    inbox.drain();
+
+    // Entries also expire with time.
+    EchoFilter filter(8, std::chrono::milliseconds(100));
+    const auto t0 = EchoFilter::Clock::now();
+    filter.remember(1, t0);
+    filter.remember(2, t0);
+    CHECK(filter.consume(2, t0));
+    CHECK_FALSE(filter.consume(2, t0));  // one arrival dropped per publish
+    CHECK(filter.size() == 2);  // a consumed entry is freed once the older ones before it leave
+    CHECK_FALSE(filter.consume(1, t0 + std::chrono::milliseconds(200)));
+    CHECK(filter.size() == 0);
+    CHECK(filter.expired() == 1);
+  }
+
+  TEST_CASE("the echo hash tells channels and payloads apart") {
+    const char a[] = "abc", b[] = "abd";
+    CHECK(EchoFilter::hashOf("DEPTH", a, 3) == EchoFilter::hashOf("DEPTH", a, 3));
+    CHECK(EchoFilter::hashOf("DEPTH", a, 3) != EchoFilter::hashOf("DEPTH", b, 3));
+    CHECK(EchoFilter::hashOf("DEPTH", a, 3) != EchoFilter::hashOf("ALTIMETER", a, 3));
+  }
+
+  TEST_CASE("lanes: sensor traffic on port + 1, derived from the configured URL") {
+    CHECK(laneUrl("udpm://239.255.76.67:7667?ttl=0", 0) == "udpm://239.255.76.67:7667?ttl=0");
+    CHECK(laneUrl("udpm://239.255.76.67:7667?ttl=0", 1) == "udpm://239.255.76.67:7668?ttl=0");
+    CHECK(laneUrl("udpm://239.255.76.67:7667", 3) == "udpm://239.255.76.67:7670");
+    CHECK(laneUrl("udpm://?ttl=0", 2) == "udpm://239.255.76.67:7669?ttl=0");
+    CHECK(laneUrl("memq://", 1) == "memq://");
+    const LaneOf lanes = stackLanes("SF1_");
+    CHECK(lanes("SF1_IMU") == 1);
+    CHECK(lanes("SF1_SIM_TRUTH") == 1);
+    CHECK(lanes("SF1_FLS") == 2);
+    CHECK(lanes("SF1_SIM_CLOCK") == 3);
+    CHECK(lanes("SF1_NAV_STATE") == 0);
+    CHECK(lanes("SF1_MISSION_PATH") == 0);
+    CHECK(lanes("IMU") == 0);  // another vehicle's prefix: not ours to sort
+    CHECK(stackLanes()("DVL") == 1);
+  }
+
+  TEST_CASE("a process opens a lane only when it uses one, and hears only the lanes it subscribes to") {
+    const std::string url = urlOn(7780);
+    LcmBusOptions options{.lane_of = stackLanes()};
+    LcmBus sensors(url, options), control(url, options), pilot(url, options);
+    Inbox control_inbox(control), pilot_inbox(pilot);
+    int nav_in_control = 0, imu_in_pilot = 0;
+    control_inbox.on<nav_state_t>("NAV_STATE", [&](const nav_state_t&) { ++nav_in_control; });
+    pilot_inbox.on<imu_t>("IMU", [&](const imu_t&) { ++imu_in_pilot; });
+    CHECK_FALSE(control.stats().lanes[1].open);
+    CHECK(pilot.stats().lanes[1].open);
+    CHECK_FALSE(sensors.stats().lanes[1].open);
+    imu_t imu{};
+    imu.utime = 1;
+    for (int i = 0; i < 10; ++i) sensors.send("IMU", imu);
+    CHECK(sensors.stats().lanes[1].open);
+    CHECK(sensors.stats().lanes[1].published == 10);
+    nav_state_t nav{};
+    sensors.send("NAV_STATE", nav);
+    CHECK(pumpUntil(pilot, pilot_inbox, [&] { return imu_in_pilot == 10; }, 3.0));
+    CHECK(pumpUntil(control, control_inbox, [&] { return nav_in_control == 1; }, 3.0));
+    pumpFor(control, control_inbox, 0.2);
+    // The control process never received a sensor datagram: it has no socket on lane 1.
+    CHECK(control.stats().lanes[0].received == 1);
+    CHECK_FALSE(control.stats().lanes[1].open);
+    CHECK(pilot.stats().lanes[0].received == 0);
   }
 }

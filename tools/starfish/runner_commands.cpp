@@ -2,6 +2,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
 #include <iostream>
@@ -40,7 +41,9 @@ std::optional<VehicleConfig> loadConfigOrReport(const RunnerOptions& options) {
 int runContainers(const RunnerOptions& options, const std::string& only) {
   auto config = loadConfigOrReport(options);
   if (!config) return kExitBadInput;
-  LcmBus bus(config->lcm_url);
+  // High-rate sensor, sonar and clock traffic on lanes of their own (common/lcm_bus.hpp), so a
+  // process only receives the lanes it subscribes to.
+  LcmBus bus(config->lcm_url, LcmBusOptions{.lane_of = stackLanes(config->channel_prefix)});
   ComponentRegistry registry;
   registerVehicleComponents(registry);
   sim::registerSimComponents(registry);
@@ -52,14 +55,19 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   // Containers that drive the clock tick on wall time; the rest follow their SIM_CLOCK.
   const bool follow_sim = options.clock == "sim" || (options.clock == "auto" && config->hasClockDriver());
   WallClock wall(options.warp);
+  // Only a process with a follower subscribes to SIM_CLOCK: the simulator's own process would
+  // otherwise queue every tick it publishes in an inbox nobody drains.
+  const bool any_follower = std::any_of(containers.begin(), containers.end(), [&](const auto& c) {
+    return !config->findContainer(c->name())->drives_clock;
+  });
   std::unique_ptr<SimClockFollower> sim_clock;
-  if (follow_sim) sim_clock = std::make_unique<SimClockFollower>(bus, Channels(config->channel_prefix)(channel::kSimClock));
+  if (follow_sim && any_follower) sim_clock = std::make_unique<SimClockFollower>(bus, Channels(config->channel_prefix)(channel::kSimClock));
   installStopSignalHandlers();
   bus.start();
   std::vector<ClockedMember> members;
   for (auto& c : containers) {
     const ContainerConfig* cc = config->findContainer(c->name());
-    members.push_back({c.get(), follow_sim && !cc->drives_clock ? static_cast<Clock*>(sim_clock.get()) : &wall});
+    members.push_back({c.get(), sim_clock && !cc->drives_clock ? static_cast<Clock*>(sim_clock.get()) : &wall});
   }
   Clock& run_clock = sim_clock ? static_cast<Clock&>(*sim_clock) : wall;
   std::atomic<bool>& stop = stopRequested();
@@ -72,6 +80,8 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
     }
   }
   bus.stop();
+  // Read by bench/multiprocess_bench.cpp: "NAME: bus in_process=... lane0{...} ...".
+  spdlog::info("{}: bus {}", only.empty() ? config->name : only, bus.stats().str());
   spdlog::info("{}: stopped cleanly", only.empty() ? config->name : only);
   return 0;
 }
