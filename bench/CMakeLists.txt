@@ -18,3 +18,16 @@ add_custom_target(bench
   COMMAND planner_bench
   DEPENDS sim_bench stack_bench planner_bench
   USES_TERMINAL)
+
+# The bus across processes: runs `starfish launch` with the simulator at several warps for
+# minutes, so it is its own target, not part of `bench`:
+#   cmake --build build --target bench_multiprocess   (or build/multiprocess_bench --help)
+add_executable(multiprocess_bench multiprocess_bench.cpp)
+target_link_libraries(multiprocess_bench PRIVATE starfish_common)
+target_compile_definitions(multiprocess_bench PRIVATE STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  STARFISH_BINARY_DIR="${PROJECT_BINARY_DIR}")
+set_target_properties(multiprocess_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+add_custom_target(bench_multiprocess
+  COMMAND multiprocess_bench --warp 10,50,100,300 --runs 3
+  DEPENDS multiprocess_bench starfish
+  USES_TERMINAL)

@@ -13,6 +13,10 @@
 
 namespace starfish {
 
+namespace {
+constexpr int kHandleBatch = 256;  // datagrams per lane per handleFor() call, at most
+}  // namespace
+
 // ---- lanes -----------------------------------------------------------------------------------
 
 LaneOf stackLanes(const std::string& prefix) {
@@ -138,7 +142,15 @@ LcmBus::Lane& LcmBus::laneFor(const std::string& channel) {
     auto opened = std::make_unique<Lane>();
     opened->index = index;
     opened->url = url;
-    opened->lcm = std::make_unique<lcm::LCM>(url);
+    std::string open_url = url;
+    if (options_.receive_buffer_bytes > 0 && open_url.starts_with("udpm://") &&
+        open_url.find("recv_buf_size=") == std::string::npos)
+    {
+      open_url += open_url.find('?') == std::string::npos ? '?' : '&';
+      open_url += "recv_buf_size=";
+      open_url += std::to_string(options_.receive_buffer_bytes);
+    }
+    opened->lcm = std::make_unique<lcm::LCM>(open_url);
     if (!opened->lcm->good()) throw std::runtime_error("cannot open LCM at '" + url + "'");
     lane = std::move(opened);
   }
@@ -197,7 +209,9 @@ void LcmBus::attach(const std::string& channel, Inbox& inbox) {
     Lane& lane = laneFor(channel);
     route = std::make_unique<Route>(Route{this, &lane, channel, {}});
     lane.subscribed = true;
-    lcm_subscribe(lane.lcm->getUnderlyingLCM(), channel.c_str(), &LcmBus::onMessage, route.get());
+    lcm_subscription_t* subscription =
+        lcm_subscribe(lane.lcm->getUnderlyingLCM(), channel.c_str(), &LcmBus::onMessage, route.get());
+    if (subscription != nullptr) lcm_subscription_set_queue_capacity(subscription, options_.queue_capacity);
   }
   // An inbox with several handlers on one channel still gets each message once.
   if (std::find(route->inboxes.begin(), route->inboxes.end(), &inbox) == route->inboxes.end())
@@ -242,11 +256,15 @@ int LcmBus::handleFor(int timeout_ms) {
   // -1 with EINTR when a signal arrives: the caller re-checks its stop flag.
   const int ready = poll(fds.data(), count, timeout_ms);
   if (ready <= 0) return ready;
+  // Then drain what is queued, a bounded batch, without going back to the caller in between.
   int handled = 0;
-  for (nfds_t i = 0; i < count; ++i) {
-    if ((fds[i].revents & POLLIN) == 0) continue;
-    if (polled[i]->lcm->handle() != 0) return -1;
-    ++handled;
+  for (int round = 0; round < kHandleBatch; ++round) {
+    if (round > 0 && poll(fds.data(), count, 0) <= 0) break;
+    for (nfds_t i = 0; i < count; ++i) {
+      if ((fds[i].revents & POLLIN) == 0) continue;
+      if (polled[i]->lcm->handle() != 0) return -1;
+      ++handled;
+    }
   }
   return handled;
 }

@@ -86,6 +86,14 @@ struct LcmBusOptions {
   LaneOf lane_of;  // empty: every channel on lane 0
   std::size_t echo_capacity = 1 << 16;
   std::chrono::milliseconds echo_ttl{2000};
+  // Kernel receive buffer asked for on udpm lanes whose URL does not set recv_buf_size (the
+  // kernel caps it at net.core.rmem_max); 0 keeps the OS default (208 KiB on Debian 12, about
+  // 300 small datagrams: 20 ms of SIM_CLOCK at warp 300, shorter than one scheduling hiccup).
+  int receive_buffer_bytes = 4 << 20;
+  // Messages LCM queues per subscription before handle() takes them; beyond it LCM drops new
+  // ones silently. LCM's default, 30, is 2 ms of SIM_CLOCK at warp 300: every hiccup of the
+  // dispatch thread lost clock ticks. 0 = unbounded.
+  int queue_capacity = 10000;
 };
 
 // What one LcmBus did, per lane, for the benchmark and the runner's exit line.

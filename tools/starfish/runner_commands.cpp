@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <thread>
@@ -80,8 +81,10 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
     }
   }
   bus.stop();
-  // Read by bench/multiprocess_bench.cpp: "NAME: bus in_process=... lane0{...} ...".
-  spdlog::info("{}: bus {}", only.empty() ? config->name : only, bus.stats().str());
+  // "NAME: bus in_process=... lane0{...} ...", read by bench/multiprocess_bench.cpp, which sets
+  // STARFISH_BUS_STATS to see it without --verbose.
+  spdlog::log(std::getenv("STARFISH_BUS_STATS") ? spdlog::level::warn : spdlog::level::info, "{}: bus {}",
+              only.empty() ? config->name : only, bus.stats().str());
   spdlog::info("{}: stopped cleanly", only.empty() ? config->name : only);
   return 0;
 }
