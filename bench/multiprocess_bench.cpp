@@ -70,6 +70,7 @@ struct Expected {
   double hz;
   bool checked;  // false: depends on the mission (GPS only at the surface)
   double effective = 0;  // what the simulator's steps allow (see effectiveHz)
+  int per_sample = 1;    // messages per sample (LEAK: 4 hull sections; ACTUATORS: 3 devices)
 };
 
 // A sensor is sampled on the simulator's steps (sim/sensors.cpp: due when now >= next_due, then
@@ -92,12 +93,12 @@ std::vector<Expected> expectedRates(const VehicleConfig& config) {
   std::vector<Expected> out{
       {ch(channel::kSimClock), sim, true},    {ch(channel::kGroundTruth), 10, true}, {ch(channel::kDepth), 10, true},
       {ch(channel::kAltimeter), 5, true},     {ch(channel::kAttitude), 10, true},    {ch(channel::kImu), 20, true},
-      {ch(channel::kDvl), 5, true},           {ch(channel::kSonar), 5, true},        {ch(channel::kLeak), 4, true},
-      {ch(channel::kBattery), 1, true},       {ch(channel::kActuators), 15, true},    {ch(channel::kTemperature), 0.2, true},
+      {ch(channel::kDvl), 5, true},           {ch(channel::kSonar), 5, true},        {ch(channel::kLeak), 4, true, 0, 4},
+      {ch(channel::kBattery), 1, true},       {ch(channel::kActuators), 15, true, 0, 3},    {ch(channel::kTemperature), 0.2, true},
       {ch(channel::kGps), 1, false},          {ch(channel::kNavState), nav, true},   {ch(channel::kThrusterCmd), pilot, true},
       {ch(channel::kFinCmd), pilot, true},    {ch(channel::kLegProgress), pilot, true},
   };
-  for (Expected& e : out) e.effective = effectiveHz(e.hz, sim);
+  for (Expected& e : out) e.effective = e.per_sample * effectiveHz(e.hz / e.per_sample, sim);
   return out;
 }
 
@@ -132,8 +133,17 @@ struct RunResult {
   double sim_s = 0;
   double achieved_warp = 0;
   std::uint64_t ticks = 0, lost_ticks = 0;
+  // Per channel, in the mission window, on the publisher's own timeline (each message's utime,
+  // the first field of every type): a receiver that lags does not look like a slow publisher.
+  struct Seen {
+    std::uint64_t count = 0, at_first = 0;
+    std::int64_t first = -1, last = -1;
+  };
+  std::map<std::string, Seen> seen;
   std::map<std::string, std::uint64_t> counts;  // in the mission window
-  std::map<std::string, double> rates;          // per sim second
+  std::map<std::string, double> rates;          // per sim second of the publisher's utime
+  std::map<std::string, double> lag_s;          // last SIM_CLOCK minus the channel's last utime
+  std::int64_t last_clock = 0;
   std::map<std::string, std::uint64_t> one_shot;
   std::uint64_t datagrams = 0;  // every datagram this bench received in the window
   std::uint64_t rcvbuf_errors = 0;
@@ -250,6 +260,19 @@ struct Listener {
     if (!window) return;
     ++result->datagrams;
     ++result->counts[channel];
+    if (size >= 16) {  // 8 bytes of fingerprint, then utime, big-endian
+      const auto* b = static_cast<const std::uint8_t*>(rbuf->data) + 8;
+      std::int64_t utime = 0;
+      for (int i = 0; i < 8; ++i) utime = (utime << 8) | b[i];
+      RunResult::Seen& s = result->seen[channel];
+      if (s.first < 0 || utime < s.first) {
+        s.first = utime;
+        s.at_first = 0;
+      }
+      if (utime == s.first) ++s.at_first;
+      s.last = std::max(s.last, utime);
+      ++s.count;
+    }
     for (std::string_view one_shot : {channel::kMissionPath, channel::kPlanStatus, channel::kMissionTasks,
                                       channel::kMissionCommand, channel::kOperatorCommand})
       if (channel == ch(one_shot)) ++result->one_shot[channel];
@@ -429,7 +452,11 @@ RunResult runOnce(const Options& options, double warp, int port, const std::stri
   for (auto& p : result.processes) p.clock_published = clock_published;
 
   if (result.sim_s > 0) {
-    for (const auto& [channel, count] : result.counts) result.rates[channel] = static_cast<double>(count) / result.sim_s;
+    for (const auto& [channel, s] : result.seen) {
+      if (s.last > s.first)
+        result.rates[channel] = static_cast<double>(s.count - s.at_first) / (static_cast<double>(s.last - s.first) / 1e6);
+      result.lag_s[channel] = static_cast<double>(listener.last_clock - s.last) / 1e6;
+    }
     for (const Expected& e : expectedRates(*config)) {
       if (!e.checked || e.hz <= 0) continue;
       const double got = result.rates.count(e.channel) ? result.rates[e.channel] : 0;
@@ -450,14 +477,16 @@ void printRun(const RunResult& r, const VehicleConfig& config, bool verbose) {
   std::printf("   sim %.1f s in wall %.2f s: achieved warp %.1f; clock ticks received %llu, lost %llu (%.2f %%)\n", r.sim_s,
               r.wall_s, r.achieved_warp, static_cast<unsigned long long>(r.ticks), static_cast<unsigned long long>(r.lost_ticks),
               r.ticks + r.lost_ticks ? 100.0 * static_cast<double>(r.lost_ticks) / static_cast<double>(r.ticks + r.lost_ticks) : 0.0);
-  std::printf("   %-20s %10s %10s %10s %8s\n", "channel", "configured", "on steps", "achieved", "diff");
+  std::printf("   %-20s %10s %10s %10s %8s %10s\n", "channel", "configured", "on steps", "achieved", "diff", "lag sim s");
   for (const Expected& e : expectedRates(config)) {
     const double got = r.rates.count(e.channel) ? r.rates.at(e.channel) : 0;
-    std::printf("   %-20s %10.2f %10.2f %10.2f %+7.1f%%%s\n", e.channel.c_str(), e.hz, e.effective, got,
-                e.effective > 0 ? 100 * (got - e.effective) / e.effective : 0.0, e.checked ? "" : "  (surface only)");
+    const double lag = r.lag_s.count(e.channel) ? r.lag_s.at(e.channel) : 0;
+    std::printf("   %-20s %10.2f %10.2f %10.2f %+7.1f%% %10.2f%s\n", e.channel.c_str(), e.hz, e.effective, got,
+                e.effective > 0 ? 100 * (got - e.effective) / e.effective : 0.0, lag, e.checked ? "" : "  (surface only)");
   }
   if (verbose)
-    for (const auto& [channel, rate] : r.rates) std::printf("   %-20s %10s %10.2f\n", channel.c_str(), "", rate);
+    for (const auto& [channel, rate] : r.rates)
+      std::printf("   %-20s %10s %10s %10.2f %8s %10.2f\n", channel.c_str(), "", "", rate, "", r.lag_s.at(channel));
   std::printf("   one-shot messages:");
   for (const auto& [channel, n] : r.one_shot) std::printf(" %s=%llu", channel.c_str(), static_cast<unsigned long long>(n));
   std::printf("\n   where the time goes (mission window): bench received %.0f datagrams/s wall; kernel UDP "
@@ -562,7 +591,7 @@ int main(int argc, char** argv) {
   }
   std::printf("\n== summary %s: median [min–max] over runs (shared, noisy machine: see the load average)\n", options.label.c_str());
   std::printf("%6s %5s %-24s %-22s %-22s %-24s %s\n", "warp", "runs", "outcomes", "achieved warp", "lost ticks %",
-              "worst rate diff %", "CPU s per process (median)");
+              "worst rate diff %", "CPU % of a core per process (median)");
   for (const auto& [warp, runs] : all) {
     std::vector<double> achieved, lost, worst;
     std::map<std::string, int> outcomes;
@@ -573,14 +602,14 @@ int main(int argc, char** argv) {
       achieved.push_back(r.achieved_warp);
       lost.push_back(r.ticks + r.lost_ticks ? 100.0 * static_cast<double>(r.lost_ticks) / static_cast<double>(r.ticks + r.lost_ticks) : 0);
       worst.push_back(100 * r.worst_deviation);
-      for (const auto& p : r.processes) cpu[p.name].push_back(p.cpu_s);
+      for (const auto& p : r.processes) cpu[p.name].push_back(r.wall_s > 0 ? 100 * p.cpu_s / r.wall_s : 0);
     }
     std::string outcome_text;
     for (const auto& [o, n] : outcomes) outcome_text += (outcome_text.empty() ? "" : ",") + o + "x" + std::to_string(n);
     std::string cpu_text;
     for (const auto& [name, v] : cpu) {
       char t[64];
-      std::snprintf(t, sizeof t, "%s %.2f ", name.c_str(), starfish::bench::median(v));
+      std::snprintf(t, sizeof t, "%s %.0f ", name.c_str(), starfish::bench::median(v));
       cpu_text += t;
     }
     std::printf("%6.0f %5zu %-24s %-22s %-22s %-24s %s\n", warp, runs.size(), outcome_text.c_str(),
