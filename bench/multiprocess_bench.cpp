@@ -16,6 +16,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -105,6 +106,7 @@ std::vector<Expected> expectedRates(const VehicleConfig& config) {
 struct ProcessUsage {
   std::string name;
   double cpu_s = 0;
+  double runqueue_s = 0;  // time its threads were runnable but waiting for a CPU (schedstat)
   std::string bus_stats;  // the container's exit line, when its LcmBus reports one
   std::uint64_t received = 0;        // datagrams its LcmBus handled, every lane, whole run
   std::uint64_t clock_received = -1ull;  // SIM_CLOCK datagrams (lane 3), whole run; -1: unknown
@@ -146,10 +148,12 @@ struct RunResult {
   std::int64_t last_clock = 0;
   std::map<std::string, std::uint64_t> one_shot;
   std::uint64_t datagrams = 0;  // every datagram this bench received in the window
+  std::array<std::uint64_t, kLaneCount> lane_datagrams{};
   std::uint64_t rcvbuf_errors = 0;
   std::vector<ProcessUsage> processes;
   double run_wall_s = 0;  // spawn to stop, for the whole-run counters
   double worst_deviation = 0;
+  double max_lag_s = 0;  // of the periodic channels, behind SIM_CLOCK at the end
   std::string worst_channel;
 };
 
@@ -182,6 +186,18 @@ double cpuSecondsOf(pid_t pid) {
   if (f.size() < 13) return 0;
   // fields from state (3rd of stat): utime is the 14th of stat, stime the 15th.
   return static_cast<double>(std::stoull(f[11]) + std::stoull(f[12])) / static_cast<double>(sysconf(_SC_CLK_TCK));
+}
+
+// Seconds the threads of `pid` spent waiting on a run queue (/proc/PID/task/*/schedstat, 2nd field).
+double runQueueSecondsOf(pid_t pid) {
+  double total = 0;
+  std::error_code error;
+  for (const auto& task : std::filesystem::directory_iterator("/proc/" + std::to_string(pid) + "/task", error)) {
+    std::ifstream stat(task.path() / "schedstat");
+    unsigned long long running = 0, waiting = 0;
+    if (stat >> running >> waiting) total += static_cast<double>(waiting) / 1e9;
+  }
+  return total;
 }
 
 // The container processes of `launch`: its children, named by their --name argument.
@@ -224,6 +240,7 @@ struct Listener {
   SteadyClock::time_point window_first_wall{};
   SteadyClock::time_point last_clock_wall{};
   RunResult* result = nullptr;
+  std::vector<lcm_t*> lanes;
 
   explicit Listener(const std::string& p) : prefix(p), ch(p) {}
 
@@ -259,6 +276,8 @@ struct Listener {
     }
     if (!window) return;
     ++result->datagrams;
+    for (std::size_t i = 0; i < lanes.size(); ++i)
+      if (lanes[i] == rbuf->lcm) ++result->lane_datagrams[i];
     ++result->counts[channel];
     if (size >= 16) {  // 8 bytes of fingerprint, then utime, big-endian
       const auto* b = static_cast<const std::uint8_t*>(rbuf->data) + 8;
@@ -337,6 +356,7 @@ RunResult runOnce(const Options& options, double warp, int port, const std::stri
     lcm_subscription_set_queue_capacity(lcm_subscribe(l, ".*", &Listener::onAny, &listener), 100000);
     lanes.push_back(l);
   }
+  listener.lanes = lanes;
 
   const pid_t launch = fork();
   if (launch == 0) {
@@ -360,7 +380,7 @@ RunResult runOnce(const Options& options, double warp, int port, const std::stri
   std::optional<SteadyClock::time_point> start_sent, last_start;
   SteadyClock::time_point window_end{};
   std::uint64_t errors_before = 0;
-  std::map<pid_t, double> cpu;
+  std::map<pid_t, double> cpu, runqueue;
   std::map<pid_t, std::string> children;
   bool done = false;
   while (!done) {
@@ -396,7 +416,10 @@ RunResult runOnce(const Options& options, double warp, int port, const std::stri
     if (!listener.window && listener.mission && listener.mission->mode != mission_state_t::IDLE) {
       listener.window = true;
       errors_before = udpReceiveBufferErrors();
-      for (const auto& [pid, name] : children) cpu[pid] = cpuSecondsOf(pid);
+      for (const auto& [pid, name] : children) {
+        cpu[pid] = cpuSecondsOf(pid);
+        runqueue[pid] = runQueueSecondsOf(pid);
+      }
     }
     if (listener.window && listener.mission) {
       const auto mode = listener.mission->mode;
@@ -420,7 +443,13 @@ RunResult runOnce(const Options& options, double warp, int port, const std::stri
   }
   if (listener.window) {
     result.rcvbuf_errors = udpReceiveBufferErrors() - errors_before;
-    for (const auto& [pid, name] : children) result.processes.push_back({name, cpuSecondsOf(pid) - cpu[pid], ""});
+    for (const auto& [pid, name] : children) {
+      ProcessUsage usage;
+      usage.name = name;
+      usage.cpu_s = cpuSecondsOf(pid) - cpu[pid];
+      usage.runqueue_s = runQueueSecondsOf(pid) - runqueue[pid];
+      result.processes.push_back(usage);
+    }
     result.sim_s = static_cast<double>(listener.last_clock - listener.window_first_clock) / 1e6;
     result.wall_s = std::chrono::duration<double>(listener.last_clock_wall - listener.window_first_wall).count();
     result.achieved_warp = result.wall_s > 0 ? result.sim_s / result.wall_s : 0;
@@ -461,6 +490,7 @@ RunResult runOnce(const Options& options, double warp, int port, const std::stri
       if (!e.checked || e.hz <= 0) continue;
       const double got = result.rates.count(e.channel) ? result.rates[e.channel] : 0;
       const double deviation = (got - e.effective) / e.effective;
+      if (result.lag_s.count(e.channel)) result.max_lag_s = std::max(result.max_lag_s, result.lag_s[e.channel]);
       if (std::abs(deviation) > std::abs(result.worst_deviation)) {
         result.worst_deviation = deviation;
         result.worst_channel = e.channel;
@@ -492,8 +522,24 @@ void printRun(const RunResult& r, const VehicleConfig& config, bool verbose) {
   std::printf("\n   where the time goes (mission window): bench received %.0f datagrams/s wall; kernel UDP "
               "receive-buffer drops (whole host) %llu\n",
               r.wall_s > 0 ? static_cast<double>(r.datagrams) / r.wall_s : 0.0, static_cast<unsigned long long>(r.rcvbuf_errors));
+  std::printf("     datagrams/s wall on each lane (port + k):");
+  for (std::size_t i = 0; i < r.lane_datagrams.size(); ++i)
+    std::printf(" lane%zu %.0f", i, r.wall_s > 0 ? static_cast<double>(r.lane_datagrams[i]) / r.wall_s : 0.0);
+  std::printf("\n");
   for (const auto& p : r.processes) {
-    std::printf("     %-12s CPU %6.2f s = %5.1f %% of a core", p.name.c_str(), p.cpu_s, r.wall_s > 0 ? 100 * p.cpu_s / r.wall_s : 0.0);
+    // What reaches this process's sockets: every lane it receives (before lanes: everything).
+    double reaching = 0;
+    bool any_lane = false;
+    for (int lane = 0; lane < kLaneCount; ++lane) {
+      bool found = false;
+      if (laneField(p.bus_stats, lane, "received", found) > 0) reaching += static_cast<double>(r.lane_datagrams[static_cast<std::size_t>(lane)]);
+      any_lane = any_lane || found;
+    }
+    if (!any_lane) reaching = static_cast<double>(r.datagrams);
+    std::printf("     %-12s reaching its sockets %6.0f datagrams/s wall%s\n", p.name.c_str(), r.wall_s > 0 ? reaching / r.wall_s : 0.0,
+                any_lane ? "" : " (one lane: all traffic)");
+    std::printf("     %-12s CPU %6.2f s = %5.1f %% of a core, waiting for a CPU %5.1f %% of wall (all threads)", p.name.c_str(),
+                p.cpu_s, r.wall_s > 0 ? 100 * p.cpu_s / r.wall_s : 0.0, r.wall_s > 0 ? 100 * p.runqueue_s / r.wall_s : 0.0);
     if (!p.bus_stats.empty()) {
       std::printf("; handled %.0f datagrams/s (whole run)", r.run_wall_s > 0 ? static_cast<double>(p.received) / r.run_wall_s : 0.0);
       bool found = false;
@@ -590,10 +636,10 @@ int main(int argc, char** argv) {
     }
   }
   std::printf("\n== summary %s: median [min–max] over runs (shared, noisy machine: see the load average)\n", options.label.c_str());
-  std::printf("%6s %5s %-24s %-22s %-22s %-24s %s\n", "warp", "runs", "outcomes", "achieved warp", "lost ticks %",
-              "worst rate diff %", "CPU % of a core per process (median)");
+  std::printf("%6s %5s %-24s %-22s %-22s %-24s %-22s %s\n", "warp", "runs", "outcomes", "achieved warp", "lost ticks %",
+              "worst rate diff %", "max lag sim s", "CPU % of a core per process (median)");
   for (const auto& [warp, runs] : all) {
-    std::vector<double> achieved, lost, worst;
+    std::vector<double> achieved, lost, worst, lags;
     std::map<std::string, int> outcomes;
     std::map<std::string, std::vector<double>> cpu;
     for (const RunResult& r : runs) {
@@ -602,6 +648,7 @@ int main(int argc, char** argv) {
       achieved.push_back(r.achieved_warp);
       lost.push_back(r.ticks + r.lost_ticks ? 100.0 * static_cast<double>(r.lost_ticks) / static_cast<double>(r.ticks + r.lost_ticks) : 0);
       worst.push_back(100 * r.worst_deviation);
+      lags.push_back(r.max_lag_s);
       for (const auto& p : r.processes) cpu[p.name].push_back(r.wall_s > 0 ? 100 * p.cpu_s / r.wall_s : 0);
     }
     std::string outcome_text;
@@ -612,9 +659,9 @@ int main(int argc, char** argv) {
       std::snprintf(t, sizeof t, "%s %.0f ", name.c_str(), starfish::bench::median(v));
       cpu_text += t;
     }
-    std::printf("%6.0f %5zu %-24s %-22s %-22s %-24s %s\n", warp, runs.size(), outcome_text.c_str(),
+    std::printf("%6.0f %5zu %-24s %-22s %-22s %-24s %-22s %s\n", warp, runs.size(), outcome_text.c_str(),
                 summary(achieved, "%.1f").c_str(), summary(lost, "%.2f").c_str(), summary(worst, "%+.1f").c_str(),
-                cpu_text.c_str());
+                summary(lags, "%.1f").c_str(), cpu_text.c_str());
   }
   return 0;
 }

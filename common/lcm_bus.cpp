@@ -22,11 +22,10 @@ constexpr int kHandleBatch = 256;  // datagrams per lane per handleFor() call, a
 LaneOf stackLanes(const std::string& prefix) {
   // Channel base name -> lane; everything not listed is on lane 0.
   static const std::vector<std::pair<std::string_view, int>> kLanes{
-      {channel::kDepth, 1},       {channel::kAltimeter, 1}, {channel::kAttitude, 1},
-      {channel::kImu, 1},         {channel::kDvl, 1},       {channel::kGps, 1},
-      {channel::kLeak, 1},        {channel::kTemperature, 1}, {channel::kBattery, 1},
-      {channel::kActuators, 1},   {channel::kGroundTruth, 1},
-      {channel::kSonar, 2},
+      {channel::kDepth, 1},     {channel::kAltimeter, 1},   {channel::kAttitude, 1},
+      {channel::kImu, 1},       {channel::kDvl, 1},         {channel::kGps, 1},
+      {channel::kSonar, 2},     {channel::kLeak, 2},        {channel::kTemperature, 2},
+      {channel::kBattery, 2},   {channel::kActuators, 2},   {channel::kGroundTruth, 2},
       {channel::kSimClock, 3},
   };
   return [prefix](std::string_view channel) {

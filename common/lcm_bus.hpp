@@ -30,8 +30,10 @@ using LaneOf = std::function<int(std::string_view channel)>;
 
 // The lanes of the stack (one list, here, until channel descriptors carry it):
 //   0 control: commands, statuses, mission and plan messages, NAV_STATE, actuator commands;
-//   1 sensors: the simulated sensors and SIM_TRUTH (Navigator, Path_Executor, Health_Monitor);
-//   2 sonar:   FLS scans (only the Health_Monitor reads them);
+//   1 navigation sensors: DEPTH ALTIMETER ATTITUDE IMU DVL GPS (Navigator, Path_Executor, and
+//              the Health_Monitor);
+//   2 other sensors: FLS scans, LEAK TEMPERATURE BATTERY ACTUATORS, and SIM_TRUTH (only the
+//              Health_Monitor, lcm-logger and evaluators read them);
 //   3 clock:   SIM_CLOCK, which every follower needs but the simulator, its publisher, does not:
 //              on lane 0 the simulator would receive its own 50 Hz x warp clock back.
 // `prefix` is the vehicle's channel prefix ("SF1_"); a channel without it is on lane 0.

@@ -264,7 +264,9 @@ TEST_SUITE("test_lcm") {
     CHECK(laneUrl("memq://", 1) == "memq://");
     const LaneOf lanes = stackLanes("SF1_");
     CHECK(lanes("SF1_IMU") == 1);
-    CHECK(lanes("SF1_SIM_TRUTH") == 1);
+    CHECK(lanes("SF1_DEPTH") == 1);
+    CHECK(lanes("SF1_SIM_TRUTH") == 2);
+    CHECK(lanes("SF1_ACTUATORS") == 2);
     CHECK(lanes("SF1_FLS") == 2);
     CHECK(lanes("SF1_SIM_CLOCK") == 3);
     CHECK(lanes("SF1_NAV_STATE") == 0);
