@@ -140,11 +140,13 @@ struct RunResult {
   struct Seen {
     std::uint64_t count = 0, at_first = 0;
     std::int64_t first = -1, last = -1;
+    double lag_sum_s = 0, lag_max_s = 0;  // SIM_CLOCK heard so far minus the message's utime
   };
   std::map<std::string, Seen> seen;
   std::map<std::string, std::uint64_t> counts;  // in the mission window
   std::map<std::string, double> rates;          // per sim second of the publisher's utime
-  std::map<std::string, double> lag_s;          // last SIM_CLOCK minus the channel's last utime
+  std::map<std::string, double> lag_s;          // mean of (SIM_CLOCK heard - utime) on arrival
+  std::map<std::string, double> lag_max_s;      // and its largest
   std::int64_t last_clock = 0;
   std::map<std::string, std::uint64_t> one_shot;
   std::uint64_t datagrams = 0;  // every datagram this bench received in the window
@@ -235,6 +237,7 @@ struct Listener {
   std::map<std::string, std::int8_t> states;
   std::optional<mission_state_t> mission;
   bool window = false;  // between START accepted and the outcome
+  bool nav_seen = false;
   std::int64_t last_clock = -1;
   std::int64_t window_first_clock = -1;
   SteadyClock::time_point window_first_wall{};
@@ -270,6 +273,8 @@ struct Listener {
     } else if (channel.rfind(ch(channel::kStatusPrefix), 0) == 0) {
       component_status_t status;
       if (status.decode(rbuf->data, 0, size) >= 0) states[status.name] = status.state;
+    } else if (channel == ch(channel::kNavState)) {
+      nav_seen = true;
     } else if (channel == ch(channel::kMissionState)) {
       mission_state_t state;
       if (state.decode(rbuf->data, 0, size) >= 0) mission = state;
@@ -291,6 +296,9 @@ struct Listener {
       if (utime == s.first) ++s.at_first;
       s.last = std::max(s.last, utime);
       ++s.count;
+      const double lag = static_cast<double>(std::max<std::int64_t>(last_clock - utime, 0)) / 1e6;
+      s.lag_sum_s += lag;
+      s.lag_max_s = std::max(s.lag_max_s, lag);
     }
     for (std::string_view one_shot : {channel::kMissionPath, channel::kPlanStatus, channel::kMissionTasks,
                                       channel::kMissionCommand, channel::kOperatorCommand})
@@ -400,7 +408,9 @@ RunResult runOnce(const Options& options, double warp, int port, const std::stri
     if (children.empty() && elapsed > 0.5) children = childrenOf(launch);
     // START, repeated each second with the same message id (the Captain acts on it once) until
     // the Captain reports the mission running.
-    if (!listener.window && listener.allStandby() &&
+    // Like the headless runner (START at 2 s): every component in STANDBY and the Navigator
+    // publishing, or the planner may plan before the vehicle has a position.
+    if (!listener.window && listener.allStandby() && listener.last_clock >= 2'000'000 && listener.nav_seen &&
         (!last_start || now - *last_start > std::chrono::seconds(1))) {
       operator_command_t start{};
       start.utime = std::max<std::int64_t>(listener.last_clock, 0);
@@ -484,13 +494,14 @@ RunResult runOnce(const Options& options, double warp, int port, const std::stri
     for (const auto& [channel, s] : result.seen) {
       if (s.last > s.first)
         result.rates[channel] = static_cast<double>(s.count - s.at_first) / (static_cast<double>(s.last - s.first) / 1e6);
-      result.lag_s[channel] = static_cast<double>(listener.last_clock - s.last) / 1e6;
+      result.lag_s[channel] = s.lag_sum_s / static_cast<double>(s.count);
+      result.lag_max_s[channel] = s.lag_max_s;
     }
     for (const Expected& e : expectedRates(*config)) {
       if (!e.checked || e.hz <= 0) continue;
       const double got = result.rates.count(e.channel) ? result.rates[e.channel] : 0;
       const double deviation = (got - e.effective) / e.effective;
-      if (result.lag_s.count(e.channel)) result.max_lag_s = std::max(result.max_lag_s, result.lag_s[e.channel]);
+      if (result.lag_max_s.count(e.channel)) result.max_lag_s = std::max(result.max_lag_s, result.lag_max_s[e.channel]);
       if (std::abs(deviation) > std::abs(result.worst_deviation)) {
         result.worst_deviation = deviation;
         result.worst_channel = e.channel;
@@ -507,13 +518,17 @@ void printRun(const RunResult& r, const VehicleConfig& config, bool verbose) {
   std::printf("   sim %.1f s in wall %.2f s: achieved warp %.1f; clock ticks received %llu, lost %llu (%.2f %%)\n", r.sim_s,
               r.wall_s, r.achieved_warp, static_cast<unsigned long long>(r.ticks), static_cast<unsigned long long>(r.lost_ticks),
               r.ticks + r.lost_ticks ? 100.0 * static_cast<double>(r.lost_ticks) / static_cast<double>(r.ticks + r.lost_ticks) : 0.0);
-  std::printf("   %-20s %10s %10s %10s %8s %10s\n", "channel", "configured", "on steps", "achieved", "diff", "lag sim s");
+  std::printf("   %-20s %10s %10s %10s %8s %18s\n", "channel", "configured", "on steps", "achieved", "diff",
+              "lag sim s mean/max");
   for (const Expected& e : expectedRates(config)) {
     const double got = r.rates.count(e.channel) ? r.rates.at(e.channel) : 0;
     const double lag = r.lag_s.count(e.channel) ? r.lag_s.at(e.channel) : 0;
-    std::printf("   %-20s %10.2f %10.2f %10.2f %+7.1f%% %10.2f%s\n", e.channel.c_str(), e.hz, e.effective, got,
-                e.effective > 0 ? 100 * (got - e.effective) / e.effective : 0.0, lag, e.checked ? "" : "  (surface only)");
+    const double lag_max = r.lag_max_s.count(e.channel) ? r.lag_max_s.at(e.channel) : 0;
+    std::printf("   %-20s %10.2f %10.2f %10.2f %+7.1f%% %8.2f / %7.2f%s\n", e.channel.c_str(), e.hz, e.effective, got,
+                e.effective > 0 ? 100 * (got - e.effective) / e.effective : 0.0, lag, lag_max, e.checked ? "" : "  (surface only)");
   }
+  std::printf("   (lag: how far behind the bench's latest SIM_CLOCK a message arrives; the sensors' own ~0.06 s is\n"
+              "    the time the simulator takes to publish a step; the pilot's outputs add its reaction time)\n");
   if (verbose)
     for (const auto& [channel, rate] : r.rates)
       std::printf("   %-20s %10s %10s %10.2f %8s %10.2f\n", channel.c_str(), "", "", rate, "", r.lag_s.at(channel));
