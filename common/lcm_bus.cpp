@@ -210,7 +210,8 @@ void LcmBus::attach(const std::string& channel, Inbox& inbox) {
     lane.subscribed = true;
     lcm_subscription_t* subscription =
         lcm_subscribe(lane.lcm->getUnderlyingLCM(), channel.c_str(), &LcmBus::onMessage, route.get());
-    if (subscription != nullptr) lcm_subscription_set_queue_capacity(subscription, options_.queue_capacity);
+    if (subscription != nullptr)
+      lcm_subscription_set_queue_capacity(subscription, options_.queue_capacity[static_cast<std::size_t>(lane.index)]);
   }
   // An inbox with several handlers on one channel still gets each message once.
   if (std::find(route->inboxes.begin(), route->inboxes.end(), &inbox) == route->inboxes.end())

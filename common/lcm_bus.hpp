@@ -92,10 +92,13 @@ struct LcmBusOptions {
   // kernel caps it at net.core.rmem_max); 0 keeps the OS default (208 KiB on Debian 12, about
   // 300 small datagrams: 20 ms of SIM_CLOCK at warp 300, shorter than one scheduling hiccup).
   int receive_buffer_bytes = 4 << 20;
-  // Messages LCM queues per subscription before handle() takes them; beyond it LCM drops new
-  // ones silently. LCM's default, 30, is 2 ms of SIM_CLOCK at warp 300: every hiccup of the
-  // dispatch thread lost clock ticks. 0 = unbounded.
-  int queue_capacity = 10000;
+  // Messages LCM queues per subscription, per lane, before handle() takes them; beyond it LCM
+  // drops new ones silently (LCM's default is 30). Lane 0 carries commands and one-shot messages:
+  // a deep queue, nothing dropped. On the sensor lanes and the clock lane the newest message
+  // supersedes the older ones, and a deep queue would turn a process that falls behind into one
+  // that acts on stale time (measured: 30-180 s of sim time behind at warp 100 with 10000), so
+  // they are short and shed stale messages instead. 0 = unbounded.
+  std::array<int, kLaneCount> queue_capacity{10000, 500, 500, 50};
 };
 
 // What one LcmBus did, per lane, for the benchmark and the runner's exit line.
