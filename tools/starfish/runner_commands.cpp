@@ -44,7 +44,10 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   if (!config) return kExitBadInput;
   // High-rate sensor, sonar and clock traffic on lanes of their own (common/lcm_bus.hpp), so a
   // process only receives the lanes it subscribes to.
-  LcmBus bus(config->lcm_url, LcmBusOptions{.lane_of = stackLanes(config->channel_prefix)});
+  // STARFISH_LCM_ONE_LANE=1 puts every channel on the configured URL (to measure the lanes).
+  LcmBusOptions bus_options;
+  if (!std::getenv("STARFISH_LCM_ONE_LANE")) bus_options.lane_of = stackLanes(config->channel_prefix);
+  LcmBus bus(config->lcm_url, bus_options);
   ComponentRegistry registry;
   registerVehicleComponents(registry);
   sim::registerSimComponents(registry);
