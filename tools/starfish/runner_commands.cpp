@@ -42,11 +42,13 @@ std::optional<VehicleConfig> loadConfigOrReport(const RunnerOptions& options) {
 int runContainers(const RunnerOptions& options, const std::string& only) {
   auto config = loadConfigOrReport(options);
   if (!config) return kExitBadInput;
-  // High-rate sensor, sonar and clock traffic on lanes of their own (common/lcm_bus.hpp), so a
-  // process only receives the lanes it subscribes to.
-  // STARFISH_LCM_ONE_LANE=1 puts every channel on the configured URL (to measure the lanes).
+  // STARFISH_LCM_LANES=1 puts sensor, sonar and clock traffic on lanes of their own
+  // (common/lcm_bus.hpp), so a process only receives the lanes it subscribes to. Off by default:
+  // measured on a loaded 2-core machine, the extra LCM receive threads cost the pilot more than the
+  // datagrams saved (docs/bus-performance.md).
   LcmBusOptions bus_options;
-  if (!std::getenv("STARFISH_LCM_ONE_LANE")) bus_options.lane_of = stackLanes(config->channel_prefix);
+  if (const char* lanes = std::getenv("STARFISH_LCM_LANES"); lanes && std::string(lanes) == "1")
+    bus_options.lane_of = stackLanes(config->channel_prefix);
   LcmBus bus(config->lcm_url, bus_options);
   ComponentRegistry registry;
   registerVehicleComponents(registry);
