@@ -19,7 +19,7 @@ using namespace starfish;
 
 namespace {
 
-constexpr const char* kUrl = "udpm://239.255.76.67:7731?ttl=0";  // this test's own port
+constexpr const char* kUrl = "udpm://239.255.76.67:7800?ttl=0";  // this test's own port
 
 // Watches the bus of a launched vehicle from the test's side.
 struct Watcher {

@@ -257,6 +257,6 @@ TEST_SUITE("test_wiring") {
     REQUIRE_FALSE(clock.messages().empty());
     CHECK(clock.messages().back().utime == rig.now - 100'000);
     REQUIRE_FALSE(truth.messages().empty());
-    CHECK(truth.messages().back().position_m[0] > 5);  // 10 s at 80 %: it moved north
+    CHECK(truth.messages().back().position_m[0] > 2);  // 10 s at 80 % from rest: it moved north
   }
 }

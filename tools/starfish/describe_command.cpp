@@ -179,6 +179,15 @@ void printChannels(const std::vector<ComponentDescription>& all, const DescribeO
          "- best effort: notes for the log; a lost one is not repaired, and nothing decides on them.\n\n"
          "Publishers and subscribers are the components of this build; the simulator stands in for the "
          "vehicle's sensors and actuators.\n\n"
+         "Between processes (`starfish launch`, `starfish container`) every channel travels on the configured "
+         "LCM URL; messages between components of one process never leave it. With `STARFISH_LCM_LANES=1` "
+         "they travel on four URLs, \"lanes\", derived from it (measurements in `docs/bus-performance.md`): "
+         "lane k is the same multicast group on port + k. Lane 0 carries everything not listed here; lane 1 "
+         "`DEPTH ALTIMETER ATTITUDE IMU DVL GPS`; lane 2 `FLS LEAK TEMPERATURE BATTERY ACTUATORS SIM_TRUTH`; "
+         "lane 3 `SIM_CLOCK`. A process opens a lane only when it publishes or subscribes to one of its "
+         "channels. The list is `stackLanes()` in `common/lcm_bus.cpp`; to record everything, run one "
+         "`lcm-logger` per lane, e.g. `LCM_DEFAULT_URL='udpm://239.255.76.67:7668?ttl=0' lcm-logger -s "
+         "sensors-%F-%T.lcm`.\n\n"
          "| channel | type | delivery | publishers | subscribers | what |\n|---|---|---|---|---|---|\n";
   for (const auto& c : channels)
     out << "| `" << c.name << "` | `" << c.type << "` | " << nameOf(c.delivery) << " | " << names(use[c.name].publishers)

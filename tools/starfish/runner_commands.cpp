@@ -2,8 +2,10 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <map>
 #include <thread>
@@ -40,7 +42,14 @@ std::optional<VehicleConfig> loadConfigOrReport(const RunnerOptions& options) {
 int runContainers(const RunnerOptions& options, const std::string& only) {
   auto config = loadConfigOrReport(options);
   if (!config) return kExitBadInput;
-  LcmBus bus(config->lcm_url);
+  // STARFISH_LCM_LANES=1 puts sensor, sonar and clock traffic on lanes of their own
+  // (common/lcm_bus.hpp), so a process only receives the lanes it subscribes to. Off by default:
+  // measured on a loaded 2-core machine, the extra LCM receive threads cost the pilot more than the
+  // datagrams saved (docs/bus-performance.md).
+  LcmBusOptions bus_options;
+  if (const char* lanes = std::getenv("STARFISH_LCM_LANES"); lanes && std::string(lanes) == "1")
+    bus_options.lane_of = stackLanes(config->channel_prefix);
+  LcmBus bus(config->lcm_url, bus_options);
   ComponentRegistry registry;
   registerVehicleComponents(registry);
   sim::registerSimComponents(registry);
@@ -55,14 +64,19 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   // Containers that drive the clock tick on wall time; the rest follow their SIM_CLOCK.
   const bool follow_sim = options.clock == "sim" || (options.clock == "auto" && config->hasClockDriver());
   WallClock wall(options.warp);
+  // Only a process with a follower subscribes to SIM_CLOCK: the simulator's own process would
+  // otherwise queue every tick it publishes in an inbox nobody drains.
+  const bool any_follower = std::any_of(containers.begin(), containers.end(), [&](const auto& c) {
+    return !config->findContainer(c->name())->drives_clock;
+  });
   std::unique_ptr<SimClockFollower> sim_clock;
-  if (follow_sim) sim_clock = std::make_unique<SimClockFollower>(bus, Channels(config->channel_prefix)(channel::kSimClock));
+  if (follow_sim && any_follower) sim_clock = std::make_unique<SimClockFollower>(bus, Channels(config->channel_prefix)(channel::kSimClock));
   installStopSignalHandlers();
   bus.start();
   std::vector<ClockedMember> members;
   for (auto& c : containers) {
     const ContainerConfig* cc = config->findContainer(c->name());
-    members.push_back({c.get(), follow_sim && !cc->drives_clock ? static_cast<Clock*>(sim_clock.get()) : &wall});
+    members.push_back({c.get(), sim_clock && !cc->drives_clock ? static_cast<Clock*>(sim_clock.get()) : &wall});
   }
   Clock& run_clock = sim_clock ? static_cast<Clock&>(*sim_clock) : wall;
   std::atomic<bool>& stop = stopRequested();
@@ -78,6 +92,10 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
     }
   }
   bus.stop();
+  // "NAME: bus in_process=... lane0{...} ...", read by bench/multiprocess_bench.cpp, which sets
+  // STARFISH_BUS_STATS to see it without --verbose.
+  spdlog::log(std::getenv("STARFISH_BUS_STATS") ? spdlog::level::warn : spdlog::level::info, "{}: bus {}",
+              only.empty() ? config->name : only, bus.stats().str());
   if (restart) {
     spdlog::warn("{}: a component was ordered to RESTART: exiting for a new process", only);
     return kExitRestart;
