@@ -70,17 +70,10 @@ struct Expected {
   std::string channel;
   double hz;
   bool checked;  // false: depends on the mission (GPS only at the surface)
-  double effective = 0;  // what the simulator's steps allow (see effectiveHz)
+  double effective = 0;  // what the simulator's steps allow
   int per_sample = 1;    // messages per sample (LEAK: 4 hull sections; ACTUATORS: 3 devices)
 };
 
-// A sensor is sampled on the simulator's steps (sim/sensors.cpp: due when now >= next_due, then
-// next_due = now + period), so its period rounds up to whole steps: 20 Hz on 50 Hz steps is 16.7 Hz.
-double effectiveHz(double hz, double step_hz) {
-  if (hz <= 0 || step_hz <= 0) return hz;
-  const double steps = std::ceil(step_hz / hz - 1e-9);
-  return step_hz / steps;
-}
 
 std::vector<Expected> expectedRates(const VehicleConfig& config) {
   auto rateOf = [&](const std::string& component_type) {
@@ -99,7 +92,9 @@ std::vector<Expected> expectedRates(const VehicleConfig& config) {
       {ch(channel::kGps), 1, false},          {ch(channel::kNavState), nav, true},   {ch(channel::kThrusterCmd), pilot, true},
       {ch(channel::kFinCmd), pilot, true},    {ch(channel::kLegProgress), pilot, true},
   };
-  for (Expected& e : out) e.effective = e.per_sample * effectiveHz(e.hz / e.per_sample, sim);
+  // The simulator sub-steps its physics onto sample times, so every sensor keeps its configured
+  // period exactly (docs/simulator.md): what the steps allow is what is configured.
+  for (Expected& e : out) e.effective = e.hz;
   return out;
 }
 

@@ -7,10 +7,13 @@ std::vector<std::jthread> startThreaded(const std::vector<ClockedMember>& member
   threads.reserve(members.size());
   for (const auto& [member, clock] : members) {
     threads.emplace_back([member = member, clock = clock, &stop] {
-      TimeUs next = std::max<TimeUs>(clock->now(), 0);
+      // The first tick on a multiple of the period, so a simulator's ticks fall on its physics steps
+      // and SIM_CLOCK advances by whole periods.
+      const TimeUs period = member->period();
+      TimeUs next = (std::max<TimeUs>(clock->now(), 0) + period - 1) / period * period;
       while (clock->waitUntil(next, stop)) {
         member->tick(next);
-        next += member->period();
+        next += period;
       }
     });
   }

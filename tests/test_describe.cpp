@@ -8,12 +8,6 @@
 using namespace starfish;
 
 namespace {
-std::string fileText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 }  // namespace
 
 TEST_SUITE("test_describe") {
@@ -22,13 +16,13 @@ TEST_SUITE("test_describe") {
   TEST_CASE("docs/components.md is what `starfish describe --markdown` prints") {
     const auto run = test::runCommand(test::starfishBinary() + " describe --markdown 2>/dev/null");
     REQUIRE(run.exit_code == 0);
-    CHECK(run.output == fileText(test::sourcePath("docs/components.md")));
+    CHECK(run.output == test::fileText(test::sourcePath("docs/components.md")));
   }
 
   TEST_CASE("docs/channels.md is what `starfish describe --channels --markdown` prints") {
     const auto run = test::runCommand(test::starfishBinary() + " describe --channels --markdown 2>/dev/null");
     REQUIRE(run.exit_code == 0);
-    CHECK(run.output == fileText(test::sourcePath("docs/channels.md")));
+    CHECK(run.output == test::fileText(test::sourcePath("docs/channels.md")));
   }
 
   TEST_CASE("describe prints one component as text or JSON, and refuses an unknown one with exit 2") {

@@ -57,9 +57,7 @@ ComponentSettings settingsOf(std::map<std::string, std::string> values) {
 std::vector<std::string> reported(const ComponentSettings& s) {
   Diagnostics d;
   s.report("Probe", d);
-  std::vector<std::string> lines;
-  for (const auto& item : d.all()) lines.push_back(item.str());
-  return lines;
+  return test::linesOf(d);
 }
 
 }  // namespace
@@ -123,14 +121,9 @@ TEST_SUITE("test_framework") {
         "<component type=\"Path_Executor\" lookahead_m=\"5000\"/>\n"
         "<component type=\"Task_Planner\" particles=\"2.5\"/>\n</container></vehicle>";
     Diagnostics d;
-    auto config = parseVehicleConfig(text, "v.xml", d);
-    REQUIRE(config);
     InMemoryBus bus;
-    ComponentRegistry registry;
-    registerVehicleComponents(registry);
-    registry.build(*config, bus, d);
-    std::vector<std::string> lines;
-    for (const auto& item : d.all()) lines.push_back(item.str());
+    test::buildVehicle(text, bus, d);
+    const auto lines = test::linesOf(d);
     REQUIRE(lines.size() == 2);
     CHECK(lines[0] == "v.xml:3: Path_Executor: lookahead_m=5000 is out of range [1, 500] m");
     CHECK(lines[1] == "v.xml:4: Task_Planner: particles='2.5' is not an integer");

@@ -60,12 +60,6 @@ struct Watcher {
   }
 };
 
-std::string fileText(const std::string& path) {
-  std::ifstream in(path);
-  std::stringstream text;
-  text << in.rdbuf();
-  return text.str();
-}
 
 }  // namespace
 
@@ -110,7 +104,7 @@ TEST_SUITE("test_launch") {
     waitpid(launch, &status, 0);
     CHECK(WIFEXITED(status));
     CHECK(WEXITSTATUS(status) == 0);
-    const std::string log = fileText(errors);
+    const std::string log = test::fileText(errors);
     INFO(log);
     CHECK(log.find("starfish launch: container pilot restarts (RESTART of one of its components)") != std::string::npos);
   }

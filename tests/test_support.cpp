@@ -1,14 +1,42 @@
 #include "test_support.hpp"
 
+#include "common/component_registry.hpp"
+#include "sim/simulator_component.hpp"
+#include "vehicle/components.hpp"
+
 #include <stdlib.h>
 #include <sys/wait.h>
 
 #include <array>
 #include <cstdio>
+#include <fstream>
+#include <sstream>
 #include <stdexcept>
 #include <system_error>
 
 namespace starfish::test {
+
+std::string fileText(const std::string& path) {
+  std::ifstream in(path);
+  std::stringstream text;
+  text << in.rdbuf();
+  return text.str();
+}
+
+std::vector<std::string> linesOf(const Diagnostics& diagnostics) {
+  std::vector<std::string> lines;
+  for (const auto& item : diagnostics.all()) lines.push_back(item.str());
+  return lines;
+}
+
+std::vector<std::unique_ptr<Container>> buildVehicle(const std::string& xml, MessageBus& bus, Diagnostics& diagnostics) {
+  auto config = parseVehicleConfig(xml, "v.xml", diagnostics);
+  if (!config) return {};
+  ComponentRegistry registry;
+  registerVehicleComponents(registry);
+  sim::registerSimComponents(registry);
+  return registry.build(*config, bus, diagnostics);
+}
 
 CommandResult runCommand(const std::string& command_line) {
   CommandResult result{-1, ""};

@@ -4,6 +4,8 @@
 #include <vector>
 
 #include "common/bus.hpp"
+#include "common/container.hpp"
+#include "common/diagnostics.hpp"
 #include "common/inbox.hpp"
 
 namespace starfish::test {
@@ -32,6 +34,14 @@ struct CommandResult {
 
 // Runs a shell command line and returns its exit code and output.
 CommandResult runCommand(const std::string& command_line);
+
+// The whole text of a file ("" when it cannot be read).
+std::string fileText(const std::string& path);
+// Every diagnostic as its one-line text, `FILE:LINE: message`.
+std::vector<std::string> linesOf(const Diagnostics& diagnostics);
+// The containers of a vehicle configuration given as XML text (file name "v.xml"), built with
+// every vehicle component and the simulator registered; problems go to `diagnostics`.
+std::vector<std::unique_ptr<Container>> buildVehicle(const std::string& xml, MessageBus& bus, Diagnostics& diagnostics);
 
 inline std::string sourcePath(const std::string& relative) { return std::string(STARFISH_SOURCE_DIR) + "/" + relative; }
 inline std::string starfishBinary() { return STARFISH_BINARY; }

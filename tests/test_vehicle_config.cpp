@@ -19,12 +19,6 @@ std::size_t buildAll(const VehicleConfig& config, Diagnostics& d) {
   return registry.build(config, bus, d).size();
 }
 
-std::vector<std::string> linesOf(const Diagnostics& d) {
-  std::vector<std::string> lines;
-  for (const auto& item : d.all()) lines.push_back(item.str());
-  return lines;
-}
-
 }  // namespace
 
 TEST_SUITE("test_vehicle_config") {
@@ -57,7 +51,7 @@ TEST_SUITE("test_vehicle_config") {
     Diagnostics d;
     auto config = parseVehicleConfig(text, "v.xml", d);
     CHECK_FALSE(config);
-    const auto lines = linesOf(d);
+    const auto lines = test::linesOf(d);
     REQUIRE(lines.size() == 2);
     CHECK(lines[0] == "v.xml:1: warning: <vehicle>: unknown attribute 'wheels' ignored");
     CHECK(lines[1] == "v.xml:2: <limits>: attribute 'maximum_pitch_deg' is not a number: 'abc'");
@@ -73,7 +67,7 @@ TEST_SUITE("test_vehicle_config") {
     auto config = parseVehicleConfig(text, "v.xml", d);
     REQUIRE(config);
     buildAll(*config, d);
-    const auto lines = linesOf(d);
+    const auto lines = test::linesOf(d);
     REQUIRE(lines.size() == 2);
     CHECK(lines[0] == "v.xml:3: warning: Health_Monitor: unknown setting 'colour' ignored");
     CHECK(lines[1] == "v.xml:3: Health_Monitor: publish_period_s='x' is not a finite number");
@@ -117,7 +111,7 @@ TEST_SUITE("test_vehicle_config") {
     REQUIRE(config);
     CHECK(config->hasClockDriver());
     buildAll(*config, d);
-    const auto lines = linesOf(d);
+    const auto lines = test::linesOf(d);
     REQUIRE(lines.size() == 2);
     CHECK(lines[0] == "v.xml:3: Simulator: chart: /nonexistent.grid:0: cannot open file");
     CHECK(lines[1].rfind("v.xml:3: Simulator: current 'fast@north': expected KNOTS@BEARING", 0) == 0);

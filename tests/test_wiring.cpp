@@ -22,13 +22,9 @@ struct Rig {
                              "><container name=\"c\" rate_hz=\"10\"><component type=\"" + type + "\" " + attributes +
                              "/></container></vehicle>";
     Diagnostics d;
-    auto config = parseVehicleConfig(text, "v.xml", d);
-    REQUIRE(config);
-    ComponentRegistry registry;
-    registerVehicleComponents(registry);
-    sim::registerSimComponents(registry);
-    containers = registry.build(*config, bus, d);
+    containers = test::buildVehicle(text, bus, d);
     REQUIRE_FALSE(d.hasErrors());
+    REQUIRE(containers.size() == 1);
   }
   C2Component& component() { return *containers[0]->components()[0]; }
   void step(int ticks = 1) {
@@ -176,12 +172,8 @@ TEST_SUITE("test_wiring") {
         "<vehicle><container name=\"c\" rate_hz=\"10\"><component type=\"Captain\"/></container>"
         "<container name=\"m\" rate_hz=\"10\"><component type=\"Task_Planner\"/></container></vehicle>";
     Diagnostics d;
-    auto config = parseVehicleConfig(text, "v.xml", d);
-    REQUIRE(config);
     InMemoryBus bus;
-    ComponentRegistry registry;
-    registerVehicleComponents(registry);
-    auto containers = registry.build(*config, bus, d);
+    auto containers = test::buildVehicle(text, bus, d);
     REQUIRE(containers.size() == 2);
     Container& captain = *containers[0];  // only the Captain ticks: the Task_Planner is played by hand
     test::Capture<component_command_t> orders(bus, "C2_COMMAND_TASK_PLANNER");
