@@ -1,5 +1,6 @@
 #include <doctest/doctest.h>
 
+#include <fstream>
 #include <iomanip>
 #include <lcm/lcm-cpp.hpp>
 #include <sstream>
@@ -79,5 +80,10 @@ TEST_SUITE("test_message_set") {
     CHECK(unknown.output.find("NAV_STATE (1)") != std::string::npos);
     const auto missing = test::runCommand(test::starfishBinary() + " log check " + dir.file("none.lcm"));
     CHECK(missing.exit_code == 2);
+    const std::string garbage = dir.file("garbage.lcm");
+    std::ofstream(garbage) << "this is not an LCM log\n";
+    const auto not_a_log = test::runCommand(test::starfishBinary() + " log check " + garbage);
+    CHECK(not_a_log.exit_code == 2);
+    CHECK(not_a_log.output == garbage + ": no LCM log events (empty, or not an LCM log)\n");
   }
 }

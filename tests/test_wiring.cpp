@@ -122,7 +122,12 @@ TEST_SUITE("test_wiring") {
     abort.command = mission_command_t::ABORT;
     abort.abort_mode = mission_state_t::ABORT_IMMEDIATE;
     abort.reason = "test abort";
+    abort.utime = 0;  // a latched repeat of an order from before this mission started: ignored
+    rig.bus.send("MISSION_COMMAND", abort);
+    rig.step();
+    CHECK(rig.component().state() == State::Run);
     test::Capture<sim_event_t> events(rig.bus, "EVENTS");
+    abort.utime = rig.now;
     rig.bus.send("MISSION_COMMAND", abort);
     rig.step();
     // At the surface already, the immediate abort ends in the same tick: ABORT, then STANDBY.

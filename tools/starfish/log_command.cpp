@@ -51,6 +51,10 @@ int runLogCheck(const LogCheckOptions& options) {
     }
     (findMessageType(fingerprintOf(*e)) ? counts : unknown)[e->channel]++;
   }
+  if (events == 0) {
+    std::cerr << options.file << ": no LCM log events (empty, or not an LCM log)\n";
+    return kExitBadInput;
+  }
   if (!unknown.empty()) {
     std::string channels;
     for (const auto& [channel, n] : unknown) channels += (channels.empty() ? "" : ", ") + channel + " (" + std::to_string(n) + ")";

@@ -40,6 +40,7 @@ class PathExecutorComponent final : public C2Component {
       }
       executor_.load(*tasks_, *path_, vehicle_);
       reported_complete_ = false;
+      started_at_ = now();
     }
     if (state() == State::Standby || state() == State::Stop || state() == State::Error) command({});
   }
@@ -73,12 +74,16 @@ class PathExecutorComponent final : public C2Component {
     tasks_.reset();
     path_.reset();
     last_ = -1;
+    started_at_ = 0;
   }
 
  private:
   // The abort and its target travel in one message: MISSION_COMMAND ABORT moves the
   // Path_Executor into ABORT itself, so no second message can arrive first.
   void onMissionCommand(const mission_command_t& m) {
+    // MISSION_COMMAND is latched: a repeat of an order from before this mission started (the
+    // last mission's ABORT) is not for this one.
+    if (m.utime < started_at_) return;
     if (m.command == mission_command_t::CONTINUE && !executor_.continueMission())
       event("CONTINUE ignored: not keeping station");
     if (m.command != mission_command_t::ABORT) return;
@@ -112,6 +117,7 @@ class PathExecutorComponent final : public C2Component {
   std::optional<mission_tasks_t> tasks_;
   std::optional<mission_path_t> path_;
   TimeUs last_ = -1;
+  TimeUs started_at_ = 0;
   Output<thruster_cmd_t> thruster_out_ = publishes(channel::kThrusterCmd);
   Output<fin_cmd_t> fins_out_ = publishes(channel::kFinCmd);
   Output<leg_progress_t> progress_out_ = publishes(channel::kLegProgress);
