@@ -83,9 +83,12 @@ std::vector<Expected> expectedRates(const VehicleConfig& config) {
     return 0.0;
   };
   const Channels ch(config.channel_prefix);
-  const double sim = rateOf("Simulator"), pilot = rateOf("Path_Executor"), nav = rateOf("Navigator");
+  const double pilot = rateOf("Path_Executor"), nav = rateOf("Navigator");
+  double clock = 0;  // the simulator publishes SIM_CLOCK at the fastest follower's rate
+  for (const auto& c : config.containers)
+    if (!c.drives_clock) clock = std::max(clock, c.rate_hz);
   std::vector<Expected> out{
-      {ch(channel::kSimClock), sim, true},    {ch(channel::kGroundTruth), 10, true}, {ch(channel::kDepth), 10, true},
+      {ch(channel::kSimClock), clock, true},    {ch(channel::kGroundTruth), 10, true}, {ch(channel::kDepth), 10, true},
       {ch(channel::kAltimeter), 5, true},     {ch(channel::kAttitude), 10, true},    {ch(channel::kImu), 20, true},
       {ch(channel::kDvl), 5, true},           {ch(channel::kSonar), 5, true},        {ch(channel::kLeak), 4, true, 0, 4},
       {ch(channel::kBattery), 1, true},       {ch(channel::kActuators), 15, true, 0, 3},    {ch(channel::kTemperature), 0.2, true},
@@ -252,6 +255,7 @@ struct Listener {
     if (channel == ch(channel::kSimClock)) {
       sim_clock_t clock;
       if (clock.decode(rbuf->data, 0, size) < 0) return;
+      if (clock.period_us > 0) clock_period_us = clock.period_us;
       if (window) {
         ++result->ticks;
         if (last_clock >= 0 && clock.utime > last_clock) {

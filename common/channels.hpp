@@ -128,7 +128,7 @@ inline constexpr Channel<health_report_t> kHealth{"HEALTH", D::Periodic, "one he
 inline constexpr Channel<payload_cmd_t> kPayloadCmd{"PAYLOAD_CMD", D::Latched, "payload orders"};
 inline constexpr Channel<modem_frame_t> kModemTx{"MODEM_TX", D::BestEffort, "frames to the acoustic modem"};
 inline constexpr Channel<modem_frame_t> kModemRx{"MODEM_RX", D::BestEffort, "frames from the acoustic modem"};
-inline constexpr Channel<sim_clock_t> kSimClock{"SIM_CLOCK", D::Periodic, "simulated time, every simulator tick; the runners of containers that follow sim time read it"};
+inline constexpr Channel<sim_clock_t> kSimClock{"SIM_CLOCK", D::Periodic, "simulated time, at the fastest follower's rate; the runners of containers that follow sim time read it"};
 inline constexpr Channel<ground_truth_t> kGroundTruth{"SIM_TRUTH", D::Periodic,
                                                       "ground truth for the run evaluator and the log, never a C2 input"};
 inline constexpr Channel<sim_event_t> kEvents{"EVENTS", D::BestEffort, "notable events, for the log and the run summary"};
