@@ -1,3 +1,4 @@
+#include <cctype>
 #include <iomanip>
 #include <iostream>
 #include <map>
@@ -100,7 +101,9 @@ void printMarkdown(const std::vector<ComponentDescription>& all, std::ostream& o
          "a value outside its range, or a fraction given to an integer, is a `FILE:LINE` error when the "
          "configuration loads. Channels are described in `docs/channels.md`.\n";
   for (const auto& d : all) {
-    out << "\n## " << d.type << "\n\n" << d.summary << ".\n\n";
+    std::string sentence = d.summary;
+    if (!sentence.empty()) sentence[0] = static_cast<char>(std::toupper(static_cast<unsigned char>(sentence[0])));
+    out << "\n## " << d.type << "\n\n" << sentence << ".\n\n";
     auto ports = [&](const char* title, const std::vector<PortInfo>& list) {
       out << "- " << title << ": ";
       std::string text;
