@@ -84,9 +84,7 @@ std::vector<Expected> expectedRates(const VehicleConfig& config) {
   };
   const Channels ch(config.channel_prefix);
   const double pilot = rateOf("Path_Executor"), nav = rateOf("Navigator");
-  double clock = 0;  // the simulator publishes SIM_CLOCK at the fastest follower's rate
-  for (const auto& c : config.containers)
-    if (!c.drives_clock) clock = std::max(clock, c.rate_hz);
+  const double clock = config.fastestClockFollowerHz();  // the simulator's SIM_CLOCK rate
   std::vector<Expected> out{
       {ch(channel::kSimClock), clock, true},    {ch(channel::kGroundTruth), 10, true}, {ch(channel::kDepth), 10, true},
       {ch(channel::kAltimeter), 5, true},     {ch(channel::kAttitude), 10, true},    {ch(channel::kImu), 20, true},

@@ -21,12 +21,6 @@ std::vector<std::pair<std::string, std::string>> headerPairs(const std::string& 
   return pairs;
 }
 
-bool parseDouble(const std::string& text, double& out) {
-  const auto value = parseReal(text);
-  if (value) out = *value;
-  return value.has_value();
-}
-
 std::optional<ForbiddenZone> parseZone(const std::string& line, const std::string& file, int line_no, Diagnostics& out) {
   std::istringstream in(line.substr(1));
   std::string keyword;
@@ -36,8 +30,8 @@ std::optional<ForbiddenZone> parseZone(const std::string& line, const std::strin
   while (in >> vertex) {
     const auto comma = vertex.find(',');
     double x = 0, y = 0;
-    if (comma == std::string::npos || !parseDouble(vertex.substr(0, comma), x) ||
-        !parseDouble(vertex.substr(comma + 1), y) || !std::isfinite(x) || !std::isfinite(y)) {
+    if (comma == std::string::npos || !parseReal(vertex.substr(0, comma), x) ||
+        !parseReal(vertex.substr(comma + 1), y) || !std::isfinite(x) || !std::isfinite(y)) {
       out.error(file, line_no, "forbidden zone '" + zone.name + "': bad vertex '" + vertex + "' (expected X,Y)");
       return std::nullopt;
     }
@@ -173,7 +167,7 @@ std::optional<Chart> Chart::parse(const std::string& text, const std::string& fi
       }
       for (const auto& [key, value] : headerPairs(line)) {
         double v = 0;
-        if (!parseDouble(value, v) || !std::isfinite(v)) continue;
+        if (!parseReal(value, v) || !std::isfinite(v)) continue;
         if (key == "datum_lat") lat = v;
         else if (key == "datum_lon") lon = v;
         else if (key == "cell_m") cell = v;
@@ -198,7 +192,7 @@ std::optional<Chart> Chart::parse(const std::string& text, const std::string& fi
     long col = 0;
     while (values >> token) {
       double d = kNaN;
-      if (token != "nan" && token != "NaN" && (!parseDouble(token, d) || !std::isfinite(d) || d < -1000 || d > 12000)) {
+      if (token != "nan" && token != "NaN" && (!parseReal(token, d) || !std::isfinite(d) || d < -1000 || d > 12000)) {
         out.error(file, line_no, "row " + std::to_string(row) + " column " + std::to_string(col) + ": bad depth '" + token + "'");
         return std::nullopt;
       }

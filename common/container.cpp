@@ -14,8 +14,6 @@ Container::Container(std::string name, double rate_hz, MessageBus& bus, Channels
   if (period_ <= 0) throw std::invalid_argument("container " + name_ + ": rate_hz must be positive");
 }
 
-Container::~Container() { components_.clear(); }
-
 void Container::add(ComponentBuilder builder) {
   components_.push_back(builder(context_));
   builders_.push_back(std::move(builder));

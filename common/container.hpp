@@ -30,7 +30,6 @@ class Container final : public Tickable {
   enum class RestartBy { Rebuild, NewProcess };
 
   Container(std::string name, double rate_hz, MessageBus& bus, Channels channels);
-  ~Container() override;
   void add(ComponentBuilder builder);
   // A component that RESTART can only reset, not rebuild (tests, hand-made components).
   void add(std::unique_ptr<C2Component> component);

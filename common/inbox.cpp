@@ -3,18 +3,9 @@
 #include <algorithm>
 #include <spdlog/spdlog.h>
 
+#include "common/hash.hpp"
+
 namespace starfish {
-namespace {
-
-// FNV-1a: a content hash of the encoded message, to recognise a re-sent Latched message.
-std::uint64_t contentHash(const std::vector<std::uint8_t>& bytes) {
-  std::uint64_t hash = 14695981039346656037ULL;
-  for (std::uint8_t b : bytes) hash = (hash ^ b) * 1099511628211ULL;
-  return hash;
-}
-
-}  // namespace
-
 void Inbox::push(const std::string& channel, std::shared_ptr<const AnyMessage> message) {
   std::lock_guard lock(mutex_);
   queue_.emplace_back(channel, std::move(message));
@@ -26,7 +17,9 @@ void Inbox::forget(const void* owner) {
 }
 
 bool Inbox::isRepeat(Route& route, const AnyMessage& message) {
-  const std::uint64_t hash = contentHash(message.encode());
+  // The content of the encoded message recognises a re-sent Latched one.
+  const std::vector<std::uint8_t> bytes = message.encode();
+  const std::uint64_t hash = Fnv1a().add(bytes.data(), bytes.size()).value();
   if (std::find(route.recent.begin(), route.recent.end(), hash) != route.recent.end()) {
     ++repeats_dropped_;
     return true;

@@ -11,12 +11,7 @@ class EncodedMessage final : public AnyMessage {
   EncodedMessage(const void* data, std::size_t size, std::int64_t utime)
       : bytes_(static_cast<const std::uint8_t*>(data), static_cast<const std::uint8_t*>(data) + size),
         utime_(utime) {}
-  std::int64_t fingerprint() const override {
-    if (bytes_.size() < 8) return 0;
-    std::uint64_t hash = 0;
-    for (int i = 0; i < 8; ++i) hash = (hash << 8) | bytes_[static_cast<std::size_t>(i)];
-    return static_cast<std::int64_t>(hash);
-  }
+  std::int64_t fingerprint() const override { return fingerprintOf(bytes_.data(), bytes_.size()); }
   std::int64_t utime() const override { return utime_; }
   std::vector<std::uint8_t> encode() const override { return bytes_; }
   std::string typeName() const override { return "(encoded)"; }
@@ -31,6 +26,14 @@ class EncodedMessage final : public AnyMessage {
 };
 
 }  // namespace
+
+std::int64_t fingerprintOf(const void* data, std::size_t size) {
+  if (size < 8) return 0;
+  const auto* bytes = static_cast<const std::uint8_t*>(data);
+  std::uint64_t hash = 0;
+  for (std::size_t i = 0; i < 8; ++i) hash = (hash << 8) | bytes[i];
+  return static_cast<std::int64_t>(hash);
+}
 
 std::shared_ptr<const AnyMessage> AnyMessage::fromBytes(const void* data, std::size_t size, std::int64_t utime) {
   return std::make_shared<EncodedMessage>(data, size, utime);

@@ -6,6 +6,9 @@
 
 namespace starfish {
 
+// The LCM fingerprint of an encoded message: its first 8 bytes, big-endian (0 when shorter).
+std::int64_t fingerprintOf(const void* data, std::size_t size);
+
 // A message travelling on the bus: either a typed object (in-process) or encoded bytes (from LCM).
 // Subscribers ask for their own type with as<M>(); a type mismatch gives nullptr, never UB.
 class AnyMessage {

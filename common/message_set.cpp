@@ -2,6 +2,8 @@
 
 #include <starfish/all_types.hpp>
 
+#include "common/hash.hpp"
+
 namespace starfish {
 
 const std::vector<MessageType>& messageTypes() {
@@ -12,13 +14,14 @@ const std::vector<MessageType>& messageTypes() {
 }
 
 std::int64_t messageSetFingerprint() {
-  std::uint64_t hash = 14695981039346656037ULL;  // FNV-1a over names and fingerprints
+  Fnv1a hash;  // over names and fingerprints, each fingerprint least significant byte first
   for (const MessageType& type : messageTypes()) {
-    for (char c : type.name) hash = (hash ^ static_cast<std::uint8_t>(c)) * 1099511628211ULL;
-    for (int shift = 0; shift < 64; shift += 8)
-      hash = (hash ^ ((static_cast<std::uint64_t>(type.fingerprint) >> shift) & 0xff)) * 1099511628211ULL;
+    hash.add(type.name.data(), type.name.size());
+    std::uint8_t bytes[8];
+    for (int i = 0; i < 8; ++i) bytes[i] = static_cast<std::uint8_t>(static_cast<std::uint64_t>(type.fingerprint) >> (8 * i));
+    hash.add(bytes, sizeof bytes);
   }
-  return static_cast<std::int64_t>(hash);
+  return static_cast<std::int64_t>(hash.value());
 }
 
 const MessageType* findMessageType(std::int64_t fingerprint) {

@@ -28,6 +28,12 @@ std::optional<double> parseReal(std::string_view text, bool* not_finite) {
   return value;
 }
 
+bool parseReal(std::string_view text, double& out) {
+  const auto value = parseReal(text);
+  if (value) out = *value;
+  return value.has_value();
+}
+
 std::optional<std::int64_t> parseInteger(std::string_view text) {
   text = trimmed(text);
   if (!text.empty() && text.front() == '+') text.remove_prefix(1);

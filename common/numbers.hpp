@@ -10,6 +10,8 @@ namespace starfish {
 // finite number; "1e999", "nan", "2x" and "" are nullopt. Locale-independent.
 // `not_finite`, when given, tells a number that is infinite, NaN or too large from a non-number.
 std::optional<double> parseReal(std::string_view text, bool* not_finite = nullptr);
+// The same, for callers that test and assign in one condition: `out` changes only on success.
+bool parseReal(std::string_view text, double& out);
 // The whole text must be a decimal integer in range: "2.5", "1e3" and "" are nullopt.
 std::optional<std::int64_t> parseInteger(std::string_view text);
 

@@ -182,6 +182,13 @@ bool VehicleConfig::hasClockDriver() const {
   return false;
 }
 
+double VehicleConfig::fastestClockFollowerHz() const {
+  double fastest = 0;
+  for (const auto& c : containers)
+    if (!c.drives_clock) fastest = std::max(fastest, c.rate_hz);
+  return fastest;
+}
+
 std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const std::string& file, Diagnostics& out) {
   tinyxml2::XMLDocument doc;
   if (!parseXml(doc, text, file, out)) return std::nullopt;

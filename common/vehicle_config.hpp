@@ -88,6 +88,8 @@ struct VehicleConfig {
   // The first component of this type, to adjust its settings before building (nullptr if none).
   ComponentConfig* findComponentOfType(const std::string& type);
   bool hasClockDriver() const;
+  // The rate of the fastest container that follows the simulator's clock (0: none does).
+  double fastestClockFollowerHz() const;
 };
 
 std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const std::string& file, Diagnostics& out);

@@ -10,19 +10,13 @@
 namespace starfish::sim {
 namespace {
 
-bool number(const std::string& text, double& out) {
-  const auto value = parseReal(text);
-  if (value) out = *value;
-  return value.has_value();
-}
-
 std::optional<std::vector<double>> numbers(const std::string& text, std::size_t count, const char* what,
                                            const char* form, std::string& error) {
   const auto parts = splitList(text, ',');
   std::vector<double> values;
   for (const auto& part : parts) {
     double v = 0;
-    if (!number(part, v)) {
+    if (!parseReal(part, v)) {
       error = std::string(what) + " '" + text + "': '" + part + "' is not a finite number (expected " + form + ")";
       return std::nullopt;
     }
@@ -49,7 +43,7 @@ std::vector<std::string> splitList(const std::string& text, char separator) {
 std::optional<CurrentSettings> parseCurrent(const std::string& text, std::string& error) {
   const auto at = text.find('@');
   double knots = 0, bearing = 0;
-  if (at == std::string::npos || !number(text.substr(0, at), knots) || !number(text.substr(at + 1), bearing)) {
+  if (at == std::string::npos || !parseReal(text.substr(0, at), knots) || !parseReal(text.substr(at + 1), bearing)) {
     error = "current '" + text + "': expected KNOTS@BEARING, e.g. 2@90";
     return std::nullopt;
   }
@@ -96,8 +90,8 @@ std::optional<Fault> parseFault(const std::string& text, std::string& error) {
   std::string head = text.substr(0, at), when = text.substr(at + 1);
   double t = 0, duration = -1;
   const auto plus = when.find('+');
-  if (!number(when.substr(0, plus), t) || t < 0 ||
-      (plus != std::string::npos && (!number(when.substr(plus + 1), duration) || duration <= 0))) {
+  if (!parseReal(when.substr(0, plus), t) || t < 0 ||
+      (plus != std::string::npos && (!parseReal(when.substr(plus + 1), duration) || duration <= 0))) {
     error = "fault '" + text + "': TIME and DURATION must be non-negative seconds";
     return std::nullopt;
   }
@@ -108,7 +102,7 @@ std::optional<Fault> parseFault(const std::string& text, std::string& error) {
   std::string arg = colon == std::string::npos ? "" : head.substr(colon + 1);
   const auto comma = arg.find(',');
   if (comma != std::string::npos) {
-    if (!number(arg.substr(comma + 1), f.factor) || f.factor <= 0) {
+    if (!parseReal(arg.substr(comma + 1), f.factor) || f.factor <= 0) {
       error = "fault '" + text + "': FACTOR must be a positive number";
       return std::nullopt;
     }
@@ -128,7 +122,7 @@ std::optional<Fault> parseFault(const std::string& text, std::string& error) {
     return std::nullopt;
   }
   if (f.kind == Fault::Kind::BatteryDrain && !arg.empty() && comma == std::string::npos) {
-    if (!number(arg, f.factor) || f.factor <= 0) {
+    if (!parseReal(arg, f.factor) || f.factor <= 0) {
       error = "fault '" + text + "': battery_drain takes a positive FACTOR, e.g. battery_drain:20@60";
       return std::nullopt;
     }

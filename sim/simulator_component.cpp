@@ -8,7 +8,6 @@
 #include <starfish/sim_event_t.hpp>
 #include <starfish/thruster_cmd_t.hpp>
 
-#include <algorithm>
 #include <limits>
 
 #include "common/actuator_arbiter.hpp"
@@ -18,6 +17,19 @@ namespace starfish::sim {
 namespace {
 
 constexpr TimeUs kTruthPeriod = 100'000;  // 10 Hz
+
+// An output due on a fixed grid of sim time, not at the last send plus the period: with ticks
+// that do not divide the period (30 Hz against 100 ms) the latter would stretch every period to
+// the next tick, as issue 7 found for the sensors.
+struct OutputGrid {
+  TimeUs period;
+  TimeUs next = 0;
+  bool due(TimeUs now) {
+    if (now < next) return false;
+    while (next <= now) next += period;
+    return true;
+  }
+};
 
 // The arbiter's authorities are the wire's.
 static_assert(thruster_cmd_t::AUTHORITY_CONTROLLER == static_cast<std::int8_t>(Authority::Controller));
@@ -35,7 +47,7 @@ class SimulatorComponent final : public C2Component {
  public:
   SimulatorComponent(const std::string& name, ComponentContext& context, SimSettings settings, double warp,
                      TimeUs clock_period)
-      : C2Component(name, context), world_(std::move(settings)), warp_(warp), clock_period_(clock_period) {
+      : C2Component(name, context), world_(std::move(settings)), warp_(warp), clock_grid_{clock_period} {
     subscribe(channel::kThrusterCmd, [this](const thruster_cmd_t& m) {
       arbiter_.commandThruster(world_.now(), m.authority, m.source, m.percent);
       actuate();
@@ -83,22 +95,13 @@ class SimulatorComponent final : public C2Component {
     world_.advanceTo(now, [&ctx](std::string_view channel, std::shared_ptr<const AnyMessage> message) {
       ctx.bus.publish(ctx.channels.prefix() + std::string(channel), std::move(message));
     });
-    // SIM_CLOCK on a fixed grid: every tick when no period is set.
-    if (clock_period_ <= 0 || world_.now() >= next_clock_) {
-      while (clock_period_ > 0 && next_clock_ <= world_.now()) next_clock_ += clock_period_;
+    if (clock_grid_.due(world_.now())) {
       sim_clock_t clock{};
       clock.warp = warp_;
-      clock.period_us = clock_period_ > 0 ? clock_period_ : period_of_tick_;
+      clock.period_us = clock_grid_.period;
       clock_out_.sendAt(world_.now(), clock);
     }
-    period_of_tick_ = now - last_tick_;
-    last_tick_ = now;
-    if (world_.now() >= next_truth_) {
-      // A fixed 10 Hz grid, not now + period: with ticks that do not divide 100 ms (30 Hz) the
-      // latter would stretch every period to the next tick, as issue 7 found for the sensors.
-      while (next_truth_ <= world_.now()) next_truth_ += kTruthPeriod;
-      truth_out_.sendAt(world_.now(), world_.truth());
-    }
+    if (truth_grid_.due(world_.now())) truth_out_.sendAt(world_.now(), world_.truth());
   }
 
   // The arbiter's outputs onto the hull, and its decisions onto EVENTS.
@@ -114,10 +117,8 @@ class SimulatorComponent final : public C2Component {
   SimWorld world_;
   ActuatorArbiter arbiter_;
   double warp_;
-  TimeUs clock_period_;  // 0: SIM_CLOCK on every tick
-  TimeUs next_clock_ = 0;
-  TimeUs last_tick_ = 0, period_of_tick_ = 0;
-  TimeUs next_truth_ = 0;
+  OutputGrid clock_grid_;
+  OutputGrid truth_grid_{kTruthPeriod};
   Output<sim_clock_t> clock_out_ = publishes(channel::kSimClock);
   Output<ground_truth_t> truth_out_ = publishes(channel::kGroundTruth);
   Output<sim_event_t> actuator_events_ = publishes(channel::kEvents);
@@ -166,15 +167,6 @@ std::unique_ptr<C2Component> makeSimulatorComponent(const std::string& name, Com
   return std::make_unique<SimulatorComponent>(name, context, std::move(settings), warp, clock_period);
 }
 
-namespace {
-// The fastest container that follows the simulator's clock: SIM_CLOCK needs no finer grain.
-double fastestFollowerHz(const VehicleConfig& config) {
-  double fastest = 0;
-  for (const auto& c : config.containers)
-    if (!c.drives_clock) fastest = std::max(fastest, c.rate_hz);
-  return fastest;
-}
-}  // namespace
 
 void registerSimComponents(ComponentRegistry& registry) {
   registry.add("Simulator",
@@ -185,9 +177,11 @@ void registerSimComponents(ComponentRegistry& registry) {
                  const double warp = s.real({"warp", "", 0, 0, 1e6, "reported on SIM_CLOCK; the runner sets the pace"});
                  const double clock_hz = s.real({"clock_hz", "Hz", 0, 0, 1000,
                                                  "SIM_CLOCK rate; 0: the rate of the fastest container that follows it"});
-                 const double rate = clock_hz > 0 ? clock_hz : fastestFollowerHz(config);
-                 return makeSimulatorComponent(name, context, std::move(settings), warp,
-                                               rate > 0 ? fromSeconds(1.0 / rate) : 0);
+                 // SIM_CLOCK needs no finer grain than its fastest follower; with none, every step.
+                 const double follower = config.fastestClockFollowerHz();
+                 const double rate = clock_hz > 0 ? clock_hz : follower > 0 ? follower : settings.physics_hz;
+                 const TimeUs clock_period = fromSeconds(1.0 / rate);
+                 return makeSimulatorComponent(name, context, std::move(settings), warp, clock_period);
                });
 }
 

@@ -5,9 +5,9 @@
 namespace starfish::sim {
 
 // The simulator as a component; `warp` is only reported on SIM_CLOCK, which goes out every
-// `clock_period` of sim time (0: on every tick).
+// `clock_period` (> 0) of sim time.
 std::unique_ptr<C2Component> makeSimulatorComponent(const std::string& name, ComponentContext& context,
-                                                    SimSettings settings, double warp, TimeUs clock_period = 0);
+                                                    SimSettings settings, double warp, TimeUs clock_period);
 
 // Registers the "Simulator" component type: the simulator runs in a container like any other.
 void registerSimComponents(ComponentRegistry& registry);

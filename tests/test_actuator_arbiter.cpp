@@ -190,7 +190,7 @@ TEST_SUITE("test_actuator_arbiter") {
     sim::SimSettings settings;
     settings.chart = Chart::flat(40, 500, 10);
     settings.start = {0, 0, -20, 0};
-    container.add(sim::makeSimulatorComponent("Simulator", container.context(), std::move(settings), 0));
+    container.add(sim::makeSimulatorComponent("Simulator", container.context(), std::move(settings), 0, container.period()));
     test::Capture<actuator_status_t> actuators(bus, "ACTUATORS");
     test::Capture<ground_truth_t> truth(bus, "SIM_TRUTH");
     test::Capture<sim_event_t> events(bus, "EVENTS");

@@ -180,7 +180,9 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   }
   const Channels channels(config->channel_prefix);
   Container simulator("sim", settings.physics_hz, bus, channels);
-  simulator.add(sim::makeSimulatorComponent("Simulator", simulator.context(), std::move(settings), options.warp));
+  // One process, lockstep: SIM_CLOCK (only recorded here) on every physics step.
+  const TimeUs clock_period = simulator.period();
+  simulator.add(sim::makeSimulatorComponent("Simulator", simulator.context(), std::move(settings), options.warp, clock_period));
   ComponentRegistry registry;
   registerVehicleComponents(registry);
   auto containers = registry.build(*config, bus, errors);

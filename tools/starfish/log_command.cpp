@@ -1,8 +1,10 @@
+#include <algorithm>
 #include <iostream>
 #include <lcm/lcm-cpp.hpp>
 #include <map>
 
 #include "commands.hpp"
+#include "common/message.hpp"
 #include "common/message_set.hpp"
 
 namespace starfish::cli {
@@ -11,14 +13,6 @@ namespace {
 struct LogCheckOptions {
   std::string file;
 };
-
-std::int64_t fingerprintOf(const lcm::LogEvent& event) {
-  if (event.datalen < 8) return 0;
-  std::uint64_t hash = 0;
-  const auto* bytes = static_cast<const std::uint8_t*>(event.data);
-  for (int i = 0; i < 8; ++i) hash = (hash << 8) | bytes[i];
-  return static_cast<std::int64_t>(hash);
-}
 
 // Reads an LCM log and says whether this starfish can read every message in it: by the header's
 // message-set version where Starfish wrote the log, by each message's fingerprint always (an
@@ -49,7 +43,7 @@ int runLogCheck(const LogCheckOptions& options) {
       header_seen = true;
       continue;
     }
-    (findMessageType(fingerprintOf(*e)) ? counts : unknown)[e->channel]++;
+    (findMessageType(fingerprintOf(e->data, static_cast<std::size_t>(std::max(e->datalen, 0)))) ? counts : unknown)[e->channel]++;
   }
   if (events == 0) {
     std::cerr << options.file << ": no LCM log events (empty, or not an LCM log)\n";
