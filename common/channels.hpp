@@ -9,6 +9,7 @@
 #include <starfish/attitude_t.hpp>
 #include <starfish/ballast_release_t.hpp>
 #include <starfish/battery_t.hpp>
+#include <starfish/chart_room_t.hpp>
 #include <starfish/component_command_t.hpp>
 #include <starfish/component_status_t.hpp>
 #include <starfish/depth_t.hpp>
@@ -27,10 +28,12 @@
 #include <starfish/modem_frame_t.hpp>
 #include <starfish/nav_state_t.hpp>
 #include <starfish/obstacle_report_t.hpp>
+#include <starfish/obstacle_threat_t.hpp>
 #include <starfish/operator_command_t.hpp>
 #include <starfish/payload_cmd_t.hpp>
 #include <starfish/plan_status_t.hpp>
 #include <starfish/power_cut_t.hpp>
+#include <starfish/replan_request_t.hpp>
 #include <starfish/reply_t.hpp>
 #include <starfish/request_t.hpp>
 #include <starfish/sim_clock_t.hpp>
@@ -123,7 +126,12 @@ inline constexpr Channel<plan_status_t> kPlanStatus{"PLAN_STATUS", D::Latched,
 inline constexpr Channel<leg_progress_t> kLegProgress{"LEG_PROGRESS", D::Periodic,
                                                       "progress along the path, waypoints reached"};
 inline constexpr Channel<obstacle_report_t> kObstacles{"OBSTACLES", D::Periodic, "obstacles detected"};
-inline constexpr Channel<obstacle_report_t> kPathObstacles{"PATH_OBSTACLES", D::Periodic, "obstacles on the path"};
+inline constexpr Channel<obstacle_threat_t> kPathObstacles{
+    "PATH_OBSTACLES", D::Periodic, "Chart Room obstacles the path enters, inflated by SafetyDistance (Algorithm 2), with their geometry"};
+inline constexpr Channel<chart_room_t> kChartRoom{
+    "CHART_ROOM", D::Latched, "the Chart Room's obstacle layer: every obstacle marked this mission, sent whole on each change"};
+inline constexpr Channel<replan_request_t> kReplanRequest{
+    "REPLAN_REQUEST", D::Latched, "the Path_Executor asks for a path from where it is round the Chart Room's obstacles"};
 inline constexpr Channel<health_report_t> kHealth{"HEALTH", D::Periodic, "one health record per device"};
 inline constexpr Channel<payload_cmd_t> kPayloadCmd{"PAYLOAD_CMD", D::Latched, "payload orders"};
 inline constexpr Channel<modem_frame_t> kModemTx{"MODEM_TX", D::BestEffort, "frames to the acoustic modem"};

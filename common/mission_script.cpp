@@ -6,6 +6,14 @@
 #include "common/xml_input.hpp"
 
 namespace starfish {
+
+const char* nameOf(AvoidanceMode mode) { return mode == AvoidanceMode::Altitude ? "altitude" : "depth"; }
+
+std::optional<AvoidanceMode> parseAvoidanceMode(const std::string& name) {
+  if (name == "depth") return AvoidanceMode::Depth;
+  if (name == "altitude") return AvoidanceMode::Altitude;
+  return std::nullopt;
+}
 namespace {
 
 using tinyxml2::XMLElement;
@@ -48,6 +56,14 @@ std::optional<MissionParameters> readParameters(const XMLElement& element, const
   read("WaypointRadius", p.waypoint_radius_m, false);
   read("MaximumDepth", p.maximum_depth_m, false);
   read("MinimumAltitude", p.minimum_altitude_m, true);
+  if (auto mode = reader.text("AvoidanceMode", false)) {
+    if (auto parsed = parseAvoidanceMode(*mode)) {
+      p.avoidance = *parsed;
+    } else {
+      reader.error("attribute 'AvoidanceMode' must be depth or altitude, got " + *mode);
+      ok = false;
+    }
+  }
   reader.warnUnknownAttributes();
   if (!ok) return std::nullopt;
   return p;

@@ -8,12 +8,20 @@
 namespace starfish {
 
 // Mission script model (thesis 3.4.1, Tables 3.1-3.2). Frame: x north, y east, z up, metres.
+
+// How the vehicle gets past an obstacle the chart did not know (thesis 3.5.3): round it at the
+// leg's depth, or over it on the leg's course.
+enum class AvoidanceMode { Depth, Altitude };
+const char* nameOf(AvoidanceMode mode);  // "depth", "altitude"
+std::optional<AvoidanceMode> parseAvoidanceMode(const std::string& name);
+
 struct MissionParameters {
   double cruising_speed_m_s = 0;
   double safety_distance_m = 0;
   double waypoint_radius_m = 0;
   double maximum_depth_m = 0;
   double minimum_altitude_m = 0;
+  AvoidanceMode avoidance = AvoidanceMode::Depth;  // AvoidanceMode, optional everywhere
 };
 
 struct Payload {

@@ -50,8 +50,14 @@ void MissionEvaluator::onProgress(const leg_progress_t& p) {
   progress_ = p;
 }
 
+// Manoeuvres and replans are counted from the events that announce them (Path_Executor, Task_Planner).
 void MissionEvaluator::onEvent(const sim_event_t& e) {
   events_.push_back({toSeconds(e.utime), e.source, e.event});
+  if (e.event.starts_with("avoiding obstacle at")) {
+    if (e.event.find("(altitude mode)") != std::string::npos) ++manoeuvres_.altitude;
+    else ++manoeuvres_.depth;
+  }
+  if (e.event.starts_with("mission ") && e.event.find(" replanned: ") != std::string::npos) ++replans_;
 }
 
 void MissionEvaluator::onTruth(const ground_truth_t& truth) {

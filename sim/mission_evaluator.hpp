@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include <starfish/chart_room_t.hpp>
 #include <starfish/ground_truth_t.hpp>
 #include <starfish/leg_progress_t.hpp>
 #include <starfish/mission_path_t.hpp>
@@ -45,6 +46,7 @@ class MissionEvaluator {
   void onProgress(const leg_progress_t& progress);
   void onState(const mission_state_t& state);
   void onEvent(const sim_event_t& event);
+  void onChartRoom(const chart_room_t& layer) { obstacles_marked_ = std::max(obstacles_marked_, static_cast<int>(layer.count)); }
 
   double distance() const { return distance_; }
   int waypointsTotal() const { return path_ ? path_->count : 0; }
@@ -62,6 +64,13 @@ class MissionEvaluator {
   std::vector<StationKeeping> stationKeeping() const;
   std::vector<AltitudeLeg> altitudeLegs() const;
   const std::vector<Event>& events() const { return events_; }
+  // Obstacles the Chart Room held at most: found by the sonar and not on the chart.
+  int obstaclesDetected() const { return obstacles_marked_; }
+  struct Manoeuvres {
+    int depth = 0, altitude = 0;  // by avoidance mode
+  };
+  const Manoeuvres& avoidanceManoeuvres() const { return manoeuvres_; }
+  int replans() const { return replans_; }
   const mission_state_t& state() const { return state_; }
   // Where the vehicle was when the mission was aborted (north, east), if it was.
   const std::optional<std::pair<double, double>>& abortPosition() const { return abort_position_; }
@@ -76,6 +85,9 @@ class MissionEvaluator {
   double radiusOfLeg(int leg) const;
   void scoreAltitude(double altitude);
 
+  int obstacles_marked_ = 0;
+  Manoeuvres manoeuvres_;
+  int replans_ = 0;
   std::optional<ground_truth_t> last_;
   std::optional<mission_path_t> path_;
   std::optional<mission_tasks_t> tasks_;

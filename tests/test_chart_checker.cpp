@@ -139,15 +139,127 @@ TEST_SUITE("test_chart_checker") {
   }
 
   TEST_CASE("the Chart Room keeps new obstacles and merges overlapping ones") {
+    // {centre, radius, top bound, foot, highest lower beam edge that had an echo}
     ChartRoom room(Chart::flat(20, 500, 5));
-    CHECK(room.mark({{100, 0}, 3, -12, -20}));
-    CHECK_FALSE(room.mark({{100.5, 0}, 1, -13, -20}));  // inside the first, lower: nothing new
-    CHECK(room.mark({{104, 0}, 2, -10, -20}));           // overlaps: one wider, taller obstacle
+    CHECK(room.mark({{100, 0}, 3, -12, -20, -16}));
+    CHECK_FALSE(room.mark({{100.5, 0}, 1, -11, -20, -15}));  // inside, a looser bound: nothing new
+    CHECK(room.mark({{100.5, 0}, 1, -13, -20, -15}));        // inside, a nearer fan's tighter bound
+    CHECK(room.obstacles()[0].top_z == -13);
+    CHECK(room.mark({{104, 0}, 2, -10, -20, -12}));  // an echo above the bound: taller, and wider
     REQUIRE(room.obstacles().size() == 1);
     CHECK(room.obstacles()[0].radius == doctest::Approx(4.5));
     CHECK(room.obstacles()[0].centre.x() == doctest::Approx(101.5));
     CHECK(room.obstacles()[0].top_z == -10);
-    CHECK(room.mark({{200, 0}, 2, -10, -20}));  // far away: a second one
+    CHECK(room.mark({{200, 0}, 2, -10, -20, -12}));  // far away: a second one
     CHECK(room.obstacles().size() == 2);
+  }
+
+  TEST_CASE("a fan that sweeps over an obstacle without an echo lowers its top bound, never below an echo") {
+    ChartRoom room(Chart::flat(20, 500, 5));
+    room.mark({{100, 0}, 3, -8, -20, -14});
+    CHECK(room.lowerTop(0, -12));
+    CHECK(room.obstacles()[0].top_z == -12);
+    CHECK_FALSE(room.lowerTop(0, -11));  // a looser bound changes nothing
+    CHECK(room.lowerTop(0, -17));        // below the highest echo: held there
+    CHECK(room.obstacles()[0].top_z == -14);
+  }
+}
+
+#include "vehicle/chart_checker/chart_checker.hpp"
+
+namespace {
+// A level sonar 10 m deep over a flat 30 m chart, heading north, one beam every 3 deg over 90 deg.
+constexpr double kBeamWidth = 3 * std::numbers::pi / 180, kBeamHeight = 35 * std::numbers::pi / 180;
+sonar_scan_t levelScan(TimeUs utime, double range_everywhere) {
+  sonar_scan_t scan{};
+  scan.utime = utime;
+  scan.beam_count = 30;
+  for (int b = 0; b < 30; ++b) {
+    scan.beam_angle_rad.push_back(static_cast<float>((-43.5 + 3 * b) * std::numbers::pi / 180));
+    scan.range_m.push_back(static_cast<float>(range_everywhere));
+  }
+  scan.max_range_m = 60;
+  scan.beam_width_rad = static_cast<float>(kBeamWidth);
+  scan.beam_height_rad = static_cast<float>(kBeamHeight);
+  scan.valid = true;
+  return scan;
+}
+// The detector's report of returns at `range` dead ahead on the beams `first`..`last`.
+obstacle_report_t aheadReport(TimeUs utime, double range, int first, int last) {
+  obstacle_report_t r{};
+  r.utime = utime;
+  r.sonar_z_m = -10;
+  r.beam_height_rad = kBeamHeight;
+  for (int b = first; b <= last; ++b) {
+    const double angle = (-43.5 + 3 * b) * std::numbers::pi / 180;
+    r.x_m.push_back(range * std::cos(angle));
+    r.y_m.push_back(range * std::sin(angle));
+    r.z_m.push_back(-10);
+    r.z_beam_bottom_m.push_back(-10 - range * std::tan(kBeamHeight / 2));
+    r.z_beam_top_m.push_back(-10 + range * std::tan(kBeamHeight / 2));
+    r.range_m.push_back(range);
+    r.beam_angle_rad.push_back(angle);
+  }
+  r.count = static_cast<std::int16_t>(r.x_m.size());
+  return r;
+}
+}  // namespace
+
+TEST_SUITE("test_chart_checker") {
+  TEST_CASE("the Chart_Checker marks returns the chart does not explain, and finds them on the path") {
+    ChartChecker checker(Chart::flat(30, 500, 5), {});
+    checker.onScan(levelScan(1, 60));
+    CHECK(checker.onReport(aheadReport(1, 20, 14, 15)));  // two beams dead ahead at 20 m: one obstacle
+    REQUIRE(checker.room().obstacles().size() == 1);
+    const MarkedObstacle& o = checker.room().obstacles()[0];
+    CHECK(o.centre.x() == doctest::Approx(20).epsilon(0.01));
+    CHECK(o.top_z == doctest::Approx(-10 + 20 * std::tan(kBeamHeight / 2)));
+    CHECK(o.bottom_z == doctest::Approx(-30));
+
+    mission_path_t path{};
+    path.count = 1;
+    path.x_m = {100};
+    path.y_m = {0};
+    path.z_m = {-10};
+    path.leg = {0};
+    path.leg_end = {true};
+    mission_tasks_t tasks{};
+    mission_task_t leg{};
+    leg.safety_distance_m = 4;
+    tasks.tasks = {leg};
+    tasks.task_count = 1;
+    const obstacle_threat_t on_path = checker.threats({{0, 0, -10}, {100, 0, -10}}, 0, path, tasks);
+    REQUIRE(on_path.count == 1);
+    CHECK(on_path.safety_distance_m[0] == 4);
+    CHECK(on_path.entry_x_m[0] == doctest::Approx(o.centre.x() - o.radius - 4));
+    const obstacle_threat_t beside = checker.threats({{0, 30, -10}, {100, 30, -10}}, 0, path, tasks);
+    CHECK(beside.count == 0);
+  }
+
+  TEST_CASE("the Chart_Checker: a return the charted seabed explains marks nothing") {
+    ChartChecker checker(Chart::flat(30, 500, 5), {});
+    checker.onScan(levelScan(1, 60));
+    // The fan's lower edge (17.5 deg down) meets the seabed 20 m below at 20 / sin(17.5 deg) = 66.5 m:
+    // put the sonar 5 m above the seabed instead, where that is 16.6 m.
+    obstacle_report_t seabed = aheadReport(1, 16.7, 14, 15);
+    seabed.sonar_z_m = -25;
+    for (auto& z : seabed.z_m) z = -25;
+    CHECK_FALSE(checker.onReport(seabed));
+    CHECK(checker.room().obstacles().empty());
+  }
+
+  TEST_CASE("the Chart_Checker lowers a top bound when the fans sweep over the obstacle without an echo") {
+    ChartChecker checker(Chart::flat(30, 500, 5), {});
+    checker.onScan(levelScan(1, 60));
+    checker.onReport(aheadReport(1, 20, 14, 15));
+    const double before = checker.room().obstacles()[0].top_z;
+    checker.onScan(levelScan(2, 60));  // every beam clear to 60 m
+    obstacle_report_t clear = aheadReport(2, 20, 14, 13);  // no returns
+    clear.sonar_x_m = 5;                                   // 15 m short of it now
+    CHECK(checker.onReport(clear));
+    const double after = checker.room().obstacles()[0].top_z;
+    CHECK(after < before);
+    const double near_side = checker.room().obstacles()[0].centre.x() - 5 - checker.room().obstacles()[0].radius;
+    CHECK(after == doctest::Approx(std::max(-10 - near_side * std::tan(kBeamHeight / 2), -10 - 20 * std::tan(kBeamHeight / 2))));
   }
 }

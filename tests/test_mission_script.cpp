@@ -203,6 +203,20 @@ TEST_SUITE("test_mission_script") {
           "m.xml:4: <leg>: altitude 2 m is below MinimumAltitude 3 m");  // the leg's effective MinimumAltitude
   }
 
+  TEST_CASE("AvoidanceMode: depth by default, altitude on request, per leg; anything else is an error") {
+    const std::string leg = R"(<leg type="STEER" x="1" y="2" z="-3"/>)";
+    const std::string altitude_leg = R"(<leg type="STEER" x="1" y="2" z="-3"><parameter AvoidanceMode="altitude"/></leg>)";
+    Diagnostics d;
+    auto script = parseMissionScript(wrap(leg + "\n" + altitude_leg), "m.xml", d);
+    REQUIRE(script);
+    CHECK(d.all().empty());
+    CHECK(script->missions[0].legs[0].parameters.avoidance == AvoidanceMode::Depth);
+    CHECK(script->missions[0].legs[1].parameters.avoidance == AvoidanceMode::Altitude);
+    CHECK(firstError(wrap(leg, R"(<parameters CruisingSpeed="1" SafetyDistance="2" WaypointRadius="10" MaximumDepth="50" )"
+                               R"(MinimumAltitude="1" AvoidanceMode="sideways"/>)"))
+              .str() == "m.xml:3: <parameters>: attribute 'AvoidanceMode' must be depth or altitude, got sideways");
+  }
+
   TEST_CASE("unknown elements and attributes warn with their line but do not fail") {
     Diagnostics d;
     auto script = parseMissionScript(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\" colour=\"red\"/>\n<waypoint/>"), "m.xml", d);

@@ -195,25 +195,50 @@ TEST_SUITE("test_scenarios") {
     checkStationKeeping(run("keeping-3kn-following"));
   }
 
-  TEST_CASE("an unknown cylinder on the first leg: the Obstacle_Detector announces it before the collision") {
+  TEST_CASE("an unknown cylinder on the first leg: found, marked and gone round, no collision") {
     const Scenario s = run("obstacle-first-leg");
-    double announced_at = -1, first_collision = -1, x = 0, y = 0;
-    int announcements = 0, blind = 0;
-    for (const auto& e : s.summary["events"]) {
-      const std::string text = e["event"];
-      const double t = e["t"];
-      if (text.starts_with("obstacle at") && ++announcements == 1) {
-        announced_at = t;
-        CHECK(std::sscanf(text.c_str(), "obstacle at x=%lf y=%lf", &x, &y) == 2);
-      }
-      blind += text.starts_with("obstacle detection blind");
-      if (text.starts_with("collision") && first_collision < 0) first_collision = t;
-    }
-    CHECK(announcements == 1);
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["obstacles_detected"].get<int>() >= 1);
+    CHECK(s.summary["avoidance_manoeuvres"]["depth"].get<int>() >= 1);
+    int blind = 0;
+    for (const auto& e : s.summary["events"]) blind += e["event"].get<std::string>().starts_with("obstacle detection blind");
     CHECK(blind == 0);
-    CHECK(announced_at > 0);
-    CHECK(first_collision > announced_at + 5);  // avoidance is to come: the vehicle still hits it
-    CHECK(std::hypot(x + 116.5, y - 276.5) == doctest::Approx(5).epsilon(0.3));  // on the cylinder's face
+  }
+
+  TEST_CASE("Fig. 5.3: two unknown cylinders on a straight path, depth mode: round them at depth, and back") {
+    const Scenario s = run("fig-5-3-depth-mode");
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["min_clearance_m"].get<double>() >= 5.0);  // the mission's SafetyDistance
+    CHECK(s.summary["obstacles_detected"] == 2);                // both in the Chart Room afterwards
+    CHECK(s.summary["avoidance_manoeuvres"]["depth"] == 2);
+    CHECK(s.summary["max_depth_m"].get<double>() <= 21.0);      // held its 20 m
+    // It left the path sideways (the cross-track error) and rejoined it before the end.
+    CHECK(s.summary["cross_track_max_m"].get<double>() >= 8.0);
+    int passed = 0;
+    for (const auto& e : s.summary["events"]) passed += e["event"].get<std::string>().ends_with("passed; back on the path");
+    CHECK(passed == 2);
+    const double final_y = s.summary["final_position"]["y"];
+    CHECK(std::abs(final_y) < 3.0);
+  }
+
+  TEST_CASE("a ring of unknown cylinders round the destination: no way through, a safe abort that names it") {
+    const Scenario s = run("obstacle-ring-no-way");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["replans"].get<int>() >= 1);
+    CHECK(s.summary["abort_reason"].get<std::string>().starts_with("no way past the obstacle"));
+  }
+
+  TEST_CASE("hills the vehicle's flat chart does not show: no collision, MinimumAltitude kept, in both modes") {
+    for (const char* name : {"unknown-hills-depth-mode", "unknown-hills-altitude-mode"}) {
+      CAPTURE(name);
+      const Scenario s = run(name);
+      CHECK(s.summary["collisions"] == 0);
+      CHECK(s.summary["min_altitude_m"].get<double>() >= 3.0 - 0.5);
+      CHECK(s.summary["outcome"] == "COMPLETED");
+    }
   }
 
   TEST_CASE("starfish sim records every channel in an LCM log that LogFile reads back") {

@@ -4,7 +4,8 @@
 starfish_add_component(starfish_captain vehicle/captain
   captain/captain.cpp captain/captain_component.cpp captain/mission_mode.cpp)
 starfish_add_component(starfish_chart_checker vehicle/chart_checker
-  chart_checker/chart_room.cpp chart_checker/collision_check.cpp
+  chart_checker/chart_checker.cpp chart_checker/chart_checker_component.cpp chart_checker/chart_room.cpp
+  chart_checker/collision_check.cpp
   LINKS Eigen3::Eigen)
 starfish_add_component(starfish_health_monitor vehicle/health_monitor
   health_monitor/health_monitor.cpp health_monitor/health_monitor_component.cpp)
@@ -15,11 +16,11 @@ starfish_add_component(starfish_obstacle_detector vehicle/obstacle_detector
   obstacle_detector/obstacle_detector.cpp obstacle_detector/obstacle_detector_component.cpp
   LINKS Eigen3::Eigen)
 starfish_add_component(starfish_path_executor vehicle/path_executor
-  path_executor/control.cpp path_executor/path_executor.cpp path_executor/path_executor_component.cpp
+  path_executor/control.cpp path_executor/obstacle_avoidance.cpp path_executor/path_executor.cpp path_executor/path_executor_component.cpp
   path_executor/station_keeping.cpp path_executor/wheel_over.cpp
   LINKS Eigen3::Eigen)
 starfish_add_component(starfish_task_planner vehicle/task_planner
-  task_planner/particle_planner.cpp task_planner/planning_grid.cpp task_planner/task_planner.cpp
+  task_planner/charted_obstacles.cpp task_planner/particle_planner.cpp task_planner/planning_grid.cpp task_planner/task_planner.cpp
   task_planner/task_planner_component.cpp task_planner/theta_star.cpp)
 
 set(STARFISH_VEHICLE_COMPONENTS

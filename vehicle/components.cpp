@@ -1,6 +1,7 @@
 #include "vehicle/components.hpp"
 
 #include "vehicle/captain/captain_component.hpp"
+#include "vehicle/chart_checker/chart_checker_component.hpp"
 #include "vehicle/health_monitor/health_monitor_component.hpp"
 #include "vehicle/navigator/navigator_component.hpp"
 #include "vehicle/obstacle_detector/obstacle_detector_component.hpp"
@@ -14,6 +15,10 @@ void registerVehicleComponents(ComponentRegistry& registry) {
                "supervisory level (thesis 3.3.1): starts the mission when every component is ready, oversees it "
                "and decides aborts with IF-THEN rules",
                makeCaptainComponent);
+  registry.add("Chart_Checker",
+               "vehicle level (thesis 3.5.2): the Chart Room (chart plus newly found obstacles) and the collision "
+               "check of the path against them (Algorithm 2)",
+               makeChartCheckerComponent);
   registry.add("Health_Monitor",
                "vehicle level (thesis 3.5.5): one health record per device, published and served as GET health",
                makeHealthMonitorComponent);

@@ -68,6 +68,7 @@ class EvaluatorTap final : public Tickable {
     inbox_.on(ch, channel::kLegProgress, [&e](const leg_progress_t& m) { e.onProgress(m); });
     inbox_.on(ch, channel::kMissionState, [&e](const mission_state_t& m) { e.onState(m); });
     inbox_.on(ch, channel::kEvents, [&e](const sim_event_t& m) { e.onEvent(m); });
+    inbox_.on(ch, channel::kChartRoom, [&e](const chart_room_t& m) { e.onChartRoom(m); });
   }
   void tick(TimeUs) override { inbox_.drain(); }
   TimeUs period() const override { return 20'000; }
@@ -138,16 +139,25 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   auto config = loadVehicleConfig(options.config_file, errors);
   if (!config) return std::nullopt;
   sim::SimSettings settings;
-  if (!options.chart_file.empty()) {
-    auto chart = Chart::load(options.chart_file, errors);
+  // The sea the simulator flies in: the world chart when given, else the chart the vehicle knows.
+  const std::string& world = options.world_chart_file.empty() ? options.chart_file : options.world_chart_file;
+  if (!world.empty()) {
+    auto chart = Chart::load(world, errors);
     if (!chart) return std::nullopt;
     settings.chart = std::move(*chart);
   } else {
     settings.chart = Chart::flat(options.seabed_depth_m);
   }
+  if (!options.world_chart_file.empty() && !options.chart_file.empty()) {
+    if (!Chart::load(options.chart_file, errors)) return std::nullopt;
+  }
+  // What the vehicle knows: the Task_Planner plans on it and the Chart_Checker marks what it lacks.
+  for (const char* type : {"Task_Planner", "Chart_Checker"})
+    if (ComponentConfig* component = config->findComponentOfType(type)) {
+      component->settings.set("chart", options.chart_file.empty() ? "" : std::filesystem::absolute(options.chart_file).string());
+      component->settings.set("seabed_depth", std::to_string(options.seabed_depth_m));
+    }
   if (ComponentConfig* planner = config->findComponentOfType("Task_Planner")) {
-    planner->settings.set("chart", options.chart_file.empty() ? "" : std::filesystem::absolute(options.chart_file).string());
-    planner->settings.set("seabed_depth", std::to_string(options.seabed_depth_m));
     planner->settings.set("planner", options.planner);
     planner->settings.set("mission_script", std::filesystem::absolute(options.mission_file).string());
     planner->settings.set("seed", std::to_string(options.seed));
@@ -158,8 +168,10 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     navigator->settings.set("initial_y", std::to_string(options.start.y));
     navigator->settings.set("initial_error_m", "2");
   }
-  if (ComponentConfig* executor = config->findComponentOfType("Path_Executor"))
+  if (ComponentConfig* executor = config->findComponentOfType("Path_Executor")) {
     executor->settings.set("navigation", options.navigation);
+    if (!options.avoidance.empty()) executor->settings.set("avoidance", options.avoidance);
+  }
   settings.current = options.current;
   settings.obstacles = options.obstacles;
   settings.start = options.start;

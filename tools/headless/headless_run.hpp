@@ -23,7 +23,9 @@ struct HeadlessOptions {
   std::string mission_file;
   int mission = 1;
   std::string config_file;
-  std::string chart_file;           // empty: flat seabed of seabed_depth_m
+  std::string chart_file;           // what the vehicle knows; empty: flat seabed of seabed_depth_m
+  std::string world_chart_file;     // the sea it flies in; empty: the same as it knows
+  std::string avoidance;            // depth or altitude on every leg; empty: each leg's AvoidanceMode
   double seabed_depth_m = 50;
   sim::CurrentSettings current;
   std::string navigation = "path";  // or waypoint

@@ -18,7 +18,7 @@ struct MissionCheckOptions {
 nlohmann::json toJson(const MissionParameters& p) {
   return {{"CruisingSpeed", p.cruising_speed_m_s}, {"SafetyDistance", p.safety_distance_m},
           {"WaypointRadius", p.waypoint_radius_m}, {"MaximumDepth", p.maximum_depth_m},
-          {"MinimumAltitude", p.minimum_altitude_m}};
+          {"MinimumAltitude", p.minimum_altitude_m}, {"AvoidanceMode", nameOf(p.avoidance)}};
 }
 
 nlohmann::json toJson(const Mission& mission) {
@@ -72,7 +72,8 @@ void printHuman(const MissionScript& script, const std::vector<const Mission*>& 
     const MissionParameters& p = m->defaults;
     std::cout << "\nmission " << m->number << ": TimeOut " << m->timeout_min << " min, " << m->legs.size()
               << " legs\n  limits: MaximumDepth " << p.maximum_depth_m << " m, MinimumAltitude "
-              << p.minimum_altitude_m << " m, SafetyDistance " << p.safety_distance_m << " m\n";
+              << p.minimum_altitude_m << " m, SafetyDistance " << p.safety_distance_m << " m, AvoidanceMode "
+              << nameOf(p.avoidance) << "\n";
     int index = 0;
     for (const MissionTask& t : toTaskSequence(*m))
       std::cout << "  " << std::setw(2) << index++ << "  leg " << t.leg << "  " << describe(t) << "\n";

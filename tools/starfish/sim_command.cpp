@@ -110,6 +110,11 @@ nlohmann::json toJson(const HeadlessResult& r) {
                             {"max_turn_per_waypoint_deg", e.maxTurnPerWaypointDeg()},
                             {"collisions", e.collisions()},
                             {"min_clearance_m", finite(e.minClearance())},
+                            {"obstacles_detected", e.obstaclesDetected()},
+                            {"avoidance_manoeuvres", {{"count", e.avoidanceManoeuvres().depth + e.avoidanceManoeuvres().altitude},
+                                                      {"depth", e.avoidanceManoeuvres().depth},
+                                                      {"altitude", e.avoidanceManoeuvres().altitude}}},
+                            {"replans", e.replans()},
                             {"max_depth_m", e.maxDepth()},
                             {"min_altitude_m", finite(e.minAltitude())},
                             {"final_position", final_position},
@@ -155,6 +160,9 @@ void printSummary(const HeadlessResult& r) {
             << " deg\n";
   printTrack(e.track());
   std::cout
+            << "obstacles detected " << e.obstaclesDetected() << ", avoidance manoeuvres "
+            << e.avoidanceManoeuvres().depth << " in depth mode and " << e.avoidanceManoeuvres().altitude
+            << " in altitude mode, replans " << e.replans() << "\n"
             << "collisions " << e.collisions() << ", min clearance " << e.minClearance() << " m, max depth " << e.maxDepth()
             << " m, min altitude " << e.minAltitude() << " m\n";
   for (const auto& k : e.stationKeeping())
@@ -199,6 +207,10 @@ void addSimCommand(CLI::App& app, Runner& run) {
   auto* depth = sim->add_option("--seabed-depth", o->run.seabed_depth_m, "flat seabed depth in metres (default 50)")
                     ->check(CLI::Range(1.0, 11000.0));
   chart->excludes(depth);
+  sim->add_option("--world-chart", o->run.world_chart_file,
+                  "the seabed the simulator flies in; --chart or --seabed-depth stays what the vehicle knows");
+  sim->add_option("--avoidance", o->run.avoidance, "ObstacleAvoidance mode on every leg (overrides AvoidanceMode)")
+      ->check(CLI::IsMember({"depth", "altitude"}));
   sim->add_option("--current", o->current, "sea current KNOTS@BEARING (towards), e.g. 2@90");
   sim->add_option("--current-variation", o->current_variation, "slow current variation, m/s (Gauss-Markov)")
       ->check(CLI::Range(0.0, 5.0));

@@ -103,6 +103,13 @@ void Captain::startMission(int mission, TimeUs now) {
 
 void Captain::onPlan(const plan_status_t& plan, TimeUs now) {
   if (plan.mission != state_.mission || state_.mode != mission_state_t::RUNNING) return;
+  if (plan.replan) {
+    // IF the Path_Executor's replan round an obstacle fails THEN abort, naming it; a new path
+    // goes to the Path_Executor without a new START (it is flying).
+    if (!plan.ok) abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_OBSTACLE, "no way past the obstacle: " + plan.reason);
+    else orders_.events.push_back("path replanned round the Chart Room's obstacles (" + plan.reason + ")");
+    return;
+  }
   if (!plan.ok) {
     // IF no feasible path THEN abort with the planner's reason; the vehicle never moved.
     order(settings_.task_planner, Event::Abort, plan.reason);
@@ -202,6 +209,9 @@ Captain::Orders Captain::tick(TimeUs now) {
       order(settings_.task_planner, Event::Complete, "mission complete");
       transition(MissionEvent::PathComplete, mission_state_t::CAUSE_PATH_COMPLETE, "all mission points reached");
       orders_.events.push_back("mission " + std::to_string(state_.mission) + " completed");
+    } else if (progress_->blocked) {
+      // IF ObstacleAvoidance has no safe manoeuvre THEN abort where the vehicle is (its thruster is stopped).
+      abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_OBSTACLE, progress_->blocked_reason);
     } else if (progress_->no_progress) {
       abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_NO_PROGRESS,
             "no progress towards waypoint " + std::to_string(progress_->waypoint) + " (current stronger than the vehicle?)");

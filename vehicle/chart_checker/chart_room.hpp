@@ -1,5 +1,6 @@
 #pragma once
 #include <Eigen/Core>
+#include <limits>
 #include <optional>
 #include <vector>
 
@@ -18,11 +19,15 @@ struct BeamReturn {
 };
 
 // An obstacle the chart did not know, kept for the rest of the mission.
+// Its top is bracketed, never measured (the FLS gives no elevation): an echo says something stood
+// above its beam's lower edge; the top bound starts at the beam's upper edge and falls when a fan
+// sweeps over the obstacle without an echo (docs/obstacles.md, The top of an obstacle).
 struct MarkedObstacle {
   Eigen::Vector2d centre;  // north, east
   double radius = 0;       // metres, in plan
   double top_z = 0;        // upper bound of its top, z up
   double bottom_z = 0;     // its foot, z up
+  double seen_top_z = -std::numeric_limits<double>::infinity();  // lower bound of its top: the highest lower beam edge that had an echo
 };
 
 // The Chart Room (thesis 3.5.2): the mission chart's depth grid and forbidden zones, plus the
@@ -33,16 +38,29 @@ class ChartRoom {
 
   // The range at which the charted seabed would return this beam: the nearest over its fan.
   std::optional<double> chartedRange(const BeamReturn& r, double max_range) const;
-  // Known terrain: the charted seabed explains the return to within three sigma of range noise
-  // plus one chart cell (the relief a cell can hide). A charted up-slope is not an obstacle.
+  // Known terrain: the charted seabed explains the return to within three sigma of range noise,
+  // the relief the chart's cells can hide about where the fan meets it, and the range a degree of
+  // pitch error moves that point by, both seen at the ray's grazing angle. A charted up-slope is
+  // not an obstacle.
   bool explainedByChart(const BeamReturn& r, double max_range, double range_noise) const;
   // Adds an obstacle, merged with any it overlaps; true when it is new or grew.
   bool mark(const MarkedObstacle& obstacle);
+  // A fan passed over obstacle `index` without an echo: its top is below `bound`. True when that
+  // lowered the top bound (never below the highest echo seen on it).
+  bool lowerTop(std::size_t index, double bound);
   const std::vector<MarkedObstacle>& obstacles() const { return obstacles_; }
   const Chart& chart() const { return chart_; }
   void forgetObstacles() { obstacles_.clear(); }
 
  private:
+  struct ChartedHit {
+    double range;
+    Eigen::Vector3d point;
+    double grazing;  // radians below the horizontal
+  };
+  std::optional<ChartedHit> chartedHit(const BeamReturn& r, double max_range) const;
+  double reliefAround(double x, double y) const;
+
   Chart chart_;
   std::vector<MarkedObstacle> obstacles_;
 };

@@ -16,10 +16,12 @@
     <component type="Navigator"/>
     <component type="Path_Executor" navigation="path" lookahead_m="20"/>
   </container>
-  <!-- Thesis 4.3: the Obstacle_Detector shares its container with the Chart_Checker (to come); at the
+  <!-- Thesis 4.3: the Obstacle_Detector shares its container with the Chart_Checker; at the
        sonar's 5 Hz scan rate, since a faster tick would only repeat the last scan's report. -->
   <container name="obstacles" rate_hz="5">
     <component type="Obstacle_Detector" persistence_scans="3"/>
+    <!-- It knows the sea by the Task_Planner's chart, and marks what that chart does not show. -->
+    <component type="Chart_Checker" chart="../../missions/charts/terrain-15m.grid"/>
   </container>
   <container name="health" rate_hz="2">
     <component type="Health_Monitor" publish_period_s="1" device_timeout_s="3"/>

@@ -104,7 +104,9 @@ void ObstacleDetector::onScan(const sonar_scan_t& scan) {
   scan_blindness_ = scanBlindness(scan);
   if (scan_blindness_ || after_silence) tracks_.clear();  // either breaks every run of consecutive scans
   if (scan_blindness_) return;
-  const ScanReturns kept = nearReturns(scan, sonarPose(*nav_, settings_.sonar_forward_m));
+  pose_ = sonarPose(*nav_, settings_.sonar_forward_m);
+  beam_height_rad_ = scan.beam_height_rad;
+  const ScanReturns kept = nearReturns(scan, pose_);
   reach_m_ = kept.reach_m;
   track(kept.echoes, scan.beam_width_rad);
 }
@@ -155,6 +157,12 @@ obstacle_report_t ObstacleDetector::report(TimeUs now) const {
     return r;
   }
   r.reach_m = reach_m_;
+  r.sonar_x_m = pose_.x_m;
+  r.sonar_y_m = pose_.y_m;
+  r.sonar_z_m = pose_.z_m;
+  r.sonar_heading_rad = pose_.heading_rad;
+  r.sonar_pitch_rad = pose_.pitch_rad;
+  r.beam_height_rad = beam_height_rad_;
   for (const Track& t : tracks_) {
     if (!confirmed(t)) continue;
     r.x_m.push_back(t.last.x_m);

@@ -90,6 +90,8 @@ class ObstacleDetector {
   TimeUs last_scan_ = -1;
   std::optional<std::string> scan_blindness_ = "no sonar scan yet";
   double reach_m_ = 0;  // of the last scan that could see
+  SonarPose pose_;      // of the last scan that could see
+  double beam_height_rad_ = 0;
   std::vector<Track> tracks_;
   std::vector<LocatedEcho> new_obstacles_;
 };

@@ -29,7 +29,11 @@ double depthOf(const mission_path_t& p, int i) { return -p.z_m[static_cast<std::
 }  // namespace
 
 PathExecutor::PathExecutor(Settings settings)
-    : settings_(settings), keeper_(settings.keeping, settings.hull), speed_(settings.hull.top_speed_m_s), current_(settings.hull.top_speed_m_s) {}
+    : settings_(settings),
+      keeper_(settings.keeping, settings.hull),
+      speed_(settings.hull.top_speed_m_s),
+      current_(settings.hull.top_speed_m_s),
+      avoidance_(settings.avoidance) {}
 
 void PathExecutor::load(const mission_tasks_t& tasks, const mission_path_t& path, const VehicleEstimate& at) {
   tasks_ = tasks;
@@ -51,6 +55,22 @@ void PathExecutor::load(const mission_tasks_t& tasks, const mission_path_t& path
   progress_.last_reached_waypoint = -1;
   progress_.path_complete = path.count == 0;
   depth_.reset();
+  avoidance_ = ObstacleAvoidance(settings_.avoidance);
+  threats_.clear();
+  replan_request_.reset();
+  replan_since_ = -1;
+}
+
+void PathExecutor::replace(const mission_tasks_t& tasks, const mission_path_t& path, const VehicleEstimate& at) {
+  const int reached = progress_.waypoints_reached, manoeuvres = avoidance_.manoeuvres();
+  const Eigen::Vector2d home = home_;
+  ObstacleAvoidance avoidance = std::move(avoidance_);
+  load(tasks, path, at);
+  home_ = home;
+  avoidance_ = std::move(avoidance);
+  avoidance_.pathChanged();
+  progress_.waypoints_reached = reached;
+  progress_.avoidance_manoeuvres = manoeuvres;
 }
 
 PathExecutor::LegTask PathExecutor::legOf(int waypoint) const {
@@ -62,6 +82,10 @@ PathExecutor::LegTask PathExecutor::legOf(int waypoint) const {
     leg.speed = t.cruising_speed_m_s;
     leg.radius = t.waypoint_radius_m;
     leg.duration = t.duration_s;
+    leg.safety_distance = t.safety_distance_m;
+    leg.avoidance = settings_.avoidance_mode.value_or(t.avoidance_mode == mission_task_t::AVOID_ALTITUDE
+                                                          ? ObstacleAvoidance::Mode::Altitude
+                                                          : ObstacleAvoidance::Mode::Depth);
     leg.altitude = t.altitude_m;
     leg.minimum_altitude = t.minimum_altitude_m;
     leg.maximum_depth = t.maximum_depth_m;
@@ -276,6 +300,52 @@ void PathExecutor::advance(TimeUs now) {
   }
 }
 
+// ObstacleAvoidance on the segment being flown. A replan stops the vehicle until the new path
+// comes; no safe manoeuvre latches `blocked` for the Captain, who aborts.
+ObstacleAvoidance::Order PathExecutor::avoid(TimeUs now, const VehicleEstimate& v, const LegTask& leg,
+                                             const Eigen::Vector2d& target, double depth) {
+  using Kind = ObstacleAvoidance::Order::Kind;
+  if (progress_.blocked) return {Kind::Blocked, {}, 0, progress_.blocked_reason};
+  if (replan_since_ >= 0) {
+    if (toSeconds(now - replan_since_) <= settings_.replan_wait_s) return {Kind::Replan, {}, 0, {}};
+    progress_.blocked = true;
+    progress_.blocked_reason = "no new path within " + formatNumber(settings_.replan_wait_s) + " s of asking for one";
+    return {Kind::Blocked, {}, 0, progress_.blocked_reason};
+  }
+  ObstacleAvoidance::Situation s;
+  s.mode = leg.avoidance;
+  s.position = v.position;
+  s.depth = v.depth;
+  s.leg_depth = depth;
+  s.maximum_depth = std::min(leg.maximum_depth, settings_.maximum_depth_m);
+  s.minimum_altitude = std::max(leg.minimum_altitude, settings_.minimum_altitude_m);
+  s.segment_from = segment_start_;
+  s.segment_to = (target - segment_start_).norm() > 1e-6 ? target : target + Eigen::Vector2d(std::cos(v.heading), std::sin(v.heading));
+  s.threats = &threats_;
+  s.known = &known_;
+  ObstacleAvoidance::Order order = avoidance_.guide(s);
+  for (std::string& note : avoidance_.takeNotes()) notes_.push_back(std::move(note));
+  progress_.avoidance_manoeuvres = avoidance_.manoeuvres();
+  if (order.kind == Kind::Replan) {
+    notes_.push_back("asking for a new path: " + order.reason);
+    replan_request_ = order.reason;
+    replan_since_ = now;
+  } else if (order.kind == Kind::Blocked) {
+    notes_.push_back("no safe manoeuvre, thruster stopped: " + order.reason);
+    progress_.blocked = true;
+    progress_.blocked_reason = order.reason;
+  }
+  return order;
+}
+
+// Thruster stopped, heading and depth held as far as the fins still can.
+ActuatorCommand PathExecutor::hold(double dt, const VehicleEstimate& v, double depth) {
+  ActuatorCommand cmd;
+  cmd.rudder_rad = heading_.rudder(v.heading, v.heading, v.yaw_rate, waterSpeed(v), dt);
+  cmd.elevator_rad = depth_.elevator(depth, v.depth, v.pitch, v.pitch_rate, dt);
+  return cmd;
+}
+
 void PathExecutor::watchProgress(TimeUs now, double distance) {
   if (distance < best_distance_ - kHeadwayM) {
     best_distance_ = distance;
@@ -327,10 +397,35 @@ ActuatorCommand PathExecutor::step(TimeUs now, double dt, const VehicleEstimate&
     // a leg's depth change over its waypoints.
     // Below the minimum control speed the fins cannot pitch the hull against its positive
     // buoyancy: a slow leg changes depth at that speed, then cruises at its own.
-    const double depth_error = std::abs(v.depth - depth);
-    const double speed = depth_error > 1.0 ? std::max(leg.speed, settings_.minimum_control_speed_m_s) : leg.speed;
-    cmd = steerAlongPath(dt, v, target, leg, along, length, distance, depth, speed);
+    const ObstacleAvoidance::Order order = avoid(now, v, leg, target, depth);
+    const double held = order.kind == ObstacleAvoidance::Order::Kind::HoldAbove ? std::min(depth, order.depth_ceiling) : depth;
+    progress_.depth_setpoint_m = held;
+    const double depth_error = std::abs(v.depth - held);
+    using Kind = ObstacleAvoidance::Order::Kind;
+    // Going over climbs at the top speed: the fins' authority pitches the hull up soonest.
+    const double change_speed =
+        order.kind == Kind::HoldAbove ? settings_.hull.top_speed_m_s : settings_.minimum_control_speed_m_s;
+    const double speed = depth_error > 1.0 ? std::max(leg.speed, change_speed) : leg.speed;
+    depth_.max_pitch_rad = order.kind == Kind::HoldAbove ? settings_.avoidance.climb_pitch_rad : DepthController{}.max_pitch_rad;
+    if (order.kind == Kind::Replan || order.kind == Kind::Blocked) {
+      cmd = hold(dt, v, held);
+    } else if (order.kind == Kind::SteerTo) {
+      cmd = steer(dt, v, v.position, order.steer_to, held, speed);
+    } else {
+      cmd = steerAlongPath(dt, v, target, leg, along, length, distance, held, speed);
+    }
+    if (order.kind != Kind::FollowPath) progress_.behaviour = order.kind == Kind::Replan || order.kind == Kind::Blocked
+                                                                  ? leg_progress_t::HOLDING
+                                                                  : leg_progress_t::AVOIDING;
     watchProgress(now, distance);
+    if (progress_.no_progress && avoidance_.avoiding()) {
+      // Blocked while going round: a new path, not the Captain's no-progress abort.
+      progress_.no_progress = false;
+      avoidance_.pathChanged();
+      notes_.push_back("asking for a new path: no progress while going round an obstacle");
+      replan_request_ = "no progress while going round an obstacle";
+      replan_since_ = now;
+    }
     // PointReached(p): within WaypointRadius; a corner of the planned path also counts once the
     // turn onto the next segment is due.
     const bool passed = settings_.navigation == Navigation::Path && !leg_end && (turn_ == Turn::Early || along >= length);
@@ -367,7 +462,11 @@ ActuatorCommand PathExecutor::stepAbort(TimeUs now, double dt, const VehicleEsti
   progress_.utime = now;
   done = false;
   ActuatorCommand cmd;
-  if (v.depth > kSurfaceDepthM) {
+  if (v.depth > kSurfaceDepthM && progress_.blocked) {
+    // Ahead is the obstacle: the positively buoyant hull rises on its own, thruster stopped.
+    progress_.behaviour = leg_progress_t::SURFACING;
+    cmd = hold(dt, v, 0.0);
+  } else if (v.depth > kSurfaceDepthM) {
     progress_.behaviour = leg_progress_t::SURFACING;
     cmd = steer(dt, v, v.position, v.position + 50 * Eigen::Vector2d(std::cos(v.heading), std::sin(v.heading)), 0.0,
                 kAbortSpeedM_s);

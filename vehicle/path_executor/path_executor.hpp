@@ -2,6 +2,7 @@
 #include <cmath>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <starfish/leg_progress_t.hpp>
@@ -9,6 +10,7 @@
 #include <starfish/mission_tasks_t.hpp>
 
 #include "control.hpp"
+#include "obstacle_avoidance.hpp"
 #include "station_keeping.hpp"
 
 namespace starfish {
@@ -50,10 +52,21 @@ class PathExecutor {
     double minimum_control_speed_m_s = 1.0;  // speed through the water while changing depth
     double no_progress_window_s = 150; // no 2 m of headway for this long: report lack of progress
     KeepingSettings keeping;
+    AvoidanceSettings avoidance;
+    std::optional<ObstacleAvoidance::Mode> avoidance_mode;  // overrides every leg's AvoidanceMode
+    double replan_wait_s = 30;  // a replan not answered within this is no way past
   };
 
   explicit PathExecutor(Settings settings);
   void load(const mission_tasks_t& tasks, const mission_path_t& path, const VehicleEstimate& at);
+  // A replanned path mid-mission: followed from where the vehicle is, the estimates kept.
+  void replace(const mission_tasks_t& tasks, const mission_path_t& path, const VehicleEstimate& at);
+  // The Chart Room's obstacles (CHART_ROOM), and those the Chart_Checker finds on this path (PATH_OBSTACLES).
+  void setKnownObstacles(std::vector<KnownObstacle> known) { known_ = std::move(known); }
+  void setThreats(std::vector<ObstacleAvoidance::Threat> threats) { threats_ = std::move(threats); }
+  int pathRevision() const { return path_.revision; }
+  // Why a new path is wanted, once per request (the component sends it to the Task_Planner).
+  std::optional<std::string> takeReplanRequest() { return std::exchange(replan_request_, std::nullopt); }
   // One control step of the mission; `dt` since the last step.
   ActuatorCommand step(TimeUs now, double dt, const VehicleEstimate& v);
   // Surface where it is, then (if a target is given) go there on the surface and stop.
@@ -74,6 +87,8 @@ class PathExecutor {
   struct LegTask {
     std::int8_t type = mission_task_t::STEER;
     double speed = 1, radius = 10, duration = -1;
+    double safety_distance = 0;
+    ObstacleAvoidance::Mode avoidance = ObstacleAvoidance::Mode::Depth;
     double altitude = 0;  // > 0: hold this altitude above the seabed instead of the path's depth
     double minimum_altitude = 0, maximum_depth = 1e9;
   };
@@ -94,6 +109,9 @@ class PathExecutor {
   double waterSpeed(const VehicleEstimate& v) const;
   double withSpeedReserve(double speed, const Eigen::Vector2d& direction, const VehicleEstimate& v);
   bool batteryBringsHome(double speed, const VehicleEstimate& v) const;
+  ObstacleAvoidance::Order avoid(TimeUs now, const VehicleEstimate& v, const LegTask& leg, const Eigen::Vector2d& target,
+                                 double depth);
+  ActuatorCommand hold(double dt, const VehicleEstimate& v, double depth);
   void advance(TimeUs now);
   void watchProgress(TimeUs now, double distance);
 
@@ -127,6 +145,11 @@ class PathExecutor {
   std::optional<int> reached_;
   std::optional<Eigen::Vector2d> abort_target_;
   double last_thrust_ = 0;
+  ObstacleAvoidance avoidance_;
+  std::vector<KnownObstacle> known_;
+  std::vector<ObstacleAvoidance::Threat> threats_;
+  std::optional<std::string> replan_request_;
+  TimeUs replan_since_ = -1;  // waiting for a new path since
   leg_progress_t progress_{};
 };
 

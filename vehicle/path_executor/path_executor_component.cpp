@@ -36,7 +36,9 @@ class PathExecutorComponent final : public C2Component {
       vehicle_.power_w = m.voltage_v * m.current_a;
     });
     subscribe(channel::kMissionTasks, [this](const mission_tasks_t& m) { tasks_ = m; });
-    subscribe(channel::kMissionPath, [this](const mission_path_t& m) { path_ = m; });
+    subscribe(channel::kMissionPath, [this](const mission_path_t& m) { onPath(m); });
+    subscribe(channel::kChartRoom, [this](const chart_room_t& m) { onChartRoom(m); });
+    subscribe(channel::kPathObstacles, [this](const obstacle_threat_t& m) { onThreats(m); });
     subscribe(channel::kMissionCommand, [this](const mission_command_t& m) { onMissionCommand(m); });
   }
 
@@ -60,6 +62,7 @@ class PathExecutorComponent final : public C2Component {
     command(cmd);
     if (auto reached = executor_.takeReachedWaypoint()) event("waypoint " + std::to_string(*reached) + " reached");
     for (const std::string& note : executor_.takeNotes()) event(note);
+    if (auto why = executor_.takeReplanRequest()) askForPath(now, *why);
     if (executor_.complete() && !reported_complete_) {
       reported_complete_ = true;
       event("path complete");
@@ -104,6 +107,40 @@ class PathExecutorComponent final : public C2Component {
       target = Eigen::Vector2d(m.target_x_m, m.target_y_m);
     if (apply(Event::Abort, m.reason)) executor_.beginAbort(target);
   }
+  // A replan of the mission being flown replaces the path in flight; anything else waits for START.
+  void onPath(const mission_path_t& m) {
+    const bool replanned = state() == State::Run && path_ && m.mission == path_->mission && m.revision > executor_.pathRevision();
+    path_ = m;
+    if (replanned && tasks_) {
+      executor_.replace(*tasks_, m, vehicle_);
+      event("following the replanned path (revision " + std::to_string(m.revision) + ", " + std::to_string(m.count) +
+            " waypoints)");
+    }
+  }
+  void onChartRoom(const chart_room_t& m) {
+    std::vector<KnownObstacle> known;
+    for (int i = 0; i < m.count; ++i) known.push_back({{m.x_m[i], m.y_m[i]}, m.radius_m[i], m.top_z_m[i]});
+    executor_.setKnownObstacles(std::move(known));
+  }
+  void onThreats(const obstacle_threat_t& m) {
+    if (m.path_revision != executor_.pathRevision()) return;
+    std::vector<ObstacleAvoidance::Threat> threats;
+    for (int i = 0; i < m.count; ++i)
+      threats.push_back({{{m.x_m[i], m.y_m[i]}, m.radius_m[i], m.top_z_m[i]}, m.safety_distance_m[i], {m.entry_x_m[i], m.entry_y_m[i]}});
+    executor_.setThreats(std::move(threats));
+  }
+  void askForPath(TimeUs now, const std::string& why) {
+    replan_request_t r{};
+    r.utime = now;
+    r.mission = static_cast<std::int16_t>(path_ ? path_->mission : 0);
+    r.path_revision = executor_.pathRevision();
+    r.leg = executor_.progress().leg;
+    r.x_m = vehicle_.position.x();
+    r.y_m = vehicle_.position.y();
+    r.z_m = -vehicle_.depth;
+    r.reason = why;
+    replan_out_.send(r);
+  }
   double dt(TimeUs now) {
     const double seconds = last_ >= 0 ? toSeconds(now - last_) : 0.0;
     last_ = now;
@@ -133,6 +170,7 @@ class PathExecutorComponent final : public C2Component {
   Output<thruster_cmd_t> thruster_out_ = publishes(channel::kThrusterCmd);
   Output<fin_cmd_t> fins_out_ = publishes(channel::kFinCmd);
   Output<leg_progress_t> progress_out_ = publishes(channel::kLegProgress);
+  Output<replan_request_t> replan_out_ = publishes(channel::kReplanRequest);
 };
 
 }  // namespace
@@ -150,6 +188,14 @@ std::unique_ptr<C2Component> makePathExecutorComponent(const std::string& name, 
   s.dive_margin_m = settings.real({"dive_margin_m", "m", s.dive_margin_m, 0, 5,
                                    "kept above the seabed less MinimumAltitude, for the depth controller's dive overshoot"});
   s.lookahead_m = settings.real({"lookahead_m", "m", s.lookahead_m, 1, 500, "line-of-sight distance along the track"});
+  const std::string avoidance = settings.choice({"avoidance", {"script", "depth", "altitude"},
+                                                "ObstacleAvoidance mode: each leg's AvoidanceMode, or this one on every leg"});
+  if (avoidance == "depth") s.avoidance_mode = ObstacleAvoidance::Mode::Depth;
+  if (avoidance == "altitude") s.avoidance_mode = ObstacleAvoidance::Mode::Altitude;
+  s.avoidance.detour_limit_m = settings.real({"detour_limit_m", "m", s.avoidance.detour_limit_m, 10, 10000,
+                                              "a way round an obstacle longer than this asks the Task_Planner for a new path"});
+  s.avoidance.margin_m = settings.real({"avoidance_margin_m", "m", s.avoidance.margin_m, 0, 50,
+                                        "obstacles are passed this much wider than SafetyDistance"});
   s.no_progress_window_s = settings.real({"no_progress_window_s", "s", s.no_progress_window_s, 10, 3600,
                                           "no 2 m of headway for this long reports lack of progress"});
   return std::make_unique<PathExecutorComponent>(name, context, s);

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "charted_obstacles.hpp"
 #include "theta_star.hpp"
 
 namespace starfish {
@@ -26,6 +27,8 @@ mission_task_t toMessage(const MissionTask& t) {
   m.device = t.device;
   m.cruising_speed_m_s = t.parameters.cruising_speed_m_s;
   m.safety_distance_m = t.parameters.safety_distance_m;
+  m.avoidance_mode = t.parameters.avoidance == AvoidanceMode::Altitude ? mission_task_t::AVOID_ALTITUDE
+                                                                       : mission_task_t::AVOID_DEPTH;
   m.waypoint_radius_m = t.parameters.waypoint_radius_m;
   m.maximum_depth_m = t.parameters.maximum_depth_m;
   m.minimum_altitude_m = t.parameters.minimum_altitude_m;
@@ -51,7 +54,19 @@ std::optional<TaskPlanner::Algorithm> parsePlannerAlgorithm(const std::string& n
 
 TaskPlanner::TaskPlanner(std::shared_ptr<const Chart> chart, Algorithm algorithm, ParticlePlannerSettings particle,
                          VehicleLimits limits)
-    : chart_(std::move(chart)), algorithm_(algorithm), particle_(particle), limits_(limits) {}
+    : mission_chart_(chart), chart_(std::move(chart)), algorithm_(algorithm), particle_(particle), limits_(limits) {}
+
+void TaskPlanner::setObstacles(const chart_room_t& layer) {
+  grids_.clear();
+  if (layer.count == 0) {
+    chart_ = mission_chart_;
+    return;
+  }
+  std::vector<ChartedObstacle> obstacles;
+  for (int i = 0; i < layer.count; ++i)
+    obstacles.push_back({layer.x_m[i], layer.y_m[i], layer.radius_m[i], -layer.top_z_m[i]});
+  chart_ = std::make_shared<Chart>(withObstacles(*mission_chart_, obstacles));
+}
 
 std::string TaskPlanner::whyBlocked(Point2 p, const PlanningGrid::Constraints& k) const {
   for (const ForbiddenZone& zone : chart_->forbiddenZones())
@@ -80,7 +95,8 @@ const PlanningGrid& TaskPlanner::gridFor(const PlanningGrid::Constraints& k) {
   return *grid;
 }
 
-TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, double z, int revision) {
+TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, double z, int revision,
+                                    std::size_t first_leg) {
   Plan result;
   result.tasks.mission = static_cast<std::int16_t>(mission.number);
   result.tasks.timeout_s = mission.timeout_min * 60;
@@ -91,7 +107,7 @@ TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, 
 
   Point2 from{x, y};
   double from_z = std::min(z, 0.0);
-  for (std::size_t i = 0; i < mission.legs.size(); ++i) {
+  for (std::size_t i = first_leg; i < mission.legs.size(); ++i) {
     const Leg& leg = mission.legs[i];
     const std::string where = "leg " + std::to_string(i) + " (x=" + std::to_string(static_cast<long>(leg.x)) +
                               " y=" + std::to_string(static_cast<long>(leg.y)) + ")";

@@ -3,6 +3,7 @@
 #include <memory>
 #include <string>
 
+#include <starfish/chart_room_t.hpp>
 #include <starfish/mission_path_t.hpp>
 #include <starfish/mission_tasks_t.hpp>
 
@@ -28,15 +29,19 @@ class TaskPlanner {
 
   TaskPlanner(std::shared_ptr<const Chart> chart, Algorithm algorithm, ParticlePlannerSettings particle,
               VehicleLimits limits);
-  // Plans from (x, y, z); the result's path has revision `revision`.
-  Plan plan(const Mission& mission, double x, double y, double z, int revision);
+  // Plans from (x, y, z) through legs `first_leg` onwards; the result's path has revision `revision`.
+  Plan plan(const Mission& mission, double x, double y, double z, int revision, std::size_t first_leg = 0);
+  // The Chart Room's obstacle layer: every later plan goes round (or, where a leg is deep enough,
+  // over) them, as shoals of their top-bound depth on the chart.
+  void setObstacles(const chart_room_t& layer);
 
  private:
   const PlanningGrid& gridFor(const PlanningGrid::Constraints& constraints);
   double chartZ(Point2 p, double altitude_m, double maximum_depth_m) const;
   std::string whyBlocked(Point2 target, const PlanningGrid::Constraints& constraints) const;
 
-  std::shared_ptr<const Chart> chart_;
+  std::shared_ptr<const Chart> mission_chart_;  // as loaded
+  std::shared_ptr<const Chart> chart_;          // with the Chart Room's obstacles
   Algorithm algorithm_;
   ParticlePlannerSettings particle_;
   VehicleLimits limits_;

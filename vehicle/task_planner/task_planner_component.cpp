@@ -3,6 +3,7 @@
 #include <chrono>
 #include <limits>
 
+#include "common/chart_setting.hpp"
 #include "task_planner.hpp"
 
 namespace starfish {
@@ -16,6 +17,8 @@ class TaskPlannerComponent final : public C2Component {
                        std::unique_ptr<TaskPlanner> planner)
       : C2Component(name, context), script_(std::move(script)), planner_(std::move(planner)) {
     subscribe(channel::kNavState, [this](const nav_state_t& m) { nav_ = m; });
+    subscribe(channel::kChartRoom, [this](const chart_room_t& m) { planner_->setObstacles(m); });
+    subscribe(channel::kReplanRequest, [this](const replan_request_t& m) { replan_ = m; });
   }
 
  protected:
@@ -23,21 +26,33 @@ class TaskPlannerComponent final : public C2Component {
     if (from == State::Standby && event == Event::Start) planned_ = false;
   }
   void run(TimeUs) override {
-    if (planned_) return;
-    planned_ = true;
-    plan(commandArgument());
+    if (!planned_) {
+      planned_ = true;
+      plan(commandArgument(), std::nullopt);
+    }
+    // A replan answers a request about the path it published last, once.
+    if (replan_ && replan_->path_revision == revision_ && replan_->mission == commandArgument()) {
+      event("replanning from x=" + std::to_string(static_cast<long>(replan_->x_m)) + " y=" +
+            std::to_string(static_cast<long>(replan_->y_m)) + ": " + replan_->reason);
+      plan(replan_->mission, *replan_);
+    }
+    replan_.reset();
   }
   // RESET forgets the vehicle's position and any plan in progress; revisions keep counting up
   // so that no two paths ever share one.
   void clear() override {
     nav_.reset();
+    replan_.reset();
     planned_ = false;
   }
 
  private:
-  void plan(int mission_number) {
+  // From the vehicle's position through the whole mission after a START; from the request's
+  // position through the rest of the mission for a replan.
+  void plan(int mission_number, const std::optional<replan_request_t>& replan) {
     plan_status_t status{};
     status.mission = static_cast<std::int16_t>(mission_number);
+    status.replan = replan.has_value();
     Diagnostics diagnostics;
     auto script = loadMissionScript(script_, diagnostics);
     const Mission* mission = script ? script->find(mission_number) : nullptr;
@@ -45,11 +60,14 @@ class TaskPlannerComponent final : public C2Component {
       status.reason = diagnostics.all().empty() ? "cannot read the mission script" : diagnostics.all().front().str();
     } else if (!mission) {
       status.reason = script_ + ": no mission number " + std::to_string(mission_number);
-    } else if (!nav_) {
+    } else if (!nav_ && !replan) {
       status.reason = "no vehicle position yet";
     } else {
       const auto start = std::chrono::steady_clock::now();
-      TaskPlanner::Plan plan = planner_->plan(*mission, nav_->position_m[0], nav_->position_m[1], nav_->position_m[2], ++revision_);
+      const double from[3] = {replan ? replan->x_m : nav_->position_m[0], replan ? replan->y_m : nav_->position_m[1],
+                              replan ? replan->z_m : nav_->position_m[2]};
+      const std::size_t first_leg = replan ? static_cast<std::size_t>(std::max<int>(replan->leg, 0)) : 0;
+      TaskPlanner::Plan plan = planner_->plan(*mission, from[0], from[1], from[2], ++revision_, first_leg);
       status.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
       status.ok = plan.ok;
       status.reason = plan.ok ? std::to_string(plan.path.count) + " waypoints, " +
@@ -63,13 +81,15 @@ class TaskPlannerComponent final : public C2Component {
       }
     }
     plan_out_.send(status);
-    event(status.ok ? "mission " + std::to_string(mission_number) + " planned: " + status.reason
-                    : "planning failed: " + status.reason);
+    const std::string what = replan ? "replanned" : "planned";
+    event(status.ok ? "mission " + std::to_string(mission_number) + " " + what + ": " + status.reason
+                    : (replan ? "replanning failed: " : "planning failed: ") + status.reason);
   }
 
   std::string script_;
   std::unique_ptr<TaskPlanner> planner_;
   std::optional<nav_state_t> nav_;
+  std::optional<replan_request_t> replan_;
   bool planned_ = false;
   int revision_ = 0;
   Output<mission_tasks_t> tasks_out_ = publishes(channel::kMissionTasks);
@@ -81,16 +101,7 @@ class TaskPlannerComponent final : public C2Component {
 
 std::unique_ptr<C2Component> makeTaskPlannerComponent(const std::string& name, ComponentContext& context,
                                                       const ComponentSettings& settings, const VehicleConfig& config) {
-  std::shared_ptr<const Chart> chart;
-  const double seabed_depth = settings.real(
-      {"seabed_depth", "m", 50, 0.5, 11000, "depth of the flat seabed planned over when no chart is given"});
-  const std::string chart_path = settings.path({"chart", "", "chart to plan over (docs/charts.md); none: flat seabed"});
-  if (!chart_path.empty()) {
-    Diagnostics d;
-    if (auto loaded = Chart::load(chart_path, d)) chart = std::make_shared<Chart>(std::move(*loaded));
-    for (const auto& item : d.all()) settings.invalid("chart: " + item.str());
-  }
-  if (!chart) chart = std::make_shared<Chart>(Chart::flat(seabed_depth));
+  const std::shared_ptr<const Chart> chart = knownChart(settings);
   const auto algorithm = parsePlannerAlgorithm(
       settings.choice({"planner", {"theta", "particle"}, "Lazy Theta* or the thesis's particle planner (eqs 3.4.1-3.4.3)"}));
   ParticlePlannerSettings particle;
