@@ -142,14 +142,17 @@ TEST_SUITE("test_chart_checker") {
     // {centre, radius, top bound, foot, highest lower beam edge that had an echo}
     ChartRoom room(Chart::flat(20, 500, 5));
     CHECK(room.mark({{100, 0}, 3, -12, -20, -16}));
-    CHECK_FALSE(room.mark({{100.5, 0}, 1, -11, -20, -15}));  // inside, a looser bound: nothing new
-    CHECK(room.mark({{100.5, 0}, 1, -13, -20, -15}));        // inside, a nearer fan's tighter bound
-    CHECK(room.obstacles()[0].top_z == -13);
-    CHECK(room.mark({{104, 0}, 2, -10, -20, -12}));  // an echo above the bound: taller, and wider
+    CHECK_FALSE(room.mark({{100.5, 0}, 1, -13, -20, -15}));  // inside it, within its bound: nothing new
+    CHECK(room.obstacles()[0].top_z == -12);
+    CHECK(room.mark({{103, 0}, 2.5, -10, -20, -11}));  // overlaps, and an echo from above the bound: taller
     REQUIRE(room.obstacles().size() == 1);
-    CHECK(room.obstacles()[0].radius == doctest::Approx(4.5));
-    CHECK(room.obstacles()[0].centre.x() == doctest::Approx(101.5));
+    CHECK(room.obstacles()[0].radius == doctest::Approx(4.25));
+    CHECK(room.obstacles()[0].centre.x() == doctest::Approx(101.25));
     CHECK(room.obstacles()[0].top_z == -10);
+    CHECK(room.mark({{109.5, 0}, 3, -10, -20, -12}));  // end to end: one circle round both would double the area
+    CHECK(room.obstacles().size() == 2);
+    room.forgetObstacles();
+    CHECK(room.mark({{100, 0}, 3, -12, -20, -16}));
     CHECK(room.mark({{200, 0}, 2, -10, -20, -12}));  // far away: a second one
     CHECK(room.obstacles().size() == 2);
   }
@@ -162,6 +165,9 @@ TEST_SUITE("test_chart_checker") {
     CHECK_FALSE(room.lowerTop(0, -11));  // a looser bound changes nothing
     CHECK(room.lowerTop(0, -17));        // below the highest echo: held there
     CHECK(room.obstacles()[0].top_z == -14);
+    // An echo from above the sweep's edge: taller than the sweep said, back to the echoes' bound.
+    CHECK(room.mark({{100, 0}, 1, -9, -20, -13}));
+    CHECK(room.obstacles()[0].top_z == -8);
   }
 }
 
@@ -259,7 +265,11 @@ TEST_SUITE("test_chart_checker") {
     CHECK(checker.onReport(clear));
     const double after = checker.room().obstacles()[0].top_z;
     CHECK(after < before);
+    // The fan's lower edge over the obstacle's near side, taken a degree of pitch higher and
+    // 3 deg and 0.5 m inside the fan (docs/obstacles.md).
     const double near_side = checker.room().obstacles()[0].centre.x() - 5 - checker.room().obstacles()[0].radius;
-    CHECK(after == doctest::Approx(std::max(-10 - near_side * std::tan(kBeamHeight / 2), -10 - 20 * std::tan(kBeamHeight / 2))));
+    const double degree = std::numbers::pi / 180;
+    const double edge = -10 + near_side * std::tan(std::asin(std::sin(degree) * std::cos(1.5 * degree)) - kBeamHeight / 2 + 3 * degree) + 0.5;
+    CHECK(after == doctest::Approx(std::max(edge, -10 - 20 * std::tan(kBeamHeight / 2))).epsilon(0.01));
   }
 }

@@ -156,7 +156,8 @@ TEST_SUITE("test_obstacle_detector") {
     ObstacleDetector d = detector();
     d.onNavState(nav(0, 10, 20));
     d.onScan(scan(0, {{0, 60}, {30, 60}}));
-    CHECK(d.report(0).reach_m == doctest::Approx(9.5 / std::sin(17.5 * kDeg)));  // 31.6 m: the surface
+    // 29.9 m: the surface, the fan's upper edge tilted up by the degree the pitch is known to
+    CHECK(d.report(0).reach_m == doctest::Approx(9.5 / std::sin(18.5 * kDeg)));
     d.onNavState(nav(kScanPeriod, 0.3, 20));
     d.onScan(scan(kScanPeriod, {{0, 60}}));
     const obstacle_report_t r = d.report(kScanPeriod);

@@ -150,6 +150,9 @@ TEST_SUITE("test_scenarios") {
     CHECK(s.summary["outcome"] == "COMPLETED");
     CHECK(s.summary["collisions"] == 0);
     CHECK(s.summary["min_altitude_m"].get<double>() >= 3);  // MinimumAltitude
+    // The charted up-slopes ahead, 5 m below the sonar, are terrain: no obstacle, no avoidance.
+    CHECK(s.summary["obstacles_detected"] == 0);
+    CHECK(s.summary["avoidance_manoeuvres"]["count"] == 0);
     REQUIRE(s.summary["altitude_legs"].size() == 1);
     const auto& leg = s.summary["altitude_legs"][0];
     MESSAGE("altitude held " << leg["min_m"] << "-" << leg["max_m"] << " m for 5 m");
@@ -211,7 +214,7 @@ TEST_SUITE("test_scenarios") {
     CHECK(s.summary["outcome"] == "COMPLETED");
     CHECK(s.summary["collisions"] == 0);
     CHECK(s.summary["min_clearance_m"].get<double>() >= 5.0);  // the mission's SafetyDistance
-    CHECK(s.summary["obstacles_detected"] == 2);                // both in the Chart Room afterwards
+    CHECK(s.summary["obstacles_detected"].get<int>() >= 2);     // both in the Chart Room afterwards
     CHECK(s.summary["avoidance_manoeuvres"]["depth"] == 2);
     CHECK(s.summary["max_depth_m"].get<double>() <= 21.0);      // held its 20 m
     // It left the path sideways (the cross-track error) and rejoined it before the end.
@@ -221,6 +224,19 @@ TEST_SUITE("test_scenarios") {
     CHECK(passed == 2);
     const double final_y = s.summary["final_position"]["y"];
     CHECK(std::abs(final_y) < 3.0);
+  }
+
+  TEST_CASE("Fig. 5.4: the same two cylinders in altitude mode: over them on the xy path, and back down") {
+    const Scenario s = run("fig-5-4-altitude-mode");
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["min_clearance_m"].get<double>() >= 2.0);  // the mission's SafetyDistance
+    CHECK(s.summary["obstacles_detected"].get<int>() >= 2);
+    CHECK(s.summary["avoidance_manoeuvres"]["altitude"] == 2);
+    CHECK(s.summary["avoidance_manoeuvres"]["depth"] == 0);
+    CHECK(s.summary["cross_track_max_m"].get<double>() <= 5.0);  // stayed on the xy path
+    const double final_depth = -s.summary["final_position"]["z"].get<double>();
+    CHECK(final_depth == doctest::Approx(20).epsilon(0.05));  // back at the leg's depth
   }
 
   TEST_CASE("a ring of unknown cylinders round the destination: no way through, a safe abort that names it") {

@@ -8,6 +8,11 @@ namespace starfish {
 namespace {
 
 constexpr std::size_t kMostThreats = 16;  // more than a path can sensibly be flown round at once
+constexpr double kSoftEdgeRad = 3 * std::numbers::pi / 180;  // a fan's lower edge is trusted this far inside it
+constexpr double kSoftEdgeM = 0.5;
+constexpr double kBeyondCentreM = 1.0;  // a sweep must be clear this far past the obstacle's centre
+constexpr double kMiddleShare = 0.5;
+constexpr double kWidestMarkM = 10;      // across one report's returns, one mark at most    // of an obstacle's angular width, the part a sweep must cover
 
 double wrapAngle(double a) { return std::remainder(a, 2 * std::numbers::pi); }
 
@@ -42,6 +47,12 @@ InflatedObstacle inflateMarked(const MarkedObstacle& o, double safety_distance, 
           o.bottom_z};
 }
 
+// A degree in steady flight; while the pitch changes, the navigation's may lag the scan by up to a
+// scan period.
+double ChartChecker::pitchUncertainty(const obstacle_report_t& r) const {
+  return ChartRoom::kPitchUncertaintyRad + std::abs(r.sonar_pitch_rad - last_pitch_rad_);
+}
+
 void ChartChecker::onScan(const sonar_scan_t& scan) {
   scans_.push_back(scan);
   while (scans_.size() > static_cast<std::size_t>(settings_.scans_kept)) scans_.pop_front();
@@ -53,6 +64,7 @@ bool ChartChecker::onReport(const obstacle_report_t& report) {
   if (scan == scans_.end() || !scan->valid) return false;
   bool changed = lowerBoundsSweptOver(report, *scan);
   for (const MarkedObstacle& o : unexplainedClusters(report, *scan)) changed = room_.mark(o) || changed;
+  last_pitch_rad_ = report.sonar_pitch_rad;
   return changed;
 }
 
@@ -60,12 +72,13 @@ bool ChartChecker::onReport(const obstacle_report_t& report) {
 std::vector<MarkedObstacle> ChartChecker::unexplainedClusters(const obstacle_report_t& r, const sonar_scan_t& scan) const {
   const Eigen::Vector3d origin(r.sonar_x_m, r.sonar_y_m, r.sonar_z_m);
   const double unexplained_beyond = 3 * settings_.range_noise_m + room_.chart().cell() + 1;
+  const double pitch_uncertainty = pitchUncertainty(r);
   std::vector<Echo> echoes;
   for (int i = 0; i < r.count; ++i) {
     const Eigen::Vector3d to = Eigen::Vector3d(r.x_m[i], r.y_m[i], r.z_m[i]) - origin;
     BeamReturn beam{origin, std::atan2(to.y(), to.x()), std::atan2(to.z(), to.head<2>().norm()), r.beam_height_rad,
                     r.range_m[i]};
-    if (room_.explainedByChart(beam, r.range_m[i] + unexplained_beyond, settings_.range_noise_m)) continue;
+    if (room_.explainedByChart(beam, r.range_m[i] + unexplained_beyond, settings_.range_noise_m, pitch_uncertainty)) continue;
     echoes.push_back({{r.x_m[i], r.y_m[i]}, r.range_m[i], r.beam_angle_rad[i], r.z_beam_bottom_m[i], r.z_beam_top_m[i]});
   }
   std::ranges::sort(echoes, {}, &Echo::beam_angle);
@@ -91,7 +104,8 @@ std::vector<MarkedObstacle> ChartChecker::unexplainedClusters(const obstacle_rep
     if (!cluster.empty()) {
       const Echo& last = cluster.back();
       const double gap = settings_.cluster_gap_m + std::max(e.range, last.range) * scan.beam_width_rad;
-      if ((e.xy - last.xy).norm() > gap) close();
+      // A wall is a chain of discs no wider than kWidestMarkM, not one circle over its span.
+      if ((e.xy - last.xy).norm() > gap || (e.xy - cluster.front().xy).norm() > kWidestMarkM) close();
     }
     cluster.push_back(e);
   }
@@ -99,13 +113,17 @@ std::vector<MarkedObstacle> ChartChecker::unexplainedClusters(const obstacle_rep
   return marks;
 }
 
-// A marked obstacle wholly inside the sonar's sector, with every beam across it clear to beyond
-// its far side, stood lower than those beams' lower edges wherever it is: its top is below the
-// lower edge over its near side, the highest of them (docs/obstacles.md, The top of an obstacle).
+// A marked obstacle whose middle (the central half of its width as the sonar sees it) is inside the
+// sonar's sector, with every beam across that middle clear over its whole height to beyond its
+// centre (an echo further on comes from its top, seen from above, or from beyond it; an echo from its
+// face would be nearer), stood lower than those beams' lower edges: its top is below the highest of
+// them over its near side (docs/obstacles.md, The top of an obstacle). Its flanks are not asked for:
+// the disc is grown by each echo's beam width, and a vehicle stopped to rise drifts in heading.
 bool ChartChecker::lowerBoundsSweptOver(const obstacle_report_t& r, const sonar_scan_t& scan) {
   if (scan.beam_count == 0) return false;
   const Eigen::Vector2d sonar(r.sonar_x_m, r.sonar_y_m);
   const double half_width = scan.beam_width_rad / 2, half_height = scan.beam_height_rad / 2;
+  const double pitch_uncertainty = pitchUncertainty(r);
   const double sector_lo = scan.beam_angle_rad.front() - half_width, sector_hi = scan.beam_angle_rad.back() + half_width;
   bool changed = false;
   for (std::size_t k = 0; k < room_.obstacles().size(); ++k) {
@@ -114,17 +132,20 @@ bool ChartChecker::lowerBoundsSweptOver(const obstacle_report_t& r, const sonar_
     const double distance = to.norm();
     if (distance <= o.radius) continue;
     const double bearing = wrapAngle(std::atan2(to.y(), to.x()) - r.sonar_heading_rad);
-    const double half_extent = std::asin(o.radius / distance);
+    const double half_extent = kMiddleShare * std::asin(o.radius / distance);
     if (bearing - half_extent < sector_lo || bearing + half_extent > sector_hi) continue;
     bool swept_clear = true;
     double highest_edge = -1e9;
     for (int b = 0; b < scan.beam_count && swept_clear; ++b) {
       const double angle = scan.beam_angle_rad[b];
       if (angle + half_width < bearing - half_extent || angle - half_width > bearing + half_extent) continue;
-      const double axis_elevation = std::asin(std::sin(r.sonar_pitch_rad) * std::cos(angle));
-      const double far_slant = (distance + o.radius) / std::cos(std::abs(axis_elevation) + half_height);
-      swept_clear = scan.range_m[b] > far_slant;
-      highest_edge = std::max(highest_edge, r.sonar_z_m + (distance - o.radius) * std::tan(axis_elevation - half_height));
+      // The lower edge is taken as high as the pitch's uncertainty allows, and softened (a real
+      // fan's edge is its -3 dB contour, not a line; the simulator samples the fan every 5 deg).
+      const double axis_elevation = std::asin(std::sin(r.sonar_pitch_rad + pitch_uncertainty) * std::cos(angle));
+      const double near_side = distance - o.radius;
+      swept_clear = scan.range_m[b] > distance / std::cos(std::abs(axis_elevation) + half_height) + kBeyondCentreM;
+      highest_edge = std::max(highest_edge, r.sonar_z_m + near_side * std::tan(axis_elevation - half_height + kSoftEdgeRad) +
+                                                kSoftEdgeM);
     }
     if (swept_clear && highest_edge > -1e9) changed = room_.lowerTop(k, highest_edge) || changed;
   }

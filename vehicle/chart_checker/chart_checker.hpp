@@ -43,10 +43,12 @@ class ChartChecker {
  private:
   std::vector<MarkedObstacle> unexplainedClusters(const obstacle_report_t& report, const sonar_scan_t& scan) const;
   bool lowerBoundsSweptOver(const obstacle_report_t& report, const sonar_scan_t& scan);
+  double pitchUncertainty(const obstacle_report_t& report) const;
 
   ChartRoom room_;
   CheckerSettings settings_;
   std::deque<sonar_scan_t> scans_;
+  double last_pitch_rad_ = 0;  // of the last report that could see
 };
 
 // The inflated obstacle of Algorithm 2 for a marked one: the square round its disc grown by

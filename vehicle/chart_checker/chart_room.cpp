@@ -8,10 +8,11 @@ namespace starfish {
 namespace {
 constexpr int kRaysPerFan = 15;  // rays across the beam's height, as the sonar model samples it
 constexpr double kMergeGapM = 1.0;  // marks closer than this are one obstacle
-constexpr double kPitchUncertaintyRad = 1 * std::numbers::pi / 180;  // of the navigation's pitch
 // A ray grazing the seabed flatter than this is taken at this angle: the tolerance stays finite.
 constexpr double kShallowestGrazingRad = 10 * std::numbers::pi / 180;
-constexpr double kBoundStepM = 0.05;  // a top bound lowered by less is not news for the bus
+constexpr double kBoundStepM = 0.05;
+constexpr double kMostAreaGrowth = 1.5;  // a merge may cover at most this much more area than the two
+constexpr double kLargestMergeM = 10;    // no merge grows a disc past this radius  // a top bound lowered by less is not news for the bus
 }  // namespace
 
 std::optional<ChartRoom::ChartedHit> ChartRoom::chartedHit(const BeamReturn& r, double max_range) const {
@@ -48,21 +49,33 @@ double ChartRoom::reliefAround(double x, double y) const {
   return deepest >= shallowest ? deepest - shallowest : 0.0;
 }
 
-bool ChartRoom::explainedByChart(const BeamReturn& r, double max_range, double range_noise) const {
+bool ChartRoom::explainedByChart(const BeamReturn& r, double max_range, double range_noise,
+                                 double pitch_uncertainty_rad) const {
   const auto hit = chartedHit(r, max_range);
   if (!hit) return false;
   const double grazing = std::max(hit->grazing, kShallowestGrazingRad);
   const double tolerance = 3 * range_noise + reliefAround(hit->point.x(), hit->point.y()) / std::sin(grazing) +
-                           hit->range * kPitchUncertaintyRad / std::tan(grazing);
+                           hit->range * pitch_uncertainty_rad / std::tan(grazing);
   return r.range >= hit->range - tolerance;
 }
 
+namespace {
+void settleTop(MarkedObstacle& o, double echo_top_z) { o.top_z = std::max(o.seen_top_z, std::min(echo_top_z, o.swept_top_z)); }
+}  // namespace
+
 bool ChartRoom::mark(const MarkedObstacle& o) {
-  for (MarkedObstacle& known : obstacles_) {
+  for (std::size_t k = 0; k < obstacles_.size(); ++k) {
+    MarkedObstacle& known = obstacles_[k];
     const double distance = (o.centre - known.centre).norm();
     if (distance - known.radius - o.radius > kMergeGapM) continue;
+    // The smallest circle round both, unless it is much larger than the two or grows past
+    // kLargestMergeM: then they stay two (an extended or curved obstacle is a chain of discs, not
+    // one circle over its whole span).
+    const double merged = std::max({known.radius, o.radius, (distance + known.radius + o.radius) / 2});
+    if (merged * merged > kMostAreaGrowth * (known.radius * known.radius + o.radius * o.radius) ||
+        (merged > kLargestMergeM && merged > std::max(known.radius, o.radius)))
+      continue;
     const MarkedObstacle before = known;
-    // The smallest circle round both, and the larger vertical extent.
     if (distance + known.radius <= o.radius) {
       known.centre = o.centre;
       known.radius = o.radius;
@@ -71,24 +84,32 @@ bool ChartRoom::mark(const MarkedObstacle& o) {
       known.centre += (o.centre - known.centre) / distance * (radius - known.radius);
       known.radius = radius;
     }
-    // Its top is taken to lie within every fan that had an echo from it (a seabed obstacle, thesis
-    // 3.5.3): the nearest fan's upper edge bounds it, unless an echo came from above the bound,
-    // which proves it taller (docs/obstacles.md, The top of an obstacle).
-    known.top_z = o.seen_top_z > known.top_z ? std::max(known.top_z, o.top_z) : std::min(known.top_z, o.top_z);
+    // An echo from above the bound proves the obstacle taller: the bound goes up to that beam's
+    // upper edge, and a sweep that said otherwise is forgotten. Echoes within it change nothing:
+    // a beam's upper edge rises with the vehicle, and chasing it would climb to the surface.
+    if (o.seen_top_z > known.top_z) {
+      echo_top_z_[k] = std::max(echo_top_z_[k], o.top_z);
+      known.swept_top_z = std::numeric_limits<double>::infinity();
+    }
+    known.swept_top_z = std::min(known.swept_top_z, o.swept_top_z);
     known.seen_top_z = std::max(known.seen_top_z, o.seen_top_z);
     known.bottom_z = std::min(known.bottom_z, o.bottom_z);
+    settleTop(known, echo_top_z_[k]);
     return known.radius != before.radius || known.top_z != before.top_z || known.bottom_z != before.bottom_z;
   }
   obstacles_.push_back(o);
+  echo_top_z_.push_back(o.top_z);
+  settleTop(obstacles_.back(), o.top_z);
   return true;
 }
 
 bool ChartRoom::lowerTop(std::size_t index, double bound) {
   MarkedObstacle& o = obstacles_.at(index);
-  const double lowered = std::max(std::min(o.top_z, bound), o.seen_top_z);
-  if (lowered > o.top_z - kBoundStepM) return false;
-  o.top_z = lowered;
-  return true;
+  if (bound > o.swept_top_z - kBoundStepM) return false;
+  const double before = o.top_z;
+  o.swept_top_z = bound;
+  settleTop(o, echo_top_z_[index]);
+  return o.top_z < before;
 }
 
 }  // namespace starfish

@@ -12,6 +12,7 @@
 namespace starfish {
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kPitchUncertaintyRad = 1 * std::numbers::pi / 180;  // of the navigation's pitch
 
 // The local (north, east, down) direction of a ray of the beam at `elevation` above its axis.
 Eigen::Vector3d rayDirection(const SonarPose& p, double beam_angle, double elevation) {
@@ -85,10 +86,19 @@ std::optional<std::string> ObstacleDetector::scanBlindness(const sonar_scan_t& s
 
 ObstacleDetector::ScanReturns ObstacleDetector::nearReturns(const sonar_scan_t& scan, const SonarPose& pose) const {
   ScanReturns kept{{}, scan.max_range_m};
+  // The pitch is known to a degree, and to less while it changes: the navigation's pitch may lag
+  // the scan by up to a scan period. The surface and seabed are taken at the nearer of both tilts.
+  const double pitch_uncertainty = kPitchUncertaintyRad + pitch_change_rad_;
+  SonarPose up = pose, down = pose;
+  up.pitch_rad += pitch_uncertainty;
+  down.pitch_rad -= pitch_uncertainty;
   for (int i = 0; i < scan.beam_count; ++i) {
-    const EchoLimits limits = echoLimits(pose, scan.beam_angle_rad[i], scan.beam_height_rad, settings_.boundary_margin_m,
-                                         settings_.seabed_slope);
-    const double reach = std::min(limits.surface_length_m, limits.seabed_length_m);
+    const auto limitsAt = [&](const SonarPose& tilted) {
+      return echoLimits(tilted, scan.beam_angle_rad[i], scan.beam_height_rad, settings_.boundary_margin_m,
+                        settings_.seabed_slope);
+    };
+    const EchoLimits a = limitsAt(up), b = limitsAt(down);
+    const double reach = std::min({a.surface_length_m, a.seabed_length_m, b.surface_length_m, b.seabed_length_m});
     kept.reach_m = std::min(kept.reach_m, reach);
     // Thesis 3.5.1: a return shorter than both S_Length and B_Length is an object, not a boundary.
     const double range = scan.range_m[i];
@@ -104,7 +114,10 @@ void ObstacleDetector::onScan(const sonar_scan_t& scan) {
   scan_blindness_ = scanBlindness(scan);
   if (scan_blindness_ || after_silence) tracks_.clear();  // either breaks every run of consecutive scans
   if (scan_blindness_) return;
+  const std::optional<double> previous_pitch = after_silence || !seen_before_ ? std::nullopt : std::optional(pose_.pitch_rad);
   pose_ = sonarPose(*nav_, settings_.sonar_forward_m);
+  seen_before_ = true;
+  pitch_change_rad_ = previous_pitch ? std::abs(pose_.pitch_rad - *previous_pitch) : 0.0;
   beam_height_rad_ = scan.beam_height_rad;
   const ScanReturns kept = nearReturns(scan, pose_);
   reach_m_ = kept.reach_m;

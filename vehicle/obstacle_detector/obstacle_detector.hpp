@@ -91,6 +91,8 @@ class ObstacleDetector {
   std::optional<std::string> scan_blindness_ = "no sonar scan yet";
   double reach_m_ = 0;  // of the last scan that could see
   SonarPose pose_;      // of the last scan that could see
+  bool seen_before_ = false;     // a scan could see since the last silence
+  double pitch_change_rad_ = 0;  // from the scan before it
   double beam_height_rad_ = 0;
   std::vector<Track> tracks_;
   std::vector<LocatedEcho> new_obstacles_;

@@ -13,6 +13,8 @@ namespace {
 constexpr double kMostDeviationRad = 0.75 * std::numbers::pi;  // a way round that turns back further is no way round
 constexpr double kOtherSideShare = 1.5;  // the side away from the obstacle is kept unless this much longer
 constexpr std::size_t kLargestGroup = 32;
+constexpr double kRisenM = 0.5;    // within this of the ceiling, a stopped climb goes on ahead
+constexpr double kBrakingM = 5.0;  // the hull's way after full astern from the top speed
 
 double bearingOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 Eigen::Vector2d starboardOf(const Eigen::Vector2d& direction) { return {-direction.y(), direction.x()}; }
@@ -50,7 +52,7 @@ std::optional<ObstacleAvoidance::Order> ObstacleAvoidance::begin(const Situation
   if (!s.threats) return std::nullopt;
   for (const Threat& threat : *s.threats) {
     if ((threat.entry - s.position).norm() > settings_.react_within_m) continue;
-    Manoeuvre m{s.mode, groupAround(threat.obstacle, threat.safety_distance, s), 0, threat.safety_distance};
+    Manoeuvre m{s.mode, groupAround(threat.obstacle, threat.safety_distance, s), 0, threat.safety_distance, false};
     // Abeam of it already, inside its SafetyDistance square but clear: nothing to begin.
     if (passed(s, m)) continue;
     const Eigen::Vector2d track = (s.segment_to - s.segment_from).normalized();
@@ -182,20 +184,29 @@ ObstacleAvoidance::Order ObstacleAvoidance::goOver(const Situation& s) {
   const double clearance = std::max(active_->safety, s.minimum_altitude);
   const double ceiling = -top - clearance;
   const std::string obstacle = "the obstacle at " + where(active_->group.front().centre);
-  if (ceiling < settings_.surface_clearance_m && nearest_edge < settings_.decide_within_m) {
+  // The top bound falls once a fan sweeps over the obstacle: only risen as far as allowed, and still
+  // without room over it, is going over given up.
+  const bool risen_to_limit = s.depth <= settings_.surface_clearance_m + kRisenM;
+  if (ceiling < settings_.surface_clearance_m && nearest_edge < settings_.decide_within_m && risen_to_limit) {
     const std::string reason = "cannot go over " + obstacle + ": its top may be " + formatRounded(std::max(-top, 0.0), 1) +
                                " m deep, and " + formatNumber(clearance) + " m above it is within " +
                                formatNumber(settings_.surface_clearance_m) + " m of the surface";
     return {Order::Kind::Blocked, {}, 0, reason};
   }
-  // Near it, a climb that the remaining distance cannot fit would meet it; stopped now, the hull
-  // coasts on short of it. Further out the top bound still falls as the fans near it.
+  // Inside its SafetyDistance and still too deep: going over has failed.
   const double rise = s.depth - std::max(ceiling, settings_.surface_clearance_m);
-  if (nearest_edge < settings_.decide_within_m && rise > std::max(nearest_edge, 0.0) * settings_.climb_slope + 1)
+  if (nearest_edge <= 0 && rise > 1)
     return {Order::Kind::Blocked, {}, 0,
-            "cannot climb over " + obstacle + " in time: " + formatRounded(rise, 1) + " m to rise in " +
-                formatRounded(std::max(nearest_edge, 0.0), 1) + " m"};
-  return {Order::Kind::HoldAbove, {}, std::max(ceiling, settings_.surface_clearance_m), {}};
+            "could not climb over " + obstacle + ": " + formatRounded(rise, 1) + " m too deep at its SafetyDistance"};
+  // A climb that the way left cannot fit: stop short of it and rise on the hull's buoyancy, while
+  // the fans, rising with it, sweep over the obstacle and lower its top bound.
+  // Climbing on ahead brings the fans near enough to sweep over the obstacle's top; stopped near
+  // it, the hull rises straight up.
+  if (nearest_edge < settings_.decide_within_m + kBrakingM && rise > kRisenM) active_->rising = true;
+  if (rise <= kRisenM) active_->rising = false;
+  Order order{Order::Kind::HoldAbove, {}, std::max(ceiling, settings_.surface_clearance_m), {}};
+  order.stop_to_rise = active_->rising;
+  return order;
 }
 
 // Depth mode: abeam of every obstacle of the group, with the line to the path's aim point clear

@@ -52,6 +52,7 @@ class ObstacleAvoidance {
     Eigen::Vector2d steer_to = Eigen::Vector2d::Zero();  // SteerTo: a point to head straight for
     double depth_ceiling = 0;                            // HoldAbove: hold no deeper than this, climbing at up to climb_pitch_rad
     std::string reason;                                  // Replan and Blocked: why, naming the obstacle
+    bool stop_to_rise = false;                           // HoldAbove: the climb does not fit the way left: brake, rise on buoyancy
   };
 
   explicit ObstacleAvoidance(AvoidanceSettings settings = {}) : settings_(settings) {}
@@ -73,6 +74,7 @@ class ObstacleAvoidance {
     std::vector<Disc> group;  // obstacles too close together to pass between
     int side;                 // +1: pass them to starboard of the vehicle's track, -1: to port
     double safety;
+    bool rising = false;      // altitude mode: stopped short of them, rising until above the ceiling
   };
   std::optional<Order> begin(const Situation& s);
   Order goRound(const Situation& s);

@@ -21,6 +21,10 @@ constexpr double kBatteryReserveFactor = 1.25; // energy home times this must be
 constexpr double kTurnAtTopSpeedRad = 0.5;     // 30 deg of bearing error: a turn
 constexpr double kCornerCutShare = 0.7;        // of WaypointRadius: the closest a turn may pass a mission point
 constexpr double kMissedByM = 2.0;             // an early turn that opens the distance this much has missed
+constexpr double kStoppedM_s = 0.1;            // through the water, ahead: stopped for the brake
+constexpr double kBrakePercent = 60;           // astern, to stop
+constexpr double kSurfacingRunM = 40;          // an abort surfaces driving ahead this far at most
+constexpr double kSurfacingClearM = 5;
 
 Eigen::Vector2d point(const mission_path_t& p, int i) {
   return {p.x_m[static_cast<std::size_t>(i)], p.y_m[static_cast<std::size_t>(i)]};
@@ -346,6 +350,22 @@ ActuatorCommand PathExecutor::hold(double dt, const VehicleEstimate& v, double d
   return cmd;
 }
 
+// A Chart Room obstacle within the surfacing run ahead (kSurfacingRunM), kept kSurfacingClearM off.
+bool PathExecutor::obstacleAhead(const VehicleEstimate& v) const {
+  const Eigen::Vector2d ahead(std::cos(v.heading), std::sin(v.heading));
+  return std::ranges::any_of(known_, [&](const KnownObstacle& o) {
+    const double along = std::clamp((o.centre - v.position).dot(ahead), 0.0, kSurfacingRunM);
+    return (v.position + along * ahead - o.centre).norm() < o.radius + kSurfacingClearM;
+  });
+}
+
+// Astern while there is way on, then stopped: the climb in place of altitude mode.
+double PathExecutor::brake(const VehicleEstimate& v) const {
+  const double ahead = v.water_velocity_valid ? v.water_velocity.dot(Eigen::Vector2d(std::cos(v.heading), std::sin(v.heading)))
+                                              : current_.waterSpeed();
+  return ahead > kStoppedM_s ? -kBrakePercent : 0.0;
+}
+
 void PathExecutor::watchProgress(TimeUs now, double distance) {
   if (distance < best_distance_ - kHeadwayM) {
     best_distance_ = distance;
@@ -409,6 +429,9 @@ ActuatorCommand PathExecutor::step(TimeUs now, double dt, const VehicleEstimate&
     depth_.max_pitch_rad = order.kind == Kind::HoldAbove ? settings_.avoidance.climb_pitch_rad : DepthController{}.max_pitch_rad;
     if (order.kind == Kind::Replan || order.kind == Kind::Blocked) {
       cmd = hold(dt, v, held);
+    } else if (order.stop_to_rise) {
+      cmd = hold(dt, v, held);
+      cmd.thrust_percent = brake(v);
     } else if (order.kind == Kind::SteerTo) {
       cmd = steer(dt, v, v.position, order.steer_to, held, speed);
     } else {
@@ -417,6 +440,8 @@ ActuatorCommand PathExecutor::step(TimeUs now, double dt, const VehicleEstimate&
     if (order.kind != Kind::FollowPath) progress_.behaviour = order.kind == Kind::Replan || order.kind == Kind::Blocked
                                                                   ? leg_progress_t::HOLDING
                                                                   : leg_progress_t::AVOIDING;
+    // Stopped to rise over an obstacle, or waiting for a new path, the vehicle is not failing to make headway.
+    if (order.stop_to_rise || order.kind == Kind::Replan) best_time_ = now;
     watchProgress(now, distance);
     if (progress_.no_progress && avoidance_.avoiding()) {
       // Blocked while going round: a new path, not the Captain's no-progress abort.
@@ -462,10 +487,11 @@ ActuatorCommand PathExecutor::stepAbort(TimeUs now, double dt, const VehicleEsti
   progress_.utime = now;
   done = false;
   ActuatorCommand cmd;
-  if (v.depth > kSurfaceDepthM && progress_.blocked) {
-    // Ahead is the obstacle: the positively buoyant hull rises on its own, thruster stopped.
+  if (v.depth > kSurfaceDepthM && (progress_.blocked || obstacleAhead(v))) {
+    // Ahead is an obstacle: the positively buoyant hull rises on its own, stopped.
     progress_.behaviour = leg_progress_t::SURFACING;
     cmd = hold(dt, v, 0.0);
+    cmd.thrust_percent = brake(v);
   } else if (v.depth > kSurfaceDepthM) {
     progress_.behaviour = leg_progress_t::SURFACING;
     cmd = steer(dt, v, v.position, v.position + 50 * Eigen::Vector2d(std::cos(v.heading), std::sin(v.heading)), 0.0,

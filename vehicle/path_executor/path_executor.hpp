@@ -112,6 +112,8 @@ class PathExecutor {
   ObstacleAvoidance::Order avoid(TimeUs now, const VehicleEstimate& v, const LegTask& leg, const Eigen::Vector2d& target,
                                  double depth);
   ActuatorCommand hold(double dt, const VehicleEstimate& v, double depth);
+  double brake(const VehicleEstimate& v) const;
+  bool obstacleAhead(const VehicleEstimate& v) const;
   void advance(TimeUs now);
   void watchProgress(TimeUs now, double distance);
 

@@ -58,6 +58,7 @@ TaskPlanner::TaskPlanner(std::shared_ptr<const Chart> chart, Algorithm algorithm
 
 void TaskPlanner::setObstacles(const chart_room_t& layer) {
   grids_.clear();
+  charted_obstacles_ = layer.count;
   if (layer.count == 0) {
     chart_ = mission_chart_;
     return;
@@ -140,6 +141,8 @@ TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, 
     }
     if (!planned.ok) {
       result.reason = where + ": " + (grid.blocked(to) ? whyBlocked(to, constraints) : planned.reason);
+      if (charted_obstacles_ > 0)
+        result.reason += " (the chart with the Chart Room's " + std::to_string(charted_obstacles_) + " obstacles)";
       return result;
     }
     // Depth changes linearly with distance along the leg (the vehicle's pitch limits the rate).

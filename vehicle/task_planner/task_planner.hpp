@@ -42,6 +42,7 @@ class TaskPlanner {
 
   std::shared_ptr<const Chart> mission_chart_;  // as loaded
   std::shared_ptr<const Chart> chart_;          // with the Chart Room's obstacles
+  int charted_obstacles_ = 0;
   Algorithm algorithm_;
   ParticlePlannerSettings particle_;
   VehicleLimits limits_;
