@@ -64,4 +64,19 @@ TEST_SUITE("test_shared_data") {
     MESSAGE("min altitude " << s.summary["min_altitude_m"] << " m");
     CHECK(s.summary["min_altitude_m"].get<double>() >= 1);
   }
+
+  // Issue 9: planned on a flat 20 m seabed, flown over the real survey, whose west side shoals
+  // above the 11 m path.
+  TEST_CASE("the Portsmouth survey flown on flat knowledge: no collision, MinimumAltitude kept, both modes") {
+    const std::string path = portsmouthChart();
+    REQUIRE_SHARED_FILE(path);
+    for (const char* name : {"portsmouth-shoaling-depth-mode", "portsmouth-shoaling-altitude-mode"}) {
+      CAPTURE(name);
+      const test::Scenario s = test::runScenario(name, " --world-chart " + path);
+      CHECK(s.summary["outcome"] == "COMPLETED");
+      CHECK(s.summary["collisions"] == 0);
+      MESSAGE("min altitude " << s.summary["min_altitude_m"] << " m");
+      CHECK(s.summary["min_altitude_m"].get<double>() >= 1 - 0.5);
+    }
+  }
 }

@@ -21,7 +21,6 @@ struct AvoidanceSettings {
   double decide_within_m = 10;    // going over is given up this near the inflated obstacle if it still cannot clear it
   double lookahead_m = 20;        // the path following's line-of-sight distance
   double climb_pitch_rad = 0.52;  // going over climbs at up to this pitch (30 deg, within the vehicle's limit)
-  double climb_slope = 0.4;       // rise over run the climb is counted on making (measured 0.45-0.5 at 30 deg)
 };
 
 // Thesis 3.5.3, ObstacleAvoidance: takes the vehicle past obstacles on its path that the chart did
