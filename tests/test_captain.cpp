@@ -129,6 +129,47 @@ TEST_SUITE("test_captain") {
     CHECK(late.captain.missionState().mode == +mission_state_t::SURFACED);
   }
 
+  TEST_CASE("obstacles: a blocked Path_Executor and a failed replan abort naming the obstacle; a replan goes on") {
+    Fixture blocked;
+    blocked.startAndPlan();
+    leg_progress_t p{};
+    p.blocked = true;
+    p.blocked_reason = "cannot go over the obstacle at x=100 y=1: its top may be 1.5 m deep";
+    blocked.captain.onProgress(p);
+    auto orders = blocked.captain.tick(kMicrosPerSecond);
+    CHECK(blocked.captain.missionState().mode == +mission_state_t::ABORTING);
+    CHECK(blocked.captain.missionState().cause == +mission_state_t::CAUSE_OBSTACLE);
+    CHECK(blocked.captain.missionState().reason == p.blocked_reason);
+    REQUIRE(orders.mission.size() == 1);
+    CHECK(orders.mission[0].abort_mode == +mission_state_t::ABORT_IMMEDIATE);
+
+    Fixture replanned;
+    replanned.startAndPlan();
+    plan_status_t again{};
+    again.mission = 1;
+    again.ok = true;
+    again.replan = true;
+    replanned.captain.onPlan(again, 2 * kMicrosPerSecond);
+    orders = replanned.captain.tick(2 * kMicrosPerSecond);
+    CHECK_FALSE(ordered(orders, "Path_Executor", Event::Start));  // it is flying: the new path is enough
+    CHECK(replanned.captain.missionState().mode == +mission_state_t::RUNNING);
+    replanned.captain.tick(599 * kMicrosPerSecond);  // the mission's clock did not restart
+    replanned.captain.tick(601 * kMicrosPerSecond);
+    CHECK(replanned.captain.missionState().cause == +mission_state_t::CAUSE_TIMEOUT);
+
+    Fixture no_way;
+    no_way.startAndPlan();
+    plan_status_t failed{};
+    failed.mission = 1;
+    failed.replan = true;
+    failed.reason = "leg 1 (x=450 y=0): no path";
+    no_way.captain.onPlan(failed, kMicrosPerSecond);
+    no_way.captain.tick(kMicrosPerSecond);
+    CHECK(no_way.captain.missionState().mode == +mission_state_t::ABORTING);
+    CHECK(no_way.captain.missionState().cause == +mission_state_t::CAUSE_OBSTACLE);
+    CHECK(no_way.captain.missionState().reason == "no way past the obstacle: leg 1 (x=450 y=0): no path");
+  }
+
   TEST_CASE("operator commands: CONTINUE is passed on, an abort carries its target, each id acts once") {
     Fixture f;
     f.startAndPlan();
