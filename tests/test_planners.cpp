@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 #include <random>
 
@@ -130,5 +132,42 @@ TEST_SUITE("test_planners") {
     const TaskPlanner::Plan refused = planner.plan(mission, 0, 0, 0, 8);
     CHECK_FALSE(refused.ok);
     CHECK(refused.reason == "leg 2 (x=450 y=0): target is in the forbidden zone 'reserve'");
+  }
+
+  TEST_CASE("the Task_Planner plans round the Chart Room's obstacles, over those deep enough, and replans from a leg") {
+    auto chart = std::make_shared<Chart>(Chart::flat(40, 1000, 5));
+    TaskPlanner planner(chart, TaskPlanner::Algorithm::ThetaStar, {}, VehicleLimits{});
+    Mission mission;
+    mission.number = 1;
+    mission.timeout_min = 10;
+    MissionParameters p{1.5, 2.5, 10, 50, 3};
+    mission.legs = {Leg{LegType::Steer, 50, 0, -10, {}, {}, p, {}, 1}, Leg{LegType::Steer, 400, 0, -10, {}, {}, p, {}, 2}};
+    CHECK(planner.plan(mission, 0, 0, 0, 1).length_m == doctest::Approx(400).epsilon(0.01));
+
+    chart_room_t room{};
+    room.count = 1;
+    room.x_m = {200};
+    room.y_m = {0};
+    room.radius_m = {8};
+    room.top_z_m = {-20};  // its top 20 m deep: a leg at 10 m with 3 m MinimumAltitude passes over
+    room.bottom_z_m = {-40};
+    planner.setObstacles(room);
+    CHECK(planner.plan(mission, 0, 0, 0, 2).length_m == doctest::Approx(400).epsilon(0.01));
+
+    room.top_z_m = {-12};  // now within MinimumAltitude of the leg: round it, SafetyDistance off
+    planner.setObstacles(room);
+    const TaskPlanner::Plan round = planner.plan(mission, 0, 0, 0, 3);
+    REQUIRE(round.ok);
+    CHECK(round.length_m > 401);
+    for (int i = 0; i + 1 < round.path.count; ++i) {
+      const Eigen::Vector2d a(round.path.x_m[i], round.path.y_m[i]), b(round.path.x_m[i + 1], round.path.y_m[i + 1]);
+      const double t = std::clamp((Eigen::Vector2d(200, 0) - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+      CHECK((a + t * (b - a) - Eigen::Vector2d(200, 0)).norm() >= 8 + 2.5);
+    }
+
+    const TaskPlanner::Plan replan = planner.plan(mission, 150, 30, -10, 4, 1);  // from beside it, leg 1 on
+    REQUIRE(replan.ok);
+    CHECK(replan.path.leg.front() == 1);
+    CHECK(replan.path.x_m.back() == 400);
   }
 }

@@ -4,7 +4,6 @@
 #include <cmath>
 #include <numbers>
 
-#include "charted_obstacles.hpp"
 #include "theta_star.hpp"
 
 namespace starfish {
@@ -56,17 +55,20 @@ TaskPlanner::TaskPlanner(std::shared_ptr<const Chart> chart, Algorithm algorithm
                          VehicleLimits limits)
     : mission_chart_(chart), chart_(std::move(chart)), algorithm_(algorithm), particle_(particle), limits_(limits) {}
 
+// Kept until the next plan: the layer changes at the sonar's rate while the vehicle closes in,
+// and charting it copies the whole grid.
 void TaskPlanner::setObstacles(const chart_room_t& layer) {
-  grids_.clear();
-  charted_obstacles_ = layer.count;
-  if (layer.count == 0) {
-    chart_ = mission_chart_;
-    return;
-  }
-  std::vector<ChartedObstacle> obstacles;
+  obstacles_.clear();
   for (int i = 0; i < layer.count; ++i)
-    obstacles.push_back({layer.x_m[i], layer.y_m[i], layer.radius_m[i], -layer.top_z_m[i]});
-  chart_ = std::make_shared<Chart>(withObstacles(*mission_chart_, obstacles));
+    obstacles_.push_back({layer.x_m[i], layer.y_m[i], layer.radius_m[i], -layer.top_z_m[i]});
+  obstacles_charted_ = false;
+}
+
+void TaskPlanner::chartObstacles() {
+  if (obstacles_charted_) return;
+  obstacles_charted_ = true;
+  grids_.clear();
+  chart_ = obstacles_.empty() ? mission_chart_ : std::make_shared<Chart>(withObstacles(*mission_chart_, obstacles_));
 }
 
 std::string TaskPlanner::whyBlocked(Point2 p, const PlanningGrid::Constraints& k) const {
@@ -98,6 +100,7 @@ const PlanningGrid& TaskPlanner::gridFor(const PlanningGrid::Constraints& k) {
 
 TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, double z, int revision,
                                     std::size_t first_leg) {
+  chartObstacles();
   Plan result;
   result.tasks.mission = static_cast<std::int16_t>(mission.number);
   result.tasks.timeout_s = mission.timeout_min * 60;
@@ -141,8 +144,8 @@ TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, 
     }
     if (!planned.ok) {
       result.reason = where + ": " + (grid.blocked(to) ? whyBlocked(to, constraints) : planned.reason);
-      if (charted_obstacles_ > 0)
-        result.reason += " (the chart with the Chart Room's " + std::to_string(charted_obstacles_) + " obstacles)";
+      if (!obstacles_.empty())
+        result.reason += " (the chart with the Chart Room's " + std::to_string(obstacles_.size()) + " obstacles)";
       return result;
     }
     // Depth changes linearly with distance along the leg (the vehicle's pitch limits the rate).

@@ -10,6 +10,7 @@
 #include "common/chart.hpp"
 #include "common/mission_script.hpp"
 #include "common/vehicle_config.hpp"
+#include "charted_obstacles.hpp"
 #include "particle_planner.hpp"
 
 namespace starfish {
@@ -37,12 +38,14 @@ class TaskPlanner {
 
  private:
   const PlanningGrid& gridFor(const PlanningGrid::Constraints& constraints);
+  void chartObstacles();
   double chartZ(Point2 p, double altitude_m, double maximum_depth_m) const;
   std::string whyBlocked(Point2 target, const PlanningGrid::Constraints& constraints) const;
 
   std::shared_ptr<const Chart> mission_chart_;  // as loaded
   std::shared_ptr<const Chart> chart_;          // with the Chart Room's obstacles
-  int charted_obstacles_ = 0;
+  std::vector<ChartedObstacle> obstacles_;      // the Chart Room's, as last heard
+  bool obstacles_charted_ = true;               // chart_ has them
   Algorithm algorithm_;
   ParticlePlannerSettings particle_;
   VehicleLimits limits_;
