@@ -1,0 +1,129 @@
+#pragma once
+#include <cmath>
+#include <limits>
+#include <optional>
+#include <queue>
+#include <vector>
+
+#include "planning_grid.hpp"
+
+namespace starfish {
+
+// The checks every grid planner makes before searching: both ends on the chart, the target
+// free; when the ends see each other the plan is the straight line. Returns the finished
+// result in those cases, nothing when a search is needed.
+std::optional<PlanResult> planWithoutSearch(const PlanningGrid& grid, Point2 from, Point2 to);
+
+// Best-first search over the free cells of a grid, 8-connected, where a diagonal step may not
+// cut the corner of a blocked cell: the loop A* and Lazy Theta* share. A cell is indexed
+// row * cols + col. The planner's policy supplies what differs:
+//   double heuristic(const GridSearch&, int cell)         estimate of the cost from cell to the goal
+//   void beforeClosing(GridSearch&, int cell)             may correct the cell's parent and cost
+//   Candidate candidate(const GridSearch&, int s, int nb) the parent and cost nb would get from s
+class GridSearch {
+ public:
+  struct Candidate {
+    int parent;
+    double cost;
+  };
+
+  explicit GridSearch(const PlanningGrid& grid);
+
+  template <class Policy>
+  bool run(int start, int goal, Policy& policy);
+
+  template <class Visit>
+  void forEachNeighbour(int cell, Visit&& visit) const;
+
+  int cellAt(Point2 p) const;
+  int row(int cell) const { return cell / cols_; }
+  int col(int cell) const { return cell % cols_; }
+  Point2 centre(int cell) const { return grid_.centre(row(cell), col(cell)); }
+  double cost(int cell) const { return state_.cost[cell]; }
+  int parent(int cell) const { return state_.parent[cell]; }
+  bool closed(int cell) const { return state_.closed[cell] != 0; }
+  void setParent(int cell, int parent, double cost) {
+    state_.parent[cell] = parent;
+    state_.cost[cell] = cost;
+  }
+  // The cells of the found path, start to goal, following the parents back from the goal.
+  std::vector<int> cells(int start, int goal) const;
+  // The path through the cells' centres, except that the first and last give way to the exact ends.
+  std::vector<Point2> points(const std::vector<int>& cells, Point2 from, Point2 to) const;
+
+ private:
+  struct Open {
+    double f;
+    int cell;
+    bool operator>(const Open& o) const { return f > o.f; }
+  };
+
+  struct State {
+    std::vector<double> cost;
+    std::vector<int> parent;
+    std::vector<std::uint8_t> closed;
+  };
+  // Reused between calls on one thread: a fresh megabyte-sized search state costs more in page
+  // faults than the search itself on open charts.
+  static State& resetThreadState(std::size_t cells);
+
+  const PlanningGrid& grid_;
+  int cols_;
+  State& state_;
+};
+
+template <class Visit>
+void GridSearch::forEachNeighbour(int cell, Visit&& visit) const {
+  const int r = row(cell), c = col(cell);
+  for (int dr = -1; dr <= 1; ++dr)
+    for (int dc = -1; dc <= 1; ++dc) {
+      if ((!dr && !dc) || grid_.blockedCell(r + dr, c + dc)) continue;
+      if (dr && dc && (grid_.blockedCell(r + dr, c) || grid_.blockedCell(r, c + dc))) continue;
+      visit((r + dr) * cols_ + c + dc);
+    }
+}
+
+template <class Policy>
+bool GridSearch::run(int start, int goal, Policy& policy) {
+  std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
+  setParent(start, start, 0);
+  open.push({policy.heuristic(*this, start), start});
+  while (!open.empty()) {
+    const int s = open.top().cell;
+    open.pop();
+    if (closed(s)) continue;
+    policy.beforeClosing(*this, s);
+    state_.closed[s] = 1;
+    if (s == goal) return true;
+    forEachNeighbour(s, [&](int nb) {
+      if (closed(nb)) return;
+      const Candidate c = policy.candidate(*this, s, nb);
+      if (c.cost < cost(nb)) {
+        setParent(nb, c.parent, c.cost);
+        open.push({c.cost + policy.heuristic(*this, nb), nb});
+      }
+    });
+  }
+  return false;
+}
+
+// Plans from `from` to `to`: the checks of planWithoutSearch, then a search with the policy that
+// make_policy(search, goal_cell) returns; corners(cells) keeps the cells, start to goal, that
+// become the path's points.
+template <class MakePolicy, class Corners>
+PlanResult planBySearch(const PlanningGrid& grid, Point2 from, Point2 to, MakePolicy&& make_policy, Corners&& corners) {
+  if (auto done = planWithoutSearch(grid, from, to)) return *done;
+  GridSearch search(grid);
+  const int start = search.cellAt(from), goal = search.cellAt(to);
+  auto policy = make_policy(search, goal);
+  PlanResult result;
+  if (!search.run(start, goal, policy)) {
+    result.reason = "no path: the target is cut off by land, shoals, unknown water or forbidden zones";
+    return result;
+  }
+  result.ok = true;
+  result.points = search.points(corners(search.cells(start, goal)), from, to);
+  return result;
+}
+
+}  // namespace starfish
