@@ -1,5 +1,9 @@
-// Path planners on three kinds of chart, 30 seeds each: success rate, median planning time, and
-// median path length against the Lazy Theta* any-angle baseline.
+// Path planners on three kinds of chart, 30 seeds each: success, median planning time over
+// several runs, median path length against the Lazy Theta* any-angle baseline, and Theta*'s time
+// against A* with line-of-sight shortcuts measured side by side.
+// Usage: planner_bench [--runs N]   (5 by default; PLANNER_BENCH_LENGTHS=1 prints every seed's
+// path lengths, PLANNER_BENCH_REASONS=1 every failure's reason, on stderr)
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -9,6 +13,7 @@
 
 #include "bench_support.hpp"
 #include "common/chart.hpp"
+#include "vehicle/task_planner/a_star.hpp"
 #include "vehicle/task_planner/particle_planner.hpp"
 #include "vehicle/task_planner/theta_star.hpp"
 
@@ -82,35 +87,85 @@ Problem shippedCoastal(const Chart& chart, std::uint64_t seed) {
   return {std::move(grid), from, to};
 }
 
-void report(const char* name, const std::function<Problem(std::uint64_t)>& make, int seeds) {
-  std::vector<double> theta_ms, particle_ms, particle_ratio;
-  int solvable = 0, particle_ok = 0;
-  for (int s = 1; s <= seeds; ++s) {
-    const Problem p = make(static_cast<std::uint64_t>(s));
-    PlanResult theta;
-    theta_ms.push_back(1000 * bench::wallSeconds([&] { theta = planThetaStar(p.grid, p.from, p.to); }));
-    if (!theta.ok) continue;
-    ++solvable;
-    PlanResult particle;
-    ParticlePlannerSettings settings;
-    settings.seed = static_cast<std::uint64_t>(s);
-    particle_ms.push_back(1000 * bench::wallSeconds([&] { particle = planParticles(p.grid, p.from, p.to, settings); }));
-    if (!particle.ok) {
-      if (std::getenv("PLANNER_BENCH_REASONS")) std::fprintf(stderr, "  %s seed %d: %s\n", name, s, particle.reason.c_str());
-      continue;
-    }
-    ++particle_ok;
-    particle_ratio.push_back(pathLength(particle.points) / pathLength(theta.points));
+struct Planner {
+  const char* name;
+  std::function<PlanResult(const Problem&, std::uint64_t seed)> plan;
+};
+
+// One planner's figures on one kind of chart: per run, the planning time of each seed; per
+// seed, the path length (the planners are deterministic, so the first run's).
+struct Figures {
+  std::vector<std::vector<double>> ms_by_run;
+  std::vector<double> length;  // NaN where it failed
+  int solved = 0;
+  std::vector<double> runMedians() const {
+    std::vector<double> medians;
+    for (const auto& ms : ms_by_run) medians.push_back(bench::median(ms));
+    return medians;
   }
-  std::printf("  %-34s Theta*: %2d/%d solvable, median %6.1f ms | particle: %3.0f%% success, median %6.1f ms, %s x Theta* length\n",
-              name, solvable, seeds, bench::median(theta_ms), solvable ? 100.0 * particle_ok / solvable : 0.0,
-              particle_ms.empty() ? 0.0 : bench::median(particle_ms),
-              particle_ratio.empty() ? "n/a" : std::to_string(bench::median(particle_ratio)).substr(0, 5).c_str());
+};
+
+std::string medianWithRange(const std::vector<double>& values, const char* format) {
+  char text[96];
+  const auto [low, high] = std::minmax_element(values.begin(), values.end());
+  std::snprintf(text, sizeof text, format, bench::median(values), *low, *high);
+  return text;
+}
+
+// Median of the planner's length over Theta*'s, over the seeds both solved.
+std::string lengthRatio(const Figures& planner, const Figures& theta) {
+  std::vector<double> ratios;
+  for (std::size_t s = 0; s < theta.length.size(); ++s)
+    if (std::isfinite(planner.length[s]) && std::isfinite(theta.length[s])) ratios.push_back(planner.length[s] / theta.length[s]);
+  if (ratios.empty()) return "n/a";
+  char text[16];
+  std::snprintf(text, sizeof text, "%.4f", bench::median(ratios));
+  return text;
+}
+
+// Every seed is planned `runs` times by each planner. The first two planners, Theta* and its
+// speed baseline, run back to back, in alternating order from seed to seed and run to run, so
+// the ratio of their medians within one run compares them under the same machine load.
+void report(const char* name, const std::function<Problem(std::uint64_t)>& make, const std::vector<Planner>& planners,
+            int seeds, int runs) {
+  std::vector<Figures> figures(planners.size());
+  for (auto& f : figures) f.ms_by_run.assign(runs, {});
+  const bool print_lengths = std::getenv("PLANNER_BENCH_LENGTHS") != nullptr;
+  for (int s = 1; s <= seeds; ++s) {
+    const Problem problem = make(static_cast<std::uint64_t>(s));
+    for (int run = 0; run < runs; ++run) {
+      for (std::size_t k = 0; k < planners.size(); ++k) {
+        const std::size_t i = k < 2 && (s + run) % 2 ? 1 - k : k;
+        PlanResult plan;
+        figures[i].ms_by_run[run].push_back(1000 * bench::wallSeconds([&] { plan = planners[i].plan(problem, s); }));
+        if (run > 0) continue;
+        figures[i].length.push_back(plan.ok ? pathLength(plan.points) : std::nan(""));
+        figures[i].solved += plan.ok;
+        if (!plan.ok && std::getenv("PLANNER_BENCH_REASONS"))
+          std::fprintf(stderr, "  %s seed %d, %s: %s\n", name, s, planners[i].name, plan.reason.c_str());
+      }
+    }
+    if (print_lengths) {
+      std::fprintf(stderr, "  %s seed %d lengths:", name, s);
+      for (std::size_t i = 0; i < planners.size(); ++i) std::fprintf(stderr, " %s %.6f", planners[i].name, figures[i].length.back());
+      std::fprintf(stderr, "\n");
+    }
+  }
+  std::printf("  %s\n", name);
+  for (std::size_t i = 0; i < planners.size(); ++i)
+    std::printf("    %-10s %2d/%d solved, median %s ms, %s x Theta* length\n", planners[i].name, figures[i].solved, seeds,
+                medianWithRange(figures[i].runMedians(), "%7.3f [%.3f-%.3f]").c_str(), lengthRatio(figures[i], figures[0]).c_str());
+  std::vector<double> time_ratios;
+  const std::vector<double> theta = figures[0].runMedians(), baseline = figures[1].runMedians();
+  for (int run = 0; run < runs; ++run) time_ratios.push_back(theta[run] / baseline[run]);
+  std::printf("    time %s / %s within each run: %s\n", planners[0].name, planners[1].name,
+              medianWithRange(time_ratios, "%.3f [%.3f-%.3f]").c_str());
 }
 
 }  // namespace
 
-int main() {
+int main(int argc, char** argv) {
+  const int runs = argc > 2 && std::string(argv[1]) == "--runs" ? std::max(1, std::atoi(argv[2])) : 5;
   bench::pinToOneCore();
   Diagnostics d;
   auto coastal = Chart::load(STARFISH_SOURCE_DIR "/missions/charts/coastal-2km.grid", d);
@@ -118,10 +173,19 @@ int main() {
     for (const auto& item : d.all()) std::fprintf(stderr, "%s\n", item.str().c_str());
     return 1;
   }
-  std::printf("path planners, 30 seeds per chart, 1 core (Theta* is the any-angle baseline)\n");
-  report("shipped coastal-2km chart", [&](std::uint64_t s) { return shippedCoastal(*coastal, s); }, 30);
-  report("1000x1000 cells, 25% random discs", randomDiscs, 30);
-  report("coast with two narrow gaps", twoGaps, 30);
+  const std::vector<Planner> planners{
+      {"Theta*", [](const Problem& p, std::uint64_t) { return planThetaStar(p.grid, p.from, p.to); }},
+      {"A*+LOS", [](const Problem& p, std::uint64_t) { return planAStarWithShortcut(p.grid, p.from, p.to); }},
+      {"particle", [](const Problem& p, std::uint64_t seed) {
+         ParticlePlannerSettings settings;
+         settings.seed = seed;
+         return planParticles(p.grid, p.from, p.to, settings);
+       }}};
+  std::printf("path planners, 30 seeds per chart, %d runs, 1 core; times are the median over the seeds, then the median\n"
+              "and [range] of the runs; Theta* (Lazy Theta*, the default) is the length baseline\n", runs);
+  report("shipped coastal-2km chart", [&](std::uint64_t s) { return shippedCoastal(*coastal, s); }, planners, 30, runs);
+  report("1000x1000 cells, 25% random discs", randomDiscs, planners, 30, runs);
+  report("coast with two narrow gaps", twoGaps, planners, 30, runs);
   std::printf("  peak memory: %.1f MiB\n", bench::peakMemoryMiB());
   return 0;
 }

@@ -19,7 +19,7 @@ starfish_add_component(starfish_path_executor vehicle/path_executor
   path_executor/station_keeping.cpp path_executor/wheel_over.cpp
   LINKS Eigen3::Eigen)
 starfish_add_component(starfish_task_planner vehicle/task_planner
-  task_planner/grid_search.cpp task_planner/particle_planner.cpp task_planner/planning_grid.cpp
+  task_planner/a_star.cpp task_planner/grid_search.cpp task_planner/particle_planner.cpp task_planner/planning_grid.cpp
   task_planner/task_planner.cpp task_planner/task_planner_component.cpp task_planner/theta_star.cpp)
 
 set(STARFISH_VEHICLE_COMPONENTS
