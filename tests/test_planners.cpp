@@ -19,6 +19,21 @@ PlanningGrid wallWithGap() {
   return PlanningGrid(100, 100, 2.0, 0, 0, cells);
 }
 
+// 200 x 200 cells of 2 m, a tenth covered by discs of 1 to 12 cells' radius: open water of
+// every width between them.
+PlanningGrid scatteredDiscs(unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> where(0, 200), size(1, 12);
+  std::vector<std::uint8_t> cells(200 * 200, 0);
+  for (int disc = 0; disc < 60; ++disc) {
+    const double cx = where(rng), cy = where(rng), radius = size(rng);
+    for (int r = 0; r < 200; ++r)
+      for (int c = 0; c < 200; ++c)
+        if ((r - cx) * (r - cx) + (c - cy) * (c - cy) <= radius * radius) cells[static_cast<std::size_t>(r) * 200 + c] = 1;
+  }
+  return PlanningGrid(200, 200, 2.0, 0, 0, cells);
+}
+
 bool pathClear(const PlanningGrid& grid, const std::vector<Point2>& points) {
   for (std::size_t i = 1; i < points.size(); ++i)
     if (!grid.lineClear(points[i - 1], points[i])) return false;
@@ -57,6 +72,25 @@ TEST_SUITE("test_planners") {
     }
     CHECK_FALSE(grid.lineClearCells(47, 84, 48, 85));  // diagonally past the wall's corner cell
     CHECK(grid.lineClearCells(47, 85, 52, 90));
+  }
+
+  TEST_CASE("line of sight between cell centres leaps across open water without missing a blocked cell") {
+    const PlanningGrid grid = scatteredDiscs(7);
+    std::mt19937 rng(11);
+    std::uniform_int_distribution<int> cell(0, 199);
+    int clear = 0;
+    for (int i = 0; i < 40000; ++i) {
+      const int r0 = cell(rng), c0 = cell(rng), r1 = cell(rng), c1 = cell(rng);
+      CAPTURE(r0);
+      CAPTURE(c0);
+      CAPTURE(r1);
+      CAPTURE(c1);
+      const bool expected = grid.lineClear(grid.centre(r0, c0), grid.centre(r1, c1));
+      REQUIRE(grid.lineClearCells(r0, c0, r1, c1) == expected);
+      REQUIRE(grid.lineClearCells(r1, c1, r0, c0) == expected);
+      clear += expected;
+    }
+    CHECK(clear > 1000);  // enough clear lines, through open water of every width, to test the leaps
   }
 
   TEST_CASE("a target behind a closed wall or on a blocked cell has no path, with a reason") {

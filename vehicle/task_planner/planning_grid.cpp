@@ -1,57 +1,91 @@
 #include "planning_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
 namespace starfish {
 
+namespace {
+
+// Cells are points at their centres; a free centre closer than the radius to a blocked one is blocked.
+void inflate(std::vector<std::uint8_t>& blocked, int rows, int cols, double cell, double radius_m) {
+  const int reach = static_cast<int>(std::floor(radius_m / cell));
+  if (reach <= 0) return;
+  std::vector<std::pair<int, int>> disc;
+  for (int dr = -reach; dr <= reach; ++dr)
+    for (int dc = -reach; dc <= reach; ++dc)
+      if ((dr * dr + dc * dc) * cell * cell <= radius_m * radius_m && (dr || dc)) disc.emplace_back(dr, dc);
+  auto blockedAt = [&](int r, int c) {
+    return r < 0 || c < 0 || r >= rows || c >= cols || blocked[static_cast<std::size_t>(r) * cols + c];
+  };
+  std::vector<std::uint8_t> grown = blocked;
+  for (int r = 0; r < rows; ++r) {
+    for (int c = 0; c < cols; ++c) {
+      if (!blocked[static_cast<std::size_t>(r) * cols + c]) continue;
+      // Interior cells grow nothing new; only cells with a free neighbour need the disc.
+      bool edge = false;
+      for (int dr = -1; dr <= 1 && !edge; ++dr)
+        for (int dc = -1; dc <= 1 && !edge; ++dc) edge = !blockedAt(r + dr, c + dc);
+      if (!edge) continue;
+      for (const auto& [dr, dc] : disc) {
+        const int rr = r + dr, cc = c + dc;
+        if (rr >= 0 && cc >= 0 && rr < rows && cc < cols) grown[static_cast<std::size_t>(rr) * cols + cc] = 1;
+      }
+    }
+  }
+  blocked.swap(grown);
+}
+
+}  // namespace
+
 PlanningGrid::PlanningGrid(const Chart& chart, Constraints k)
-    : rows_(chart.rows()), cols_(chart.cols()), cell_(chart.cell()), origin_x_(chart.originX()), origin_y_(chart.originY()),
-      blocked_(static_cast<std::size_t>(rows_) * cols_, 0) {
+    : rows_(chart.rows()), cols_(chart.cols()), cell_(chart.cell()), origin_x_(chart.originX()), origin_y_(chart.originY()) {
+  std::vector<std::uint8_t> blocked(static_cast<std::size_t>(rows_) * cols_, 0);
   const double needed = k.depth_m + k.minimum_altitude_m;
   for (int r = 0; r < rows_; ++r) {
     for (int c = 0; c < cols_; ++c) {
       const double depth = chart.cellDepth(r, c);
       const Point2 p = centre(r, c);
       const bool bad = !std::isfinite(depth) || depth < needed || chart.inForbiddenZone(p.x, p.y);
-      blocked_[static_cast<std::size_t>(r) * cols_ + c] = bad ? 1 : 0;
+      blocked[static_cast<std::size_t>(r) * cols_ + c] = bad ? 1 : 0;
     }
   }
-  inflate(k.safety_distance_m);
+  inflate(blocked, rows_, cols_, cell_, k.safety_distance_m);
+  measureClearance(blocked);
 }
 
 PlanningGrid::PlanningGrid(int rows, int cols, double cell, double origin_x, double origin_y, std::vector<std::uint8_t> cells)
-    : rows_(rows), cols_(cols), cell_(cell), origin_x_(origin_x), origin_y_(origin_y), blocked_(std::move(cells)) {}
+    : rows_(rows), cols_(cols), cell_(cell), origin_x_(origin_x), origin_y_(origin_y) {
+  measureClearance(cells);
+}
 
-void PlanningGrid::inflate(double radius_m) {
-  // Cells are points at their centres; a free centre closer than the radius to a blocked one is blocked.
-  const int reach = static_cast<int>(std::floor(radius_m / cell_));
-  if (reach <= 0) return;
-  std::vector<std::pair<int, int>> disc;
-  for (int dr = -reach; dr <= reach; ++dr)
-    for (int dc = -reach; dc <= reach; ++dc)
-      if ((dr * dr + dc * dc) * cell_ * cell_ <= radius_m * radius_m && (dr || dc)) disc.emplace_back(dr, dc);
-  std::vector<std::uint8_t> grown = blocked_;
-  for (int r = 0; r < rows_; ++r) {
+// The two-pass chamfer transform with unit steps to all eight neighbours, exact for the
+// chessboard metric; beyond the edge counts as blocked.
+void PlanningGrid::measureClearance(const std::vector<std::uint8_t>& blocked) {
+  clearance_.assign(blocked.size(), 0);
+  auto at = [&](int r, int c) -> int {
+    return r < 0 || c < 0 || r >= rows_ || c >= cols_ ? 0 : clearance_[static_cast<std::size_t>(r) * cols_ + c];
+  };
+  for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < cols_; ++c) {
-      if (!blocked_[static_cast<std::size_t>(r) * cols_ + c]) continue;
-      // Interior cells grow nothing new; only cells with a free neighbour need the disc.
-      bool edge = false;
-      for (int dr = -1; dr <= 1 && !edge; ++dr)
-        for (int dc = -1; dc <= 1 && !edge; ++dc) edge = !blockedCell(r + dr, c + dc);
-      if (!edge) continue;
-      for (const auto& [dr, dc] : disc) {
-        const int rr = r + dr, cc = c + dc;
-        if (rr >= 0 && cc >= 0 && rr < rows_ && cc < cols_) grown[static_cast<std::size_t>(rr) * cols_ + cc] = 1;
-      }
+      const std::size_t i = static_cast<std::size_t>(r) * cols_ + c;
+      if (blocked[i]) continue;
+      const int nearest = std::min({at(r - 1, c - 1), at(r - 1, c), at(r - 1, c + 1), at(r, c - 1)});
+      clearance_[i] = static_cast<std::uint8_t>(std::min(nearest + 1, 255));
     }
-  }
-  blocked_.swap(grown);
+  for (int r = rows_ - 1; r >= 0; --r)
+    for (int c = cols_ - 1; c >= 0; --c) {
+      const std::size_t i = static_cast<std::size_t>(r) * cols_ + c;
+      if (!clearance_[i]) continue;
+      const int nearest = std::min({at(r + 1, c + 1), at(r + 1, c), at(r + 1, c - 1), at(r, c + 1)});
+      clearance_[i] = static_cast<std::uint8_t>(std::min<int>(clearance_[i], nearest + 1));
+    }
 }
 
 bool PlanningGrid::blockedCell(int row, int col) const {
   if (row < 0 || col < 0 || row >= rows_ || col >= cols_) return true;
-  return blocked_[static_cast<std::size_t>(row) * cols_ + col] != 0;
+  return clearance_[static_cast<std::size_t>(row) * cols_ + col] == 0;
 }
 
 bool PlanningGrid::toCell(Point2 p, int& row, int& col) const {
@@ -81,12 +115,12 @@ bool PlanningGrid::lineClear(Point2 a, Point2 b) const {
   const double dt_u = si ? 1 / std::abs(du) : kNever, dt_v = sj ? 1 / std::abs(dv) : kNever;
   if (blockedCell(i_end, j_end)) return false;
   // Both ends are inside the grid, so is every cell between them: index the cells directly.
-  const std::uint8_t* cells = blocked_.data();
+  const std::uint8_t* clearance = clearance_.data();
   std::size_t index = static_cast<std::size_t>(i) * cols_ + j;
   const std::ptrdiff_t step_i = si * static_cast<std::ptrdiff_t>(cols_), step_j = sj;
   for (int steps = std::abs(i_end - i) + std::abs(j_end - j); steps > 0; --steps) {
     if (steps >= 2 && std::abs(t_u - t_v) < 1e-9) {
-      if (cells[index + step_i] || cells[index + step_j]) return false;
+      if (!clearance[index + step_i] || !clearance[index + step_j]) return false;
       index += step_i + step_j;
       t_u += dt_u, t_v += dt_v;
       --steps;
@@ -97,34 +131,71 @@ bool PlanningGrid::lineClear(Point2 a, Point2 b) const {
       index += step_j;
       t_v += dt_v;
     }
-    if (cells[index]) return false;
+    if (!clearance[index]) return false;
   }
   return true;
 }
 
+namespace {
+
+// How many of an axis's `count` boundary crossings come no later than the n-th (n >= 1) of the
+// other axis's `other` crossings, between cell centres: crossing i of the first falls at
+// t = (2i+1)/(2 count), the n-th of the other at t = (2n-1)/(2 other); a tie is a corner,
+// crossed by both at once.
+long crossingsUpTo(long n, long other, long count) {
+  const long limit = (2 * n - 1) * count;
+  return limit < other ? 0 : std::min(count, (limit - other) / (2 * other) + 1);
+}
+
+// A leap is a division; below this clearance single steps are cheaper.
+constexpr int kLeapClearance = 4;
+
+}  // namespace
+
 // Between cell centres the boundary crossings fall at t = (2k+1)/(2|dr|) for rows and
-// (2m+1)/(2|dc|) for columns: comparing (2k+1)|dc| with (2m+1)|dr| orders them exactly.
+// (2m+1)/(2|dc|) for columns: comparing (2k+1)|dc| with (2m+1)|dr| orders them exactly, and a
+// tie is a corner. Past the last crossing of one axis its next value exceeds all the other's.
+// A cell of clearance d promises a free square reaching d-1 cells each way. Over d-2 crossings
+// of the major axis the line crosses at most d-1 of the minor one, so it cannot leave that
+// square: the walk leaps straight to the state after those crossings.
 bool PlanningGrid::lineClearCells(int r0, int c0, int r1, int c1) const {
   if (blockedCell(r0, c0) || blockedCell(r1, c1)) return false;
-  const int adr = std::abs(r1 - r0), adc = std::abs(c1 - c0);
+  const long adr = std::abs(r1 - r0), adc = std::abs(c1 - c0);
   const std::ptrdiff_t step_r = (r1 > r0 ? 1 : -1) * static_cast<std::ptrdiff_t>(cols_), step_c = c1 > c0 ? 1 : -1;
-  const std::uint8_t* cells = blocked_.data();
+  const std::uint8_t* clearance = clearance_.data();
   std::size_t index = static_cast<std::size_t>(r0) * cols_ + c0;
-  long k = 0, m = 0;
+  long k = 0, m = 0;                         // row and column crossings made
+  long row_crossing = adc, col_crossing = adr;  // (2k+1)|dc| and (2m+1)|dr|
   while (k < adr || m < adc) {
-    const long row_crossing = (2 * k + 1) * adc, col_crossing = (2 * m + 1) * adr;
-    if (k < adr && m < adc && row_crossing == col_crossing) {
-      if (cells[index + step_r] || cells[index + step_c]) return false;
+    if (const int d = clearance[index]; d >= kLeapClearance) {
+      long to_k = k, to_m = m;
+      if (adr >= adc) {
+        to_k = std::min(k + d - 2, adr);
+        to_m = crossingsUpTo(to_k, adr, adc);
+      } else {
+        to_m = std::min(m + d - 2, adc);
+        to_k = crossingsUpTo(to_m, adc, adr);
+      }
+      index += (to_k - k) * step_r + (to_m - m) * step_c;
+      k = to_k, m = to_m;
+      row_crossing = (2 * k + 1) * adc, col_crossing = (2 * m + 1) * adr;
+      continue;
+    }
+    if (row_crossing == col_crossing) {
+      if (!clearance[index + step_r] || !clearance[index + step_c]) return false;
       index += step_r + step_c;
       ++k, ++m;
-    } else if (m >= adc || (k < adr && row_crossing < col_crossing)) {
+      row_crossing += 2 * adc, col_crossing += 2 * adr;
+    } else if (row_crossing < col_crossing) {
       index += step_r;
       ++k;
+      row_crossing += 2 * adc;
     } else {
       index += step_c;
       ++m;
+      col_crossing += 2 * adr;
     }
-    if (cells[index]) return false;
+    if (!clearance[index]) return false;
   }
   return true;
 }

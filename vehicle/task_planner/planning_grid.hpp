@@ -33,11 +33,14 @@ class PlanningGrid {
   bool toCell(Point2 p, int& row, int& col) const;
 
  private:
-  void inflate(double radius_m);
+  void measureClearance(const std::vector<std::uint8_t>& blocked);
 
   int rows_ = 0, cols_ = 0;
   double cell_ = 1, origin_x_ = 0, origin_y_ = 0;
-  std::vector<std::uint8_t> blocked_;
+  // Per cell, the chessboard distance in cells to the nearest blocked cell or to beyond the
+  // chart's edge, at most 255: 0 for a blocked cell, 1 for a free one touching a blocked one.
+  // Line of sight leaps across the free square of cells it promises.
+  std::vector<std::uint8_t> clearance_;
 };
 
 // A planner finds a collision-free polyline from `from` to `to` on the grid, or says why not.
