@@ -10,19 +10,18 @@ namespace {
 
 // Grid steps cost their length; the heuristic is the exact cost over an empty grid.
 struct OctileAStar {
-  double cell_m;
-  int goal_row, goal_col;
+  GridCell goal;
 
-  double octile(int rows, int cols) const {
-    const int straight = std::abs(rows), diagonal = std::abs(cols);
-    return cell_m * (std::max(straight, diagonal) + (std::numbers::sqrt2 - 1) * std::min(straight, diagonal));
+  double heuristic(GridCell cell) const {
+    const int rows = std::abs(cell.row - goal.row), cols = std::abs(cell.col - goal.col);
+    return std::max(rows, cols) + (std::numbers::sqrt2 - 1) * std::min(rows, cols);
   }
-  double heuristic(const GridSearch& search, int cell) const {
-    return octile(search.row(cell) - goal_row, search.col(cell) - goal_col);
-  }
-  void beforeClosing(GridSearch&, int) const {}
-  GridSearch::Candidate candidate(const GridSearch& search, int s, int nb) const {
-    return {s, search.cost(s) + octile(search.row(nb) - search.row(s), search.col(nb) - search.col(s))};
+  void beforeClosing(GridSearch&, GridCell) const {}
+  auto relaxFrom(const GridSearch& search, GridCell s) const {
+    const double cost = search.cost(s.index);
+    return [s, cost](GridCell nb) {
+      return GridSearch::Candidate{s.index, cost + (nb.row != s.row && nb.col != s.col ? std::numbers::sqrt2 : 1.0)};
+    };
   }
 };
 
@@ -42,8 +41,7 @@ std::vector<int> pullString(const PlanningGrid& grid, const std::vector<int>& ce
 
 PlanResult planAStarWithShortcut(const PlanningGrid& grid, Point2 from, Point2 to) {
   return planBySearch(
-      grid, from, to,
-      [&](const GridSearch& search, int goal) { return OctileAStar{grid.cell(), search.row(goal), search.col(goal)}; },
+      grid, from, to, [](GridCell goal) { return OctileAStar{goal}; },
       [&](const std::vector<int>& cells) { return pullString(grid, cells); });
 }
 

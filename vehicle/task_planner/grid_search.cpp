@@ -32,10 +32,10 @@ GridSearch::State& GridSearch::resetThreadState(std::size_t cells) {
 GridSearch::GridSearch(const PlanningGrid& grid)
     : grid_(grid), cols_(grid.cols()), state_(resetThreadState(static_cast<std::size_t>(grid.rows()) * grid.cols())) {}
 
-int GridSearch::cellAt(Point2 p) const {
+GridCell GridSearch::cellAt(Point2 p) const {
   int row = 0, col = 0;
   grid_.toCell(p, row, col);
-  return row * cols_ + col;
+  return {row * cols_ + col, row, col};
 }
 
 std::vector<int> GridSearch::cells(int start, int goal) const {
@@ -46,7 +46,7 @@ std::vector<int> GridSearch::cells(int start, int goal) const {
 
 std::vector<Point2> GridSearch::points(const std::vector<int>& cells, Point2 from, Point2 to) const {
   std::vector<Point2> points{from};
-  for (std::size_t i = 1; i + 1 < cells.size(); ++i) points.push_back(centre(cells[i]));
+  for (std::size_t i = 1; i + 1 < cells.size(); ++i) points.push_back(grid_.centre(cells[i] / cols_, cells[i] % cols_));
   points.push_back(to);
   return points;
 }

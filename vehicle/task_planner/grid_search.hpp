@@ -14,12 +14,18 @@ namespace starfish {
 // result in those cases, nothing when a search is needed.
 std::optional<PlanResult> planWithoutSearch(const PlanningGrid& grid, Point2 from, Point2 to);
 
+// A cell of the grid, with its index row * cols + col.
+struct GridCell {
+  int index, row, col;
+};
+
 // Best-first search over the free cells of a grid, 8-connected, where a diagonal step may not
-// cut the corner of a blocked cell: the loop A* and Lazy Theta* share. A cell is indexed
-// row * cols + col. The planner's policy supplies what differs:
-//   double heuristic(const GridSearch&, int cell)         estimate of the cost from cell to the goal
-//   void beforeClosing(GridSearch&, int cell)             may correct the cell's parent and cost
-//   Candidate candidate(const GridSearch&, int s, int nb) the parent and cost nb would get from s
+// cut the corner of a blocked cell: the loop A* and Lazy Theta* share. Costs are in cells. The
+// planner's policy supplies what differs:
+//   double heuristic(GridCell)                     estimate of the cost from the cell to the goal
+//   void beforeClosing(GridSearch&, GridCell)      may correct the cell's parent and cost
+//   relaxFrom(const GridSearch&, GridCell s)       a function giving, for a neighbour GridCell,
+//                                                  the Candidate parent and cost it would get from s
 class GridSearch {
  public:
   struct Candidate {
@@ -30,15 +36,13 @@ class GridSearch {
   explicit GridSearch(const PlanningGrid& grid);
 
   template <class Policy>
-  bool run(int start, int goal, Policy& policy);
+  bool run(GridCell start, GridCell goal, Policy& policy);
 
   template <class Visit>
-  void forEachNeighbour(int cell, Visit&& visit) const;
+  void forEachNeighbour(GridCell cell, Visit&& visit) const;
 
-  int cellAt(Point2 p) const;
-  int row(int cell) const { return cell / cols_; }
-  int col(int cell) const { return cell % cols_; }
-  Point2 centre(int cell) const { return grid_.centre(row(cell), col(cell)); }
+  GridCell cellAt(Point2 p) const;
+  GridCell cell(int index) const { return {index, index / cols_, index % cols_}; }
   double cost(int cell) const { return state_.cost[cell]; }
   int parent(int cell) const { return state_.parent[cell]; }
   bool closed(int cell) const { return state_.closed[cell] != 0; }
@@ -57,7 +61,6 @@ class GridSearch {
     int cell;
     bool operator>(const Open& o) const { return f > o.f; }
   };
-
   struct State {
     std::vector<double> cost;
     std::vector<int> parent;
@@ -73,34 +76,40 @@ class GridSearch {
 };
 
 template <class Visit>
-void GridSearch::forEachNeighbour(int cell, Visit&& visit) const {
-  const int r = row(cell), c = col(cell);
+void GridSearch::forEachNeighbour(GridCell cell, Visit&& visit) const {
+  const auto [index, r, c] = cell;
+  // Away from blocked cells and the edge, which is most of the search, no step needs checking.
+  const bool all_free = grid_.clearance(r, c) >= 2;
   for (int dr = -1; dr <= 1; ++dr)
     for (int dc = -1; dc <= 1; ++dc) {
-      if ((!dr && !dc) || grid_.blockedCell(r + dr, c + dc)) continue;
-      if (dr && dc && (grid_.blockedCell(r + dr, c) || grid_.blockedCell(r, c + dc))) continue;
-      visit((r + dr) * cols_ + c + dc);
+      if (!dr && !dc) continue;
+      if (!all_free) {
+        if (grid_.blockedCell(r + dr, c + dc)) continue;
+        if (dr && dc && (grid_.blockedCell(r + dr, c) || grid_.blockedCell(r, c + dc))) continue;
+      }
+      visit(GridCell{index + dr * cols_ + dc, r + dr, c + dc});
     }
 }
 
 template <class Policy>
-bool GridSearch::run(int start, int goal, Policy& policy) {
+bool GridSearch::run(GridCell start, GridCell goal, Policy& policy) {
   std::priority_queue<Open, std::vector<Open>, std::greater<>> open;
-  setParent(start, start, 0);
-  open.push({policy.heuristic(*this, start), start});
+  setParent(start.index, start.index, 0);
+  open.push({policy.heuristic(start), start.index});
   while (!open.empty()) {
-    const int s = open.top().cell;
+    const GridCell s = cell(open.top().cell);
     open.pop();
-    if (closed(s)) continue;
+    if (closed(s.index)) continue;
     policy.beforeClosing(*this, s);
-    state_.closed[s] = 1;
-    if (s == goal) return true;
-    forEachNeighbour(s, [&](int nb) {
-      if (closed(nb)) return;
-      const Candidate c = policy.candidate(*this, s, nb);
-      if (c.cost < cost(nb)) {
-        setParent(nb, c.parent, c.cost);
-        open.push({c.cost + policy.heuristic(*this, nb), nb});
+    state_.closed[s.index] = 1;
+    if (s.index == goal.index) return true;
+    const auto candidate = policy.relaxFrom(*this, s);
+    forEachNeighbour(s, [&](GridCell nb) {
+      if (closed(nb.index)) return;
+      const Candidate c = candidate(nb);
+      if (c.cost < cost(nb.index)) {
+        setParent(nb.index, c.parent, c.cost);
+        open.push({c.cost + policy.heuristic(nb), nb.index});
       }
     });
   }
@@ -108,21 +117,21 @@ bool GridSearch::run(int start, int goal, Policy& policy) {
 }
 
 // Plans from `from` to `to`: the checks of planWithoutSearch, then a search with the policy that
-// make_policy(search, goal_cell) returns; corners(cells) keeps the cells, start to goal, that
-// become the path's points.
+// make_policy(goal_cell) returns; corners(cells) keeps the cells, start to goal, that become the
+// path's points.
 template <class MakePolicy, class Corners>
 PlanResult planBySearch(const PlanningGrid& grid, Point2 from, Point2 to, MakePolicy&& make_policy, Corners&& corners) {
   if (auto done = planWithoutSearch(grid, from, to)) return *done;
   GridSearch search(grid);
-  const int start = search.cellAt(from), goal = search.cellAt(to);
-  auto policy = make_policy(search, goal);
+  const GridCell start = search.cellAt(from), goal = search.cellAt(to);
+  auto policy = make_policy(goal);
   PlanResult result;
   if (!search.run(start, goal, policy)) {
     result.reason = "no path: the target is cut off by land, shoals, unknown water or forbidden zones";
     return result;
   }
   result.ok = true;
-  result.points = search.points(corners(search.cells(start, goal)), from, to);
+  result.points = search.points(corners(search.cells(start.index, goal.index)), from, to);
   return result;
 }
 

@@ -21,6 +21,9 @@ class PlanningGrid {
   PlanningGrid(int rows, int cols, double cell, double origin_x, double origin_y, std::vector<std::uint8_t> cells);
 
   bool blockedCell(int row, int col) const;
+  // The chessboard distance from a cell on the grid to the nearest blocked cell or beyond the
+  // edge, at most 255: from 2 up, all eight neighbours are free.
+  int clearance(int row, int col) const { return clearance_[static_cast<std::size_t>(row) * cols_ + col]; }
   bool blocked(Point2 p) const;
   // True when the straight segment stays on free cells.
   bool lineClear(Point2 a, Point2 b) const;

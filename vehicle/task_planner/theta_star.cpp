@@ -1,36 +1,43 @@
 #include "theta_star.hpp"
 
+#include <numbers>
+
 #include "grid_search.hpp"
 
 namespace starfish {
 namespace {
 
-double distance(Point2 a, Point2 b) { return std::hypot(a.x - b.x, a.y - b.y); }
+double cellsApart(int rows, int cols) { return std::sqrt(static_cast<double>(rows * rows + cols * cols)); }
 
 // Lazy Theta*: a cell takes its predecessor's parent, assumed visible; the sight line is checked
 // only when the cell is expanded, and if it is blocked the best closed neighbour becomes the parent.
 struct LazyThetaStar {
   const PlanningGrid& grid;
-  Point2 goal_point;
+  GridCell goal;
 
-  double heuristic(const GridSearch& search, int cell) const { return distance(search.centre(cell), goal_point); }
+  double heuristic(GridCell cell) const { return cellsApart(cell.row - goal.row, cell.col - goal.col); }
 
-  void beforeClosing(GridSearch& search, int s) const {
-    const int p = search.parent(s);
-    if (p == s || grid.lineClearCells(search.row(p), search.col(p), search.row(s), search.col(s))) return;
-    const Point2 ps = search.centre(s);
+  void beforeClosing(GridSearch& search, GridCell s) const {
+    if (search.parent(s.index) == s.index) return;
+    const GridCell p = search.cell(search.parent(s.index));
+    // From the cell's end: where the parent's line is blocked, it is mostly blocked near the cell,
+    // which the predecessor's line, checked already, passed only a cell away.
+    if (grid.lineClearCells(s.row, s.col, p.row, p.col)) return;
     GridSearch::Candidate best{-1, std::numeric_limits<double>::infinity()};
-    search.forEachNeighbour(s, [&](int nb) {
-      if (!search.closed(nb)) return;
-      const double cost = search.cost(nb) + distance(search.centre(nb), ps);
-      if (cost < best.cost) best = {nb, cost};
+    search.forEachNeighbour(s, [&](GridCell nb) {
+      if (!search.closed(nb.index)) return;
+      const double cost = search.cost(nb.index) + (nb.row != s.row && nb.col != s.col ? std::numbers::sqrt2 : 1.0);
+      if (cost < best.cost) best = {nb.index, cost};
     });
-    search.setParent(s, best.parent, best.cost);
+    search.setParent(s.index, best.parent, best.cost);
   }
 
-  GridSearch::Candidate candidate(const GridSearch& search, int s, int nb) const {
-    const int p = search.parent(s);
-    return {p, search.cost(p) + distance(search.centre(p), search.centre(nb))};
+  auto relaxFrom(const GridSearch& search, GridCell s) const {
+    const GridCell p = search.cell(search.parent(s.index));
+    const double parent_cost = search.cost(p.index);
+    return [p, parent_cost](GridCell nb) {
+      return GridSearch::Candidate{p.index, parent_cost + cellsApart(nb.row - p.row, nb.col - p.col)};
+    };
   }
 };
 
@@ -38,8 +45,7 @@ struct LazyThetaStar {
 
 PlanResult planThetaStar(const PlanningGrid& grid, Point2 from, Point2 to) {
   return planBySearch(
-      grid, from, to, [&](const GridSearch& search, int goal) { return LazyThetaStar{grid, search.centre(goal)}; },
-      [](std::vector<int> cells) { return cells; });
+      grid, from, to, [&](GridCell goal) { return LazyThetaStar{grid, goal}; }, [](std::vector<int> cells) { return cells; });
 }
 
 }  // namespace starfish
