@@ -35,7 +35,9 @@ struct LazyThetaStar {
   auto relaxFrom(const GridSearch& search, GridCell s) const {
     const GridCell p = search.cell(search.parent(s.index));
     const double parent_cost = search.cost(p.index);
-    return [p, parent_cost](GridCell nb) {
+    return [&search, p, parent_cost](GridCell nb) {
+      // A neighbour seen from the same parent already has the cost it would get.
+      if (search.parent(nb.index) == p.index) return GridSearch::Candidate{p.index, std::numeric_limits<double>::infinity()};
       return GridSearch::Candidate{p.index, parent_cost + cellsApart(nb.row - p.row, nb.col - p.col)};
     };
   }
