@@ -21,16 +21,19 @@ std::optional<PlanResult> planWithoutSearch(const PlanningGrid& grid, Point2 fro
   return std::nullopt;
 }
 
-GridSearch::State& GridSearch::resetThreadState(std::size_t cells) {
+GridSearch::State& GridSearch::nextThreadState(std::size_t cells) {
   thread_local State state;
-  state.cost.assign(cells, std::numeric_limits<double>::infinity());
-  state.parent.assign(cells, -1);
-  state.closed.assign(cells, 0);
+  state.search += 2;
+  // A new size, or stamps about to wrap, start afresh.
+  if (state.cells.size() != cells || state.search > std::numeric_limits<std::uint32_t>::max() - 2) {
+    state.cells.assign(cells, Record{0, -1, 0});
+    state.search = 2;
+  }
   return state;
 }
 
 GridSearch::GridSearch(const PlanningGrid& grid)
-    : grid_(grid), cols_(grid.cols()), state_(resetThreadState(static_cast<std::size_t>(grid.rows()) * grid.cols())) {}
+    : grid_(grid), cols_(grid.cols()), state_(nextThreadState(static_cast<std::size_t>(grid.rows()) * grid.cols())) {}
 
 GridCell GridSearch::cellAt(Point2 p) const {
   int row = 0, col = 0;
@@ -40,7 +43,7 @@ GridCell GridSearch::cellAt(Point2 p) const {
 
 std::vector<int> GridSearch::cells(int start, int goal) const {
   std::vector<int> reversed{goal};
-  for (int s = goal; s != start; s = state_.parent[s]) reversed.push_back(state_.parent[s]);
+  for (int s = goal; s != start; s = state_.cells[s].parent) reversed.push_back(state_.cells[s].parent);
   return {reversed.rbegin(), reversed.rend()};
 }
 

@@ -43,13 +43,10 @@ class GridSearch {
 
   GridCell cellAt(Point2 p) const;
   GridCell cell(int index) const { return {index, index / cols_, index % cols_}; }
-  double cost(int cell) const { return state_.cost[cell]; }
-  int parent(int cell) const { return state_.parent[cell]; }
-  bool closed(int cell) const { return state_.closed[cell] != 0; }
-  void setParent(int cell, int parent, double cost) {
-    state_.parent[cell] = parent;
-    state_.cost[cell] = cost;
-  }
+  double cost(int cell) const { return seen(cell) ? state_.cells[cell].cost : std::numeric_limits<double>::infinity(); }
+  int parent(int cell) const { return seen(cell) ? state_.cells[cell].parent : -1; }
+  bool closed(int cell) const { return state_.cells[cell].stamp == state_.search + 1; }
+  void setParent(int cell, int parent, double cost) { state_.cells[cell] = {cost, parent, state_.search}; }
   // The cells of the found path, start to goal, following the parents back from the goal.
   std::vector<int> cells(int start, int goal) const;
   // The path through the cells' centres, except that the first and last give way to the exact ends.
@@ -61,14 +58,22 @@ class GridSearch {
     int cell;
     bool operator>(const Open& o) const { return f > o.f; }
   };
+  // What the search knows of a cell, in one place so a visit touches one cache line. The stamp
+  // says which search wrote it: `search` while open, `search + 1` once closed; anything older
+  // means unseen, so a new search clears nothing.
+  struct Record {
+    double cost;
+    int parent;
+    std::uint32_t stamp;
+  };
   struct State {
-    std::vector<double> cost;
-    std::vector<int> parent;
-    std::vector<std::uint8_t> closed;
+    std::vector<Record> cells;
+    std::uint32_t search = 0;
   };
   // Reused between calls on one thread: a fresh megabyte-sized search state costs more in page
   // faults than the search itself on open charts.
-  static State& resetThreadState(std::size_t cells);
+  static State& nextThreadState(std::size_t cells);
+  bool seen(int cell) const { return state_.cells[cell].stamp >= state_.search; }
 
   const PlanningGrid& grid_;
   int cols_;
@@ -101,7 +106,7 @@ bool GridSearch::run(GridCell start, GridCell goal, Policy& policy) {
     open.pop();
     if (closed(s.index)) continue;
     policy.beforeClosing(*this, s);
-    state_.closed[s.index] = 1;
+    state_.cells[s.index].stamp = state_.search + 1;
     if (s.index == goal.index) return true;
     const auto candidate = policy.relaxFrom(*this, s);
     forEachNeighbour(s, [&](GridCell nb) {
