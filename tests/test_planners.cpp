@@ -74,7 +74,7 @@ TEST_SUITE("test_planners") {
     CHECK(grid.lineClearCells(47, 85, 52, 90));
   }
 
-  TEST_CASE("line of sight between cell centres leaps across open water without missing a blocked cell") {
+  TEST_CASE("line of sight between cell centres agrees with the general test both ways among scattered discs") {
     const PlanningGrid grid = scatteredDiscs(7);
     std::mt19937 rng(11);
     std::uniform_int_distribution<int> cell(0, 199);
@@ -90,7 +90,7 @@ TEST_SUITE("test_planners") {
       REQUIRE(grid.lineClearCells(r1, c1, r0, c0) == expected);
       clear += expected;
     }
-    CHECK(clear > 1000);  // enough clear lines, through open water of every width, to test the leaps
+    CHECK(clear > 1000);  // enough clear lines, through open water of every width
   }
 
   TEST_CASE("a target behind a closed wall or on a blocked cell has no path, with a reason") {

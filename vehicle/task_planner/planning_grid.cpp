@@ -1,6 +1,5 @@
 #include "planning_grid.hpp"
 
-#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -60,26 +59,17 @@ PlanningGrid::PlanningGrid(int rows, int cols, double cell, double origin_x, dou
   measureClearance(cells);
 }
 
-// The two-pass chamfer transform with unit steps to all eight neighbours, exact for the
-// chessboard metric; beyond the edge counts as blocked.
+// Beyond the edge counts as blocked.
 void PlanningGrid::measureClearance(const std::vector<std::uint8_t>& blocked) {
+  auto free = [&](int r, int c) { return r >= 0 && c >= 0 && r < rows_ && c < cols_ && !blocked[static_cast<std::size_t>(r) * cols_ + c]; };
   clearance_.assign(blocked.size(), 0);
-  auto at = [&](int r, int c) -> int {
-    return r < 0 || c < 0 || r >= rows_ || c >= cols_ ? 0 : clearance_[static_cast<std::size_t>(r) * cols_ + c];
-  };
   for (int r = 0; r < rows_; ++r)
     for (int c = 0; c < cols_; ++c) {
-      const std::size_t i = static_cast<std::size_t>(r) * cols_ + c;
-      if (blocked[i]) continue;
-      const int nearest = std::min({at(r - 1, c - 1), at(r - 1, c), at(r - 1, c + 1), at(r, c - 1)});
-      clearance_[i] = static_cast<std::uint8_t>(std::min(nearest + 1, 255));
-    }
-  for (int r = rows_ - 1; r >= 0; --r)
-    for (int c = cols_ - 1; c >= 0; --c) {
-      const std::size_t i = static_cast<std::size_t>(r) * cols_ + c;
-      if (!clearance_[i]) continue;
-      const int nearest = std::min({at(r + 1, c + 1), at(r + 1, c), at(r + 1, c - 1), at(r, c + 1)});
-      clearance_[i] = static_cast<std::uint8_t>(std::min<int>(clearance_[i], nearest + 1));
+      if (!free(r, c)) continue;
+      bool open = true;
+      for (int dr = -1; dr <= 1 && open; ++dr)
+        for (int dc = -1; dc <= 1 && open; ++dc) open = free(r + dr, c + dc);
+      clearance_[static_cast<std::size_t>(r) * cols_ + c] = open ? 2 : 1;
     }
 }
 
@@ -136,51 +126,18 @@ bool PlanningGrid::lineClear(Point2 a, Point2 b) const {
   return true;
 }
 
-namespace {
-
-// How many of an axis's `count` boundary crossings come no later than the n-th (n >= 1) of the
-// other axis's `other` crossings, between cell centres: crossing i of the first falls at
-// t = (2i+1)/(2 count), the n-th of the other at t = (2n-1)/(2 other); a tie is a corner,
-// crossed by both at once.
-long crossingsUpTo(long n, long other, long count) {
-  const long limit = (2 * n - 1) * count;
-  return limit < other ? 0 : std::min(count, (limit - other) / (2 * other) + 1);
-}
-
-// A leap is a division; below this clearance single steps are cheaper.
-constexpr int kLeapClearance = 4;
-
-}  // namespace
-
 // Between cell centres the boundary crossings fall at t = (2k+1)/(2|dr|) for rows and
 // (2m+1)/(2|dc|) for columns: comparing (2k+1)|dc| with (2m+1)|dr| orders them exactly, and a
 // tie is a corner. Past the last crossing of one axis its next value exceeds all the other's.
-// A cell of clearance d promises a free square reaching d-1 cells each way. Over d-2 crossings
-// of the major axis the line crosses at most d-1 of the minor one, so it cannot leave that
-// square: the walk leaps straight to the state after those crossings.
 bool PlanningGrid::lineClearCells(int r0, int c0, int r1, int c1) const {
   if (blockedCell(r0, c0) || blockedCell(r1, c1)) return false;
   const long adr = std::abs(r1 - r0), adc = std::abs(c1 - c0);
   const std::ptrdiff_t step_r = (r1 > r0 ? 1 : -1) * static_cast<std::ptrdiff_t>(cols_), step_c = c1 > c0 ? 1 : -1;
   const std::uint8_t* clearance = clearance_.data();
   std::size_t index = static_cast<std::size_t>(r0) * cols_ + c0;
-  long k = 0, m = 0;                         // row and column crossings made
+  long k = 0, m = 0;                            // row and column crossings made
   long row_crossing = adc, col_crossing = adr;  // (2k+1)|dc| and (2m+1)|dr|
   while (k < adr || m < adc) {
-    if (const int d = clearance[index]; d >= kLeapClearance) {
-      long to_k = k, to_m = m;
-      if (adr >= adc) {
-        to_k = std::min(k + d - 2, adr);
-        to_m = crossingsUpTo(to_k, adr, adc);
-      } else {
-        to_m = std::min(m + d - 2, adc);
-        to_k = crossingsUpTo(to_m, adc, adr);
-      }
-      index += (to_k - k) * step_r + (to_m - m) * step_c;
-      k = to_k, m = to_m;
-      row_crossing = (2 * k + 1) * adc, col_crossing = (2 * m + 1) * adr;
-      continue;
-    }
     if (row_crossing == col_crossing) {
       if (!clearance[index + step_r] || !clearance[index + step_c]) return false;
       index += step_r + step_c;

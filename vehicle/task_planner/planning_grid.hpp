@@ -21,8 +21,7 @@ class PlanningGrid {
   PlanningGrid(int rows, int cols, double cell, double origin_x, double origin_y, std::vector<std::uint8_t> cells);
 
   bool blockedCell(int row, int col) const;
-  // The chessboard distance from a cell on the grid to the nearest blocked cell or beyond the
-  // edge, at most 255: from 2 up, all eight neighbours are free.
+  // For a cell on the grid: 0 blocked, 1 free, 2 free with all eight neighbours free.
   int clearance(int row, int col) const { return clearance_[static_cast<std::size_t>(row) * cols_ + col]; }
   bool blocked(Point2 p) const;
   // True when the straight segment stays on free cells.
@@ -40,9 +39,7 @@ class PlanningGrid {
 
   int rows_ = 0, cols_ = 0;
   double cell_ = 1, origin_x_ = 0, origin_y_ = 0;
-  // Per cell, the chessboard distance in cells to the nearest blocked cell or to beyond the
-  // chart's edge, at most 255: 0 for a blocked cell, 1 for a free one touching a blocked one.
-  // Line of sight leaps across the free square of cells it promises.
+  // Per cell, clearance(): a search stepping from a cell of clearance 2 need check no neighbour.
   std::vector<std::uint8_t> clearance_;
 };
 
