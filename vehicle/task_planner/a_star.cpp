@@ -1,5 +1,6 @@
 #include "a_star.hpp"
 
+#include <algorithm>
 #include <cstdlib>
 #include <numbers>
 

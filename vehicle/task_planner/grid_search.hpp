@@ -1,5 +1,4 @@
 #pragma once
-#include <cmath>
 #include <limits>
 #include <optional>
 #include <queue>

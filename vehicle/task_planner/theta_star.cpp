@@ -1,5 +1,7 @@
 #include "theta_star.hpp"
 
+#include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "grid_search.hpp"
