@@ -21,6 +21,8 @@ class PlanningGrid {
   PlanningGrid(int rows, int cols, double cell, double origin_x, double origin_y, std::vector<std::uint8_t> cells);
 
   bool blockedCell(int row, int col) const;
+  // For a cell on the grid: 0 blocked, 1 free, 2 free with all eight neighbours free.
+  int clearance(int row, int col) const { return clearance_[static_cast<std::size_t>(row) * cols_ + col]; }
   bool blocked(Point2 p) const;
   // True when the straight segment stays on free cells.
   bool lineClear(Point2 a, Point2 b) const;
@@ -33,11 +35,12 @@ class PlanningGrid {
   bool toCell(Point2 p, int& row, int& col) const;
 
  private:
-  void inflate(double radius_m);
+  void measureClearance(const std::vector<std::uint8_t>& blocked);
 
   int rows_ = 0, cols_ = 0;
   double cell_ = 1, origin_x_ = 0, origin_y_ = 0;
-  std::vector<std::uint8_t> blocked_;
+  // Per cell, clearance(): a search stepping from a cell of clearance 2 need check no neighbour.
+  std::vector<std::uint8_t> clearance_;
 };
 
 // A planner finds a collision-free polyline from `from` to `to` on the grid, or says why not.
