@@ -3,6 +3,9 @@
 
 namespace starfish {
 
+// How well the navigation knows the pitch in steady flight: a degree (compass/IMU, docs/obstacles.md).
+inline constexpr double kPitchUncertaintyRad = 1.0 * 3.14159265358979323846 / 180;
+
 // Body (forward, starboard, down) to local (north, east, down): the z-y-x Euler rotation by
 // heading (clockwise from north), pitch (nose up) and roll (starboard down), radians.
 inline Eigen::Matrix3d bodyToNed(double heading, double pitch, double roll) {

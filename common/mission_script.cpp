@@ -31,7 +31,8 @@ void warnUnknownChildren(const XMLElement& parent, std::initializer_list<std::st
   }
 }
 
-// Reads the five parameters; `base` given means overrides (all optional), else all are required.
+// Reads the parameters; `base` given means overrides (all optional), else the five of Table 3.2 are
+// required (AvoidanceMode never is).
 std::optional<MissionParameters> readParameters(const XMLElement& element, const MissionParameters* base,
                                                 const std::string& file, Diagnostics& out) {
   XmlElementReader reader(element, file, out);

@@ -57,7 +57,27 @@ void MissionEvaluator::onEvent(const sim_event_t& e) {
     if (e.event.find("(altitude mode)") != std::string::npos) ++manoeuvres_.altitude;
     else ++manoeuvres_.depth;
   }
-  if (e.event.starts_with("mission ") && e.event.find(" replanned: ") != std::string::npos) ++replans_;
+  if ((e.event.starts_with("mission ") && e.event.find(" replanned: ") != std::string::npos) ||
+      e.event.starts_with("replanning failed: "))
+    ++replans_;
+}
+
+void MissionEvaluator::onChartRoom(const chart_room_t& layer) {
+  constexpr double kTouchingM = 1.0;
+  std::vector<int> group(static_cast<std::size_t>(layer.count));
+  for (int i = 0; i < layer.count; ++i) group[i] = i;
+  const auto root = [&](int i) {
+    while (group[i] != i) i = group[i] = group[group[i]];
+    return i;
+  };
+  for (int i = 0; i < layer.count; ++i)
+    for (int j = i + 1; j < layer.count; ++j)
+      if (std::hypot(layer.x_m[i] - layer.x_m[j], layer.y_m[i] - layer.y_m[j]) <=
+          layer.radius_m[i] + layer.radius_m[j] + kTouchingM)
+        group[root(j)] = root(i);
+  int groups = 0;
+  for (int i = 0; i < layer.count; ++i) groups += root(i) == i;
+  obstacles_marked_ = std::max(obstacles_marked_, groups);
 }
 
 void MissionEvaluator::onTruth(const ground_truth_t& truth) {

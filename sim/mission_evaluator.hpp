@@ -46,7 +46,7 @@ class MissionEvaluator {
   void onProgress(const leg_progress_t& progress);
   void onState(const mission_state_t& state);
   void onEvent(const sim_event_t& event);
-  void onChartRoom(const chart_room_t& layer) { obstacles_marked_ = std::max(obstacles_marked_, static_cast<int>(layer.count)); }
+  void onChartRoom(const chart_room_t& layer);
 
   double distance() const { return distance_; }
   int waypointsTotal() const { return path_ ? path_->count : 0; }
@@ -64,12 +64,14 @@ class MissionEvaluator {
   std::vector<StationKeeping> stationKeeping() const;
   std::vector<AltitudeLeg> altitudeLegs() const;
   const std::vector<Event>& events() const { return events_; }
-  // Obstacles the Chart Room held at most: found by the sonar and not on the chart.
+  // Obstacles the Chart Room held at most, found by the sonar and not on the chart: its discs that
+  // touch (within 1 m) count as one, as the Chart Room keeps a long obstacle as a chain of discs.
   int obstaclesDetected() const { return obstacles_marked_; }
   struct Manoeuvres {
     int depth = 0, altitude = 0;  // by avoidance mode
   };
   const Manoeuvres& avoidanceManoeuvres() const { return manoeuvres_; }
+  // Replans the Task_Planner answered, with a path or without.
   int replans() const { return replans_; }
   const mission_state_t& state() const { return state_; }
   // Where the vehicle was when the mission was aborted (north, east), if it was.

@@ -21,7 +21,6 @@ struct Case {
     s.mode = mode;
     s.position = position;
     s.depth = depth;
-    s.leg_depth = 20;
     s.minimum_altitude = 2;
     s.segment_from = {0, 0};
     s.segment_to = {400, 0};

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- Figs 5.3-5.4: a straight transit planned on a chart without obstacles, flown through unknown
-     ones (tests/scenarios/fig-5-3-*.args, fig-5-4-*.args, obstacle-field-*.args put them in the
-     world with --obstacle). Mission 1 goes the default way round (depth mode), mission 2 over
+     ones (tests/scenarios/fig-5-3-depth-mode.args, fig-5-4-altitude-mode.args and
+     obstacle-ring-no-way.args put them in the world with --obstacle). Mission 1 goes the default way round (depth mode), mission 2 over
      (altitude mode); --avoidance overrides either. -->
 <missions>
   <mission no="1" TimeOut="20">

@@ -4,6 +4,9 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/attitude.hpp"
+#include "common/numbers.hpp"
+
 namespace starfish {
 namespace {
 
@@ -11,10 +14,8 @@ constexpr std::size_t kMostThreats = 16;  // more than a path can sensibly be fl
 constexpr double kSoftEdgeRad = 3 * std::numbers::pi / 180;  // a fan's lower edge is trusted this far inside it
 constexpr double kSoftEdgeM = 0.5;
 constexpr double kBeyondCentreM = 1.0;  // a sweep must be clear this far past the obstacle's centre
-constexpr double kMiddleShare = 0.5;
-constexpr double kWidestMarkM = 10;      // across one report's returns, one mark at most    // of an obstacle's angular width, the part a sweep must cover
-
-double wrapAngle(double a) { return std::remainder(a, 2 * std::numbers::pi); }
+constexpr double kMiddleShare = 0.5;     // of an obstacle's angular width, the part a sweep must cover
+constexpr double kWidestMarkM = 10;      // across one report's returns, one mark at most
 
 struct Echo {
   Eigen::Vector2d xy;
@@ -50,7 +51,7 @@ InflatedObstacle inflateMarked(const MarkedObstacle& o, double safety_distance, 
 // A degree in steady flight; while the pitch changes, the navigation's may lag the scan by up to a
 // scan period.
 double ChartChecker::pitchUncertainty(const obstacle_report_t& r) const {
-  return ChartRoom::kPitchUncertaintyRad + std::abs(r.sonar_pitch_rad - last_pitch_rad_);
+  return kPitchUncertaintyRad + std::abs(r.sonar_pitch_rad - last_pitch_rad_);
 }
 
 void ChartChecker::onScan(const sonar_scan_t& scan) {

@@ -10,9 +10,9 @@ constexpr int kRaysPerFan = 15;  // rays across the beam's height, as the sonar 
 constexpr double kMergeGapM = 1.0;  // marks closer than this are one obstacle
 // A ray grazing the seabed flatter than this is taken at this angle: the tolerance stays finite.
 constexpr double kShallowestGrazingRad = 10 * std::numbers::pi / 180;
-constexpr double kBoundStepM = 0.05;
+constexpr double kBoundStepM = 0.05;     // a top bound lowered by less is not news for the bus
 constexpr double kMostAreaGrowth = 1.5;  // a merge may cover at most this much more area than the two
-constexpr double kLargestMergeM = 10;    // no merge grows a disc past this radius  // a top bound lowered by less is not news for the bus
+constexpr double kLargestMergeM = 10;    // no merge grows a disc past this radius
 }  // namespace
 
 std::optional<ChartRoom::ChartedHit> ChartRoom::chartedHit(const BeamReturn& r, double max_range) const {

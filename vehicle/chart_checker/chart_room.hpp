@@ -4,6 +4,7 @@
 #include <optional>
 #include <vector>
 
+#include "common/attitude.hpp"
 #include "common/chart.hpp"
 
 namespace starfish {
@@ -47,7 +48,6 @@ class ChartRoom {
   // not an obstacle.
   bool explainedByChart(const BeamReturn& r, double max_range, double range_noise,
                         double pitch_uncertainty_rad = kPitchUncertaintyRad) const;
-  static constexpr double kPitchUncertaintyRad = 0.01745;  // a degree: the navigation's pitch in steady flight
   // Adds an obstacle, merged with any it overlaps; true when it is new or grew.
   bool mark(const MarkedObstacle& obstacle);
   // A fan passed over obstacle `index` without an echo: its top is below `bound`. True when that

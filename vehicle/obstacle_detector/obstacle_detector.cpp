@@ -12,7 +12,6 @@
 namespace starfish {
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
-constexpr double kPitchUncertaintyRad = 1 * std::numbers::pi / 180;  // of the navigation's pitch
 
 // The local (north, east, down) direction of a ray of the beam at `elevation` above its axis.
 Eigen::Vector3d rayDirection(const SonarPose& p, double beam_angle, double elevation) {

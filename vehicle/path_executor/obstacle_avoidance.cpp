@@ -14,7 +14,7 @@ constexpr double kMostDeviationRad = 0.75 * std::numbers::pi;  // a way round th
 constexpr double kOtherSideShare = 1.5;  // the side away from the obstacle is kept unless this much longer
 constexpr std::size_t kLargestGroup = 32;
 constexpr double kRisenM = 0.5;    // within this of the ceiling, a stopped climb goes on ahead
-constexpr double kBrakingM = 5.0;  // the hull's way after full astern from the top speed
+constexpr double kBrakingM = 10.0;  // the hull's way after stopping from the top speed (measured 9-14 m)
 
 double bearingOf(const Eigen::Vector2d& v) { return std::atan2(v.y(), v.x()); }
 Eigen::Vector2d starboardOf(const Eigen::Vector2d& direction) { return {-direction.y(), direction.x()}; }
@@ -52,13 +52,13 @@ std::optional<ObstacleAvoidance::Order> ObstacleAvoidance::begin(const Situation
   if (!s.threats) return std::nullopt;
   for (const Threat& threat : *s.threats) {
     if ((threat.entry - s.position).norm() > settings_.react_within_m) continue;
-    Manoeuvre m{s.mode, groupAround(threat.obstacle, threat.safety_distance, s), 0, threat.safety_distance, false};
+    Manoeuvre m{s.mode, groupAround(threat.obstacle, threat.safety_distance, s), 0, threat.safety_distance};
     // Abeam of it already, inside its SafetyDistance square but clear: nothing to begin.
     if (passed(s, m)) continue;
     const Eigen::Vector2d track = (s.segment_to - s.segment_from).normalized();
     const double offset = (threat.obstacle.centre - s.segment_from).dot(starboardOf(track));
-    ++manoeuvres_;
     if (s.mode == Mode::Altitude) {
+      ++manoeuvres_;
       active_ = m;
       notes_.push_back("avoiding obstacle at " + where(threat.obstacle.centre) + " (altitude mode): going over its top, " +
                        "at most " + formatRounded(-threat.obstacle.top_z, 1) + " m deep");
@@ -73,6 +73,7 @@ std::optional<ObstacleAvoidance::Order> ObstacleAvoidance::begin(const Situation
       return Order{Order::Kind::Replan, {}, 0,
                    "the way round the obstacle at " + where(threat.obstacle.centre) + " is about " +
                        formatRounded(length, 0) + " m, over the " + formatNumber(settings_.detour_limit_m) + " m limit"};
+    ++manoeuvres_;
     active_ = m;
     notes_.push_back("avoiding obstacle at " + where(threat.obstacle.centre) + " (depth mode): passing it to " +
                      (m.side > 0 ? "starboard" : "port") + ", about " + formatRounded(length, 0) + " m round");
@@ -158,8 +159,9 @@ ObstacleAvoidance::Order ObstacleAvoidance::goRound(const Situation& s) {
     return {Order::Kind::Replan, {}, 0, reason};
   }
   std::optional<double> bearing = tangentBearing(s, active_->group, active_->side);
-  if (!bearing) {
+  if (!bearing && !active_->side_changed) {
     active_->side = -active_->side;
+    active_->side_changed = true;
     notes_.push_back("no way round to " + std::string(active_->side > 0 ? "port" : "starboard") +
                      " of the obstacle at " + where(active_->group.front().centre) + ": trying " +
                      (active_->side > 0 ? "starboard" : "port"));
@@ -198,10 +200,9 @@ ObstacleAvoidance::Order ObstacleAvoidance::goOver(const Situation& s) {
   if (nearest_edge <= 0 && rise > 1)
     return {Order::Kind::Blocked, {}, 0,
             "could not climb over " + obstacle + ": " + formatRounded(rise, 1) + " m too deep at its SafetyDistance"};
-  // A climb that the way left cannot fit: stop short of it and rise on the hull's buoyancy, while
-  // the fans, rising with it, sweep over the obstacle and lower its top bound.
-  // Climbing on ahead brings the fans near enough to sweep over the obstacle's top; stopped near
-  // it, the hull rises straight up.
+  // Climbing on ahead brings the fans near enough to sweep over the obstacle's top; near it and
+  // still too deep, the vehicle stops over the ground and rises on its buoyancy while the fans,
+  // rising with it, sweep over the obstacle and lower its top bound.
   if (nearest_edge < settings_.decide_within_m + kBrakingM && rise > kRisenM) active_->rising = true;
   if (rise <= kRisenM) active_->rising = false;
   Order order{Order::Kind::HoldAbove, {}, std::max(ceiling, settings_.surface_clearance_m), {}};

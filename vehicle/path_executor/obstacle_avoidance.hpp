@@ -39,8 +39,7 @@ class ObstacleAvoidance {
     Mode mode = Mode::Depth;
     Eigen::Vector2d position = Eigen::Vector2d::Zero();
     double depth = 0;                   // of the vehicle
-    double leg_depth = 0;               // the depth the leg holds here
-    double maximum_depth = 1e9, minimum_altitude = 0;
+    double minimum_altitude = 0;
     Eigen::Vector2d segment_from = Eigen::Vector2d::Zero(), segment_to = Eigen::Vector2d::Zero();
     const std::vector<Threat>* threats = nullptr;        // on the path, nearest first
     const std::vector<KnownObstacle>* known = nullptr;   // the whole Chart Room
@@ -73,7 +72,8 @@ class ObstacleAvoidance {
     std::vector<Disc> group;  // obstacles too close together to pass between
     int side;                 // +1: pass them to starboard of the vehicle's track, -1: to port
     double safety;
-    bool rising = false;      // altitude mode: stopped short of them, rising until above the ceiling
+    bool rising = false;        // altitude mode: stopped short of them, rising until above the ceiling
+    bool side_changed = false;  // depth mode: the other side is tried once
   };
   std::optional<Order> begin(const Situation& s);
   Order goRound(const Situation& s);

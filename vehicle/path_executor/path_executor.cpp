@@ -21,8 +21,8 @@ constexpr double kBatteryReserveFactor = 1.25; // energy home times this must be
 constexpr double kTurnAtTopSpeedRad = 0.5;     // 30 deg of bearing error: a turn
 constexpr double kCornerCutShare = 0.7;        // of WaypointRadius: the closest a turn may pass a mission point
 constexpr double kMissedByM = 2.0;             // an early turn that opens the distance this much has missed
-constexpr double kStoppedM_s = 0.1;            // through the water, ahead: stopped for the brake
-constexpr double kBrakePercent = 60;           // astern, to stop
+constexpr double kHoldGain = 4.0;              // m/s through the water per m/s of drift over the ground
+constexpr double kHoldMostPercent = 60;        // of thrust, either way, to hold over the ground
 constexpr double kSurfacingRunM = 40;          // an abort surfaces driving ahead this far at most
 constexpr double kSurfacingClearM = 5;
 
@@ -307,7 +307,7 @@ void PathExecutor::advance(TimeUs now) {
 // ObstacleAvoidance on the segment being flown. A replan stops the vehicle until the new path
 // comes; no safe manoeuvre latches `blocked` for the Captain, who aborts.
 ObstacleAvoidance::Order PathExecutor::avoid(TimeUs now, const VehicleEstimate& v, const LegTask& leg,
-                                             const Eigen::Vector2d& target, double depth) {
+                                             const Eigen::Vector2d& target) {
   using Kind = ObstacleAvoidance::Order::Kind;
   if (progress_.blocked) return {Kind::Blocked, {}, 0, progress_.blocked_reason};
   if (replan_since_ >= 0) {
@@ -320,8 +320,6 @@ ObstacleAvoidance::Order PathExecutor::avoid(TimeUs now, const VehicleEstimate& 
   s.mode = leg.avoidance;
   s.position = v.position;
   s.depth = v.depth;
-  s.leg_depth = depth;
-  s.maximum_depth = std::min(leg.maximum_depth, settings_.maximum_depth_m);
   s.minimum_altitude = std::max(leg.minimum_altitude, settings_.minimum_altitude_m);
   s.segment_from = segment_start_;
   s.segment_to = (target - segment_start_).norm() > 1e-6 ? target : target + Eigen::Vector2d(std::cos(v.heading), std::sin(v.heading));
@@ -342,28 +340,38 @@ ObstacleAvoidance::Order PathExecutor::avoid(TimeUs now, const VehicleEstimate& 
   return order;
 }
 
-// Thruster stopped, heading and depth held as far as the fins still can.
+// Held over the ground; heading and depth held as far as the fins still can at that speed.
 ActuatorCommand PathExecutor::hold(double dt, const VehicleEstimate& v, double depth) {
   ActuatorCommand cmd;
+  cmd.thrust_percent = holdGround(v);
   cmd.rudder_rad = heading_.rudder(v.heading, v.heading, v.yaw_rate, waterSpeed(v), dt);
   cmd.elevator_rad = depth_.elevator(depth, v.depth, v.pitch, v.pitch_rate, dt);
   return cmd;
 }
 
-// A Chart Room obstacle within the surfacing run ahead (kSurfacingRunM), kept kSurfacingClearM off.
-bool PathExecutor::obstacleAhead(const VehicleEstimate& v) const {
+// The way away from the nearest Chart Room obstacle within the surfacing run ahead
+// (kSurfacingRunM, kept kSurfacingClearM off), if there is one.
+std::optional<Eigen::Vector2d> PathExecutor::obstacleAhead(const VehicleEstimate& v) const {
   const Eigen::Vector2d ahead(std::cos(v.heading), std::sin(v.heading));
-  return std::ranges::any_of(known_, [&](const KnownObstacle& o) {
+  const KnownObstacle* nearest = nullptr;
+  for (const KnownObstacle& o : known_) {
     const double along = std::clamp((o.centre - v.position).dot(ahead), 0.0, kSurfacingRunM);
-    return (v.position + along * ahead - o.centre).norm() < o.radius + kSurfacingClearM;
-  });
+    const bool in_the_way = (v.position + along * ahead - o.centre).norm() < o.radius + kSurfacingClearM;
+    if (in_the_way && (!nearest || (o.centre - v.position).norm() < (nearest->centre - v.position).norm())) nearest = &o;
+  }
+  if (!nearest || (v.position - nearest->centre).norm() < 1e-6) return std::nullopt;
+  return (v.position - nearest->centre).normalized();
 }
 
-// Astern while there is way on, then stopped: the climb in place of altitude mode.
-double PathExecutor::brake(const VehicleEstimate& v) const {
-  const double ahead = v.water_velocity_valid ? v.water_velocity.dot(Eigen::Vector2d(std::cos(v.heading), std::sin(v.heading)))
-                                              : current_.waterSpeed();
-  return ahead > kStoppedM_s ? -kBrakePercent : 0.0;
+// Holds the vehicle over the ground along its heading, from the ground velocity (DVL bottom track
+// or fix): astern against a following current, ahead against a foul one, nothing in still water.
+// Without a ground velocity the thruster is stopped. The climb in place of altitude mode, and how
+// the fail-safe stops the vehicle: a stopped thruster in a following current drifts onto the obstacle.
+double PathExecutor::holdGround(const VehicleEstimate& v) const {
+  if (!v.velocity_valid) return 0;
+  const Eigen::Vector2d ahead(std::cos(v.heading), std::sin(v.heading));
+  const double water_speed = -current_.current().dot(ahead) - kHoldGain * v.ground_velocity.dot(ahead);
+  return std::clamp(100 * water_speed / settings_.hull.top_speed_m_s, -kHoldMostPercent, kHoldMostPercent);
 }
 
 void PathExecutor::watchProgress(TimeUs now, double distance) {
@@ -417,7 +425,7 @@ ActuatorCommand PathExecutor::step(TimeUs now, double dt, const VehicleEstimate&
     // a leg's depth change over its waypoints.
     // Below the minimum control speed the fins cannot pitch the hull against its positive
     // buoyancy: a slow leg changes depth at that speed, then cruises at its own.
-    const ObstacleAvoidance::Order order = avoid(now, v, leg, target, depth);
+    const ObstacleAvoidance::Order order = avoid(now, v, leg, target);
     const double held = order.kind == ObstacleAvoidance::Order::Kind::HoldAbove ? std::min(depth, order.depth_ceiling) : depth;
     progress_.depth_setpoint_m = held;
     const double depth_error = std::abs(v.depth - held);
@@ -430,8 +438,13 @@ ActuatorCommand PathExecutor::step(TimeUs now, double dt, const VehicleEstimate&
     if (order.kind == Kind::Replan || order.kind == Kind::Blocked) {
       cmd = hold(dt, v, held);
     } else if (order.stop_to_rise) {
-      cmd = hold(dt, v, held);
-      cmd.thrust_percent = brake(v);
+      // Short of the obstacle, station kept two WaypointRadius back along the track (in any current,
+      // Fig. 3.8; a keep strays about one radius) while climbing to the ceiling.
+      if (!rise_point_) {
+        rise_point_ = v.position - 2 * leg.radius * (target - segment_start_).normalized();
+        keeper_.begin();
+      }
+      cmd = keepStation(dt, v, *rise_point_, held, leg);
     } else if (order.kind == Kind::SteerTo) {
       cmd = steer(dt, v, v.position, order.steer_to, held, speed);
     } else {
@@ -441,6 +454,7 @@ ActuatorCommand PathExecutor::step(TimeUs now, double dt, const VehicleEstimate&
                                                                   ? leg_progress_t::HOLDING
                                                                   : leg_progress_t::AVOIDING;
     // Stopped to rise over an obstacle, or waiting for a new path, the vehicle is not failing to make headway.
+    if (!order.stop_to_rise) rise_point_.reset();
     if (order.stop_to_rise || order.kind == Kind::Replan) best_time_ = now;
     watchProgress(now, distance);
     if (progress_.no_progress && avoidance_.avoiding()) {
@@ -487,15 +501,12 @@ ActuatorCommand PathExecutor::stepAbort(TimeUs now, double dt, const VehicleEsti
   progress_.utime = now;
   done = false;
   ActuatorCommand cmd;
-  if (v.depth > kSurfaceDepthM && (progress_.blocked || obstacleAhead(v))) {
-    // Ahead is an obstacle: the positively buoyant hull rises on its own, stopped.
+  if (v.depth > kSurfaceDepthM) {
+    // Surfacing drives ahead, for the fins; away from the nearest Chart Room obstacle when one lies ahead.
     progress_.behaviour = leg_progress_t::SURFACING;
-    cmd = hold(dt, v, 0.0);
-    cmd.thrust_percent = brake(v);
-  } else if (v.depth > kSurfaceDepthM) {
-    progress_.behaviour = leg_progress_t::SURFACING;
-    cmd = steer(dt, v, v.position, v.position + 50 * Eigen::Vector2d(std::cos(v.heading), std::sin(v.heading)), 0.0,
-                kAbortSpeedM_s);
+    const Eigen::Vector2d ahead(std::cos(v.heading), std::sin(v.heading));
+    const std::optional<Eigen::Vector2d> away = obstacleAhead(v);
+    cmd = steer(dt, v, v.position, v.position + 50 * away.value_or(ahead), 0.0, kAbortSpeedM_s);
   } else if (abort_target_ && (*abort_target_ - v.position).norm() > kAbortRadiusM) {
     progress_.behaviour = leg_progress_t::STEER;
     progress_.distance_to_waypoint_m = (*abort_target_ - v.position).norm();

@@ -109,11 +109,10 @@ class PathExecutor {
   double waterSpeed(const VehicleEstimate& v) const;
   double withSpeedReserve(double speed, const Eigen::Vector2d& direction, const VehicleEstimate& v);
   bool batteryBringsHome(double speed, const VehicleEstimate& v) const;
-  ObstacleAvoidance::Order avoid(TimeUs now, const VehicleEstimate& v, const LegTask& leg, const Eigen::Vector2d& target,
-                                 double depth);
+  ObstacleAvoidance::Order avoid(TimeUs now, const VehicleEstimate& v, const LegTask& leg, const Eigen::Vector2d& target);
   ActuatorCommand hold(double dt, const VehicleEstimate& v, double depth);
-  double brake(const VehicleEstimate& v) const;
-  bool obstacleAhead(const VehicleEstimate& v) const;
+  double holdGround(const VehicleEstimate& v) const;
+  std::optional<Eigen::Vector2d> obstacleAhead(const VehicleEstimate& v) const;
   void advance(TimeUs now);
   void watchProgress(TimeUs now, double distance);
 
@@ -152,6 +151,7 @@ class PathExecutor {
   std::vector<ObstacleAvoidance::Threat> threats_;
   std::optional<std::string> replan_request_;
   TimeUs replan_since_ = -1;  // waiting for a new path since
+  std::optional<Eigen::Vector2d> rise_point_;  // altitude mode: where station is kept while climbing
   leg_progress_t progress_{};
 };
 

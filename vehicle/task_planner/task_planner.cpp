@@ -61,14 +61,19 @@ void TaskPlanner::setObstacles(const chart_room_t& layer) {
   obstacles_.clear();
   for (int i = 0; i < layer.count; ++i)
     obstacles_.push_back({layer.x_m[i], layer.y_m[i], layer.radius_m[i], -layer.top_z_m[i]});
-  obstacles_charted_ = false;
+  charted_raise_m_.reset();
 }
 
-void TaskPlanner::chartObstacles() {
-  if (obstacles_charted_) return;
-  obstacles_charted_ = true;
+// Each obstacle as a shoal at its top bound, raised by what SafetyDistance asks above MinimumAltitude
+// (the grid keeps MinimumAltitude over a shoal; the Chart_Checker keeps SafetyDistance over an
+// obstacle): a path the planner lays over an obstacle is one the Chart_Checker lets pass.
+void TaskPlanner::chartObstacles(double raise_m) {
+  if (charted_raise_m_ == raise_m) return;
+  charted_raise_m_ = raise_m;
   grids_.clear();
-  chart_ = obstacles_.empty() ? mission_chart_ : std::make_shared<Chart>(withObstacles(*mission_chart_, obstacles_));
+  std::vector<ChartedObstacle> raised = obstacles_;
+  for (ChartedObstacle& o : raised) o.top_depth_m -= raise_m;
+  chart_ = raised.empty() ? mission_chart_ : std::make_shared<Chart>(withObstacles(*mission_chart_, raised));
 }
 
 std::string TaskPlanner::whyBlocked(Point2 p, const PlanningGrid::Constraints& k) const {
@@ -100,7 +105,12 @@ const PlanningGrid& TaskPlanner::gridFor(const PlanningGrid::Constraints& k) {
 
 TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, double z, int revision,
                                     std::size_t first_leg) {
-  chartObstacles();
+  double raise = 0;
+  for (std::size_t i = first_leg; i < mission.legs.size(); ++i) {
+    const MissionParameters& p = mission.legs[i].parameters;
+    raise = std::max(raise, p.safety_distance_m - std::max(p.minimum_altitude_m, limits_.minimum_altitude_m));
+  }
+  chartObstacles(raise);
   Plan result;
   result.tasks.mission = static_cast<std::int16_t>(mission.number);
   result.tasks.timeout_s = mission.timeout_min * 60;

@@ -1,5 +1,6 @@
 #pragma once
 #include <map>
+#include <optional>
 #include <memory>
 #include <string>
 
@@ -38,14 +39,14 @@ class TaskPlanner {
 
  private:
   const PlanningGrid& gridFor(const PlanningGrid::Constraints& constraints);
-  void chartObstacles();
+  void chartObstacles(double raise_m);
   double chartZ(Point2 p, double altitude_m, double maximum_depth_m) const;
   std::string whyBlocked(Point2 target, const PlanningGrid::Constraints& constraints) const;
 
   std::shared_ptr<const Chart> mission_chart_;  // as loaded
   std::shared_ptr<const Chart> chart_;          // with the Chart Room's obstacles
   std::vector<ChartedObstacle> obstacles_;      // the Chart Room's, as last heard
-  bool obstacles_charted_ = true;               // chart_ has them
+  std::optional<double> charted_raise_m_ = 0.0; // chart_ has them, raised by this
   Algorithm algorithm_;
   ParticlePlannerSettings particle_;
   VehicleLimits limits_;
