@@ -1,6 +1,7 @@
 // Cost of one forward-looking sonar scan (30 beams x 8 rays, docs/simulator.md) over a shipped
 // chart: the scan alone, every other sensor silenced, from positions a few metres above the seabed
-// in random headings as a survey would fly. Prints microseconds per scan, median of several runs.
+// in random headings as a survey would fly. Prints microseconds per scan, median of several runs;
+// then the Obstacle_Detector's cost of reading those same scans (its navigation, the scan, its report).
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
@@ -9,6 +10,7 @@
 
 #include "bench_support.hpp"
 #include "sim/sensors.hpp"
+#include "vehicle/obstacle_detector/obstacle_detector.hpp"
 
 using namespace starfish;
 using namespace starfish::sim;
@@ -29,7 +31,13 @@ SensedWorld hullAt(const Environment& sea, double x, double y, double altitude, 
   return w;
 }
 
-double secondsForScans(const Environment& sea, int scans) {
+// The scans and, for each, the navigation the detector would have had: the true pose.
+struct ScanInput {
+  std::vector<nav_state_t> navs;
+  std::vector<sonar_scan_t> scans;
+};
+
+double secondsForScans(const Environment& sea, int scans, ScanInput* keep = nullptr) {
   LocalFrame frame(sea.chart().datumLatitude(), sea.chart().datumLongitude());
   SensorSuite suite(1, frame);
   for (const std::string& name : SensorSuite::names())
@@ -51,6 +59,42 @@ double secondsForScans(const Environment& sea, int scans) {
     std::fprintf(stderr, "expected %d scans, got %d messages\n", scans, published);
     std::exit(1);
   }
+  if (keep != nullptr) {
+    // Again, untimed, keeping each scan with its pose's navigation.
+    SensorSuite again(1, frame);
+    for (const std::string& name : SensorSuite::names())
+      if (name != "fls") again.setDropout(name, std::numeric_limits<TimeUs>::max());
+    const Emit store = [keep](std::string_view, std::shared_ptr<const AnyMessage> message) {
+      sonar_scan_t scan;
+      if (message->extract(scan)) keep->scans.push_back(std::move(scan));
+    };
+    for (int k = 0; k < scans; ++k) {
+      const SensedWorld& w = poses[static_cast<std::size_t>(k)];
+      again.sample(periodicTime(5, k), w, sea, store);
+      nav_state_t nav{};
+      nav.utime = periodicTime(5, k);
+      for (int i = 0; i < 3; ++i) nav.position_m[i] = w.hull.position[i];
+      nav.heading_rad = w.hull.euler.z();
+      nav.depth_m = -w.hull.position.z();
+      nav.altitude_m = sea.seabedDepth(w.hull.position.x(), w.hull.position.y()) + w.hull.position.z();
+      keep->navs.push_back(nav);
+    }
+  }
+  return seconds;
+}
+
+// The Obstacle_Detector reading every scan as its component does: the navigation, the scan, the report.
+double detectorSeconds(const ScanInput& input) {
+  ObstacleDetector detector;
+  int confirmed = 0;
+  const double seconds = bench::wallSeconds([&] {
+    for (std::size_t k = 0; k < input.scans.size(); ++k) {
+      detector.onNavState(input.navs[k]);
+      detector.onScan(input.scans[k]);
+      confirmed += detector.report(input.scans[k].utime).count;
+    }
+  });
+  if (confirmed < 0) std::exit(1);  // keeps the reports from being optimised away
   return seconds;
 }
 
@@ -69,11 +113,18 @@ int main(int argc, char** argv) {
   }
   const Environment sea(std::move(*chart), {});
   std::vector<double> us_per_scan;
-  for (int i = 0; i < runs; ++i) us_per_scan.push_back(1e6 * secondsForScans(sea, scans) / scans);
+  ScanInput input;
+  for (int i = 0; i < runs; ++i) us_per_scan.push_back(1e6 * secondsForScans(sea, scans, i == 0 ? &input : nullptr) / scans);
+  std::vector<double> detector_us;
+  for (int i = 0; i < runs; ++i) detector_us.push_back(1e6 * detectorSeconds(input) / scans);
   std::printf("forward-looking sonar, 30 beams x 8 rays, %d scans 3-15 m above the seabed, 1 core\n", scans);
   std::printf("  chart: %s\n", path.c_str());
   std::printf("  per scan: median %.1f us over %d runs (min %.1f, max %.1f)\n", bench::median(us_per_scan), runs,
               *std::min_element(us_per_scan.begin(), us_per_scan.end()),
               *std::max_element(us_per_scan.begin(), us_per_scan.end()));
+  std::printf("Obstacle_Detector reading those %d scans (onNavState, onScan, report), 1 core\n", scans);
+  std::printf("  per scan: median %.2f us over %d runs (min %.2f, max %.2f)\n", bench::median(detector_us), runs,
+              *std::min_element(detector_us.begin(), detector_us.end()),
+              *std::max_element(detector_us.begin(), detector_us.end()));
   return 0;
 }
