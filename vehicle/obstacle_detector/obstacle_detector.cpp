@@ -13,12 +13,39 @@ namespace starfish {
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
 
-// The local (north, east, down) direction of a ray of the beam at `elevation` above its axis.
-Eigen::Vector3d rayDirection(const SonarPose& p, double beam_angle, double elevation) {
-  const Eigen::Vector3d body(std::cos(elevation) * std::cos(beam_angle), std::cos(elevation) * std::sin(beam_angle),
-                             -std::sin(elevation));
-  return bodyToNed(p.heading_rad, p.pitch_rad, p.roll_rad) * body;
+// The sines and cosines of a ray's beam angle and of its elevation above the beam's axis.
+struct RayAngles {
+  double cos_beam, sin_beam, cos_elevation, sin_elevation;
+};
+RayAngles rayAngles(double beam_angle, double elevation) {
+  return {std::cos(beam_angle), std::sin(beam_angle), std::cos(elevation), std::sin(elevation)};
 }
+
+// The local (north, east, down) direction of the ray at those angles.
+Eigen::Vector3d rayDirection(const Eigen::Matrix3d& body_to_ned, const RayAngles& a) {
+  const Eigen::Vector3d body(a.cos_elevation * a.cos_beam, a.cos_elevation * a.sin_beam, -a.sin_elevation);
+  return body_to_ned * body;
+}
+
+// What the beams of one scan share: the pose's rotation, the fan's edges and the seabed's rise.
+// Working them out once a scan instead of once a beam was most of the detector's time.
+struct ScanGeometry {
+  Eigen::Matrix3d body_to_ned;
+  double cos_top, sin_top, cos_bottom, sin_bottom;  // of the upper and lower edges' elevations
+  double rise, cos_rise;                            // atan(seabed slope)
+  ScanGeometry(const SonarPose& p, double beam_height_rad, double seabed_slope)
+      : body_to_ned(bodyToNed(p.heading_rad, p.pitch_rad, p.roll_rad)),
+        cos_top(std::cos(beam_height_rad / 2)),
+        sin_top(std::sin(beam_height_rad / 2)),
+        cos_bottom(std::cos(-beam_height_rad / 2)),
+        sin_bottom(std::sin(-beam_height_rad / 2)),
+        rise(std::atan(seabed_slope)),
+        cos_rise(std::cos(rise)) {}
+  Eigen::Vector3d edge(double cos_beam, double sin_beam, bool top) const {
+    return rayDirection(body_to_ned, top ? RayAngles{cos_beam, sin_beam, cos_top, sin_top}
+                                         : RayAngles{cos_beam, sin_beam, cos_bottom, sin_bottom});
+  }
+};
 
 // The angle of a ray above the horizontal.
 double elevationOf(const Eigen::Vector3d& ned) { return std::asin(std::clamp(-ned.z(), -1.0, 1.0)); }
@@ -41,34 +68,45 @@ SonarPose sonarPose(const nav_state_t& nav, double forward_m) {
   return p;
 }
 
-EchoLimits echoLimits(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double margin_m,
-                      double seabed_slope) {
+namespace {
+EchoLimits echoLimitsOf(const SonarPose& pose, const ScanGeometry& g, double beam_angle_rad, double margin_m) {
   // Eqs. 3.5.1 and 3.5.2, s = 17.5 deg + pitch and b = 17.5 deg - pitch on the axis beam at no roll
   // (the thesis's pitch is nose down positive), here for any beam, pitch and roll: the edges' angles.
-  const double s = elevationOf(rayDirection(pose, beam_angle_rad, beam_height_rad / 2));
-  const double b = -elevationOf(rayDirection(pose, beam_angle_rad, -beam_height_rad / 2));
+  const double cos_beam = std::cos(beam_angle_rad), sin_beam = std::sin(beam_angle_rad);
+  const double s = elevationOf(g.edge(cos_beam, sin_beam, true));
+  const double b = -elevationOf(g.edge(cos_beam, sin_beam, false));
   // Eq. 3.5.4; eq. 3.5.5 for a seabed that may rise ahead at `seabed_slope` (0 is the thesis's flat
   // seabed): the lower edge meets it where r sin b = altitude - slope r cos b. The altitude is
   // already AUV_Altitude (eq. 3.5.3, in the Navigator).
-  const double rise = std::atan(seabed_slope);
-  return {lengthTo(pose.depth_m - margin_m, s), lengthTo(pose.altitude_m - margin_m, b + rise) * std::cos(rise)};
+  return {lengthTo(pose.depth_m - margin_m, s), lengthTo(pose.altitude_m - margin_m, b + g.rise) * g.cos_rise};
 }
 
-LocatedEcho locateEcho(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double range_m) {
-  const Eigen::Vector3d axis = rayDirection(pose, beam_angle_rad, 0);
+LocatedEcho locateEchoOf(const SonarPose& pose, const ScanGeometry& g, double beam_angle_rad, double range_m) {
+  const double cos_beam = std::cos(beam_angle_rad), sin_beam = std::sin(beam_angle_rad);
+  const Eigen::Vector3d axis = rayDirection(g.body_to_ned, rayAngles(beam_angle_rad, 0));
   const double w = std::atan2(axis.y(), axis.x());  // W, the beam's bearing in the local frame
   const double q = std::asin(std::clamp(axis.z(), -1.0, 1.0));  // Q, below the horizontal
-  const auto edgeHeight = [&](double elevation) {
-    return pose.z_m + range_m * std::sin(elevationOf(rayDirection(pose, beam_angle_rad, elevation)));
+  const auto edgeHeight = [&](bool top) {
+    return pose.z_m + range_m * std::sin(elevationOf(g.edge(cos_beam, sin_beam, top)));
   };
   // Eq. 3.5.6, with z up: Q below the datum lowers the point.
   return {pose.x_m + range_m * std::cos(w) * std::cos(q),
           pose.y_m + range_m * std::sin(w) * std::cos(q),
           pose.z_m - range_m * std::sin(q),
-          edgeHeight(-beam_height_rad / 2),
-          edgeHeight(beam_height_rad / 2),
+          edgeHeight(false),
+          edgeHeight(true),
           range_m,
           beam_angle_rad};
+}
+}  // namespace
+
+EchoLimits echoLimits(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double margin_m,
+                      double seabed_slope) {
+  return echoLimitsOf(pose, ScanGeometry(pose, beam_height_rad, seabed_slope), beam_angle_rad, margin_m);
+}
+
+LocatedEcho locateEcho(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double range_m) {
+  return locateEchoOf(pose, ScanGeometry(pose, beam_height_rad, 0), beam_angle_rad, range_m);
 }
 
 double ObstacleDetector::positionTolerance(double range_m, double beam_width_rad) const {
@@ -85,15 +123,15 @@ std::optional<std::string> ObstacleDetector::scanBlindness(const sonar_scan_t& s
 
 ObstacleDetector::ScanReturns ObstacleDetector::nearReturns(const sonar_scan_t& scan, const SonarPose& pose) const {
   ScanReturns kept{{}, scan.max_range_m};
+  const ScanGeometry geometry(pose, scan.beam_height_rad, settings_.seabed_slope);
   for (int i = 0; i < scan.beam_count; ++i) {
-    const EchoLimits limits = echoLimits(pose, scan.beam_angle_rad[i], scan.beam_height_rad, settings_.boundary_margin_m,
-                                         settings_.seabed_slope);
+    const EchoLimits limits = echoLimitsOf(pose, geometry, scan.beam_angle_rad[i], settings_.boundary_margin_m);
     const double reach = std::min(limits.surface_length_m, limits.seabed_length_m);
     kept.reach_m = std::min(kept.reach_m, reach);
     // Thesis 3.5.1: a return shorter than both S_Length and B_Length is an object, not a boundary.
     const double range = scan.range_m[i];
     if (range < scan.max_range_m && range < reach)
-      kept.echoes.push_back(locateEcho(pose, scan.beam_angle_rad[i], scan.beam_height_rad, range));
+      kept.echoes.push_back(locateEchoOf(pose, geometry, scan.beam_angle_rad[i], range));
   }
   return kept;
 }
