@@ -131,37 +131,41 @@ bool Chart::inForbiddenZone(double x, double y) const {
   return std::any_of(zones_.begin(), zones_.end(), [&](const ForbiddenZone& z) { return z.contains(x, y); });
 }
 
-double Chart::metresToSquareEdge(double fr, double fc, const double direction[3], int row, int col, int side) const {
+double Chart::metresToSquareEdge(double fr, double fc, const double cells_per_metre[2], int row, int col,
+                                 int side) const {
   // Along one grid axis: from f (cells) to the edge of [low, low + side] the ray heads for.
   auto toEdge = [side](double f, double cells_per_metre, int low) {
     if (cells_per_metre > 0) return (low + side - f) / cells_per_metre;
     if (cells_per_metre < 0) return (low - f) / cells_per_metre;
     return kInfinity;
   };
-  return std::min(toEdge(fr, direction[0] / cell_, row), toEdge(fc, direction[1] / cell_, col));
+  return std::min(toEdge(fr, cells_per_metre[0], row), toEdge(fc, cells_per_metre[1], col));
 }
 
-std::optional<double> Chart::exitAboveBlock(const double origin[3], const double direction[3], double s) const {
+bool Chart::exitAboveBlock(const Ray& ray, double s, double& exit) const {
+  const double* origin = ray.origin;
+  const double* direction = ray.direction;
   const double fr = (origin[0] + direction[0] * s - origin_x_) / cell_;
   const double fc = (origin[1] + direction[1] * s - origin_y_) / cell_;
-  if (!(fr >= 0 && fc >= 0 && fr <= rows_ - 1 && fc <= cols_ - 1)) return std::nullopt;
+  if (!(fr >= 0 && fc >= 0 && fr <= rows_ - 1 && fc <= cols_ - 1)) return false;
   const int br = std::min(static_cast<int>(fr) / kBlockCells, block_rows_ - 1);
   const int bc = std::min(static_cast<int>(fc) / kBlockCells, block_cols_ - 1);
-  const double exit = s + metresToSquareEdge(fr, fc, direction, br * kBlockCells, bc * kBlockCells, kBlockCells);
-  const double lowest_z = origin[2] + direction[2] * (direction[2] < 0 ? exit : s);
+  const double leaves = s + metresToSquareEdge(fr, fc, ray.cells_per_metre, br * kBlockCells, bc * kBlockCells, kBlockCells);
+  const double lowest_z = origin[2] + direction[2] * (direction[2] < 0 ? leaves : s);
   // Bilinear depths are weighted means of the corners, so none is shallower than the shallowest
   // corner; the margin absorbs the rounding of those means.
   constexpr double kRoundingMarginM = 1e-6;
-  if (lowest_z + block_shallowest_[static_cast<std::size_t>(br) * block_cols_ + bc] > kRoundingMarginM) return exit;
-  return std::nullopt;
+  if (!(lowest_z + block_shallowest_[static_cast<std::size_t>(br) * block_cols_ + bc] > kRoundingMarginM)) return false;
+  exit = leaves;
+  return true;
 }
 
-double Chart::unknownCellStep(double x, double y, const double direction[3]) const {
+double Chart::unknownCellStep(double x, double y, const Ray& ray) const {
   const double fr = (x - origin_x_) / cell_, fc = (y - origin_y_) / cell_;
   if (!(fr >= 0 && fc >= 0 && fr <= rows_ - 1 && fc <= cols_ - 1)) return cell_;
   // Inside a cell with a no-data corner all is water, but the next cell may be known: stop there.
   const int r = std::min(static_cast<int>(fr), rows_ - 2), c = std::min(static_cast<int>(fc), cols_ - 2);
-  return metresToSquareEdge(fr, fc, direction, r, c, 1) + 1e-6 * cell_;
+  return metresToSquareEdge(fr, fc, ray.cells_per_metre, r, c, 1) + 1e-6 * cell_;
 }
 
 double Chart::refineCrossing(const double origin[3], const double direction[3], double above, double below,
@@ -196,22 +200,24 @@ double Chart::refineCrossing(const double origin[3], const double direction[3], 
 std::optional<double> Chart::raySeabed(const double origin[3], const double direction[3], double max_range,
                                        RayMarch march) const {
   if (!(max_range >= 0)) return std::nullopt;
-  const double horizontal = std::hypot(direction[0], direction[1]);
+  const Ray ray{origin, direction, {direction[0] / cell_, direction[1] / cell_}};
+  // The gap can close at most at rate (descent rate + slope * horizontal rate) per metre of ray.
+  // Worked out at the first look that steps by the gap: most rays cross only deep blocks.
+  double closing = kNaN;
   const double min_step = 0.05 * cell_;
   double s = 0;
   double previous_s = 0;
   bool have_previous = false;
   // The last look is at max_range itself, so a crossing between the last step and it is found.
   while (true) {
-    if (march == RayMarch::SkipDeepBlocks) {
-      if (const auto exit = exitAboveBlock(origin, direction, s)) {
-        if (*exit >= max_range) return std::nullopt;
-        // The block's edge is clear too; the nudge past it lands the next look in the next block.
-        previous_s = *exit;
-        have_previous = true;
-        s = std::min(*exit + 1e-6 * cell_, max_range);
-        continue;
-      }
+    double exit = 0;
+    if (march == RayMarch::SkipDeepBlocks && exitAboveBlock(ray, s, exit)) {
+      if (exit >= max_range) return std::nullopt;
+      // The block's edge is clear too; the nudge past it lands the next look in the next block.
+      previous_s = exit;
+      have_previous = true;
+      s = std::min(exit + 1e-6 * cell_, max_range);
+      continue;
     }
     const double px = origin[0] + direction[0] * s, py = origin[1] + direction[1] * s, pz = origin[2] + direction[2] * s;
     const double depth = depthAt(px, py);
@@ -220,9 +226,13 @@ std::optional<double> Chart::raySeabed(const double origin[3], const double dire
     if (s >= max_range) return std::nullopt;
     previous_s = s;
     have_previous = true;
-    // The gap can close at most at rate (descent rate + slope * horizontal rate) per metre of ray.
-    const double closing = std::max(0.0, -direction[2]) + max_slope_ * horizontal;
-    const double step = std::isfinite(gap) ? (closing > 1e-9 ? gap / closing : max_range) : unknownCellStep(px, py, direction);
+    double step;
+    if (std::isfinite(gap)) {
+      if (std::isnan(closing)) closing = std::max(0.0, -direction[2]) + max_slope_ * std::hypot(direction[0], direction[1]);
+      step = closing > 1e-9 ? gap / closing : max_range;
+    } else {
+      step = unknownCellStep(px, py, ray);
+    }
     s = std::min(s + std::max(step, min_step), max_range);
   }
 }

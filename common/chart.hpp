@@ -66,17 +66,24 @@ class Chart {
 
   void computeSlopeBound();
   void computeBlockBounds();
-  // Where the ray leaves the block under its point at parameter `s`, if it stays above that
-  // block's shallowest seabed until then; nullopt when it may meet the seabed in the block.
-  std::optional<double> exitAboveBlock(const double origin[3], const double direction[3], double s) const;
+  // A marched ray with what its looks share, worked out once a ray instead of at every look.
+  struct Ray {
+    const double* origin;
+    const double* direction;
+    double cells_per_metre[2];  // direction[0] / cell_, direction[1] / cell_
+  };
+  // Where the ray leaves the block under its point at parameter `s`, in `exit`, if it stays above
+  // that block's shallowest seabed until then; false when it may meet the seabed in the block.
+  // (A bool and an out-parameter: an optional<double> returned through memory stalled every look.)
+  bool exitAboveBlock(const Ray& ray, double s, double& exit) const;
   // Metres of ray from grid coordinates (fr, fc) to where it leaves the square of `side` cells
   // whose first row and column are `row` and `col`.
-  double metresToSquareEdge(double fr, double fc, const double direction[3], int row, int col, int side) const;
+  double metresToSquareEdge(double fr, double fc, const double cells_per_metre[2], int row, int col, int side) const;
   // The first seabed crossing between ray parameters `above` (over the seabed) and `below`.
   double refineCrossing(const double origin[3], const double direction[3], double above, double below,
                         double gap_below) const;
   // The march's step from (x, y), where the depth is unknown: to the next cell, or a cell outside.
-  double unknownCellStep(double x, double y, const double direction[3]) const;
+  double unknownCellStep(double x, double y, const Ray& ray) const;
 
   int rows_ = 0, cols_ = 0;
   double cell_ = 1;
