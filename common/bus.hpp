@@ -4,6 +4,7 @@
 #include <memory>
 #include <mutex>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 #include "common/message.hpp"
@@ -39,9 +40,12 @@ class InMemoryBus final : public MessageBus {
   void addTap(BusTap tap);
 
  private:
+  // Each list is replaced, never changed in place, so publish() takes a snapshot by copying a
+  // pointer under the lock rather than the list (that copy was an allocation per message).
+  using Receivers = std::shared_ptr<const std::vector<Inbox*>>;
   std::mutex mutex_;
-  std::map<std::string, std::vector<Inbox*>, std::less<>> routes_;
-  std::vector<BusTap> taps_;
+  std::unordered_map<std::string, Receivers> routes_;
+  std::shared_ptr<const std::vector<BusTap>> taps_;  // null while there is none
 };
 
 }  // namespace starfish
