@@ -30,19 +30,21 @@ bool Inbox::isRepeat(Route& route, const AnyMessage& message) {
 }
 
 std::size_t Inbox::drain() {
-  std::deque<std::pair<std::string, std::shared_ptr<const AnyMessage>>> batch;
+  draining_.clear();  // full only if a handler threw during the last drain: its batch is dropped
   {
     std::lock_guard lock(mutex_);
-    batch.swap(queue_);
+    draining_.swap(queue_);
   }
-  for (const auto& [channel, message] : batch) {
+  for (const auto& [channel, message] : draining_) {
     auto it = routes_.find(channel);
     if (it == routes_.end()) continue;
     Route& route = it->second;
     if (route.drops_repeats && isRepeat(route, *message)) continue;
     for (const Handler& handler : route.handlers) handler.call(*message);
   }
-  return batch.size();
+  const std::size_t handled = draining_.size();
+  draining_.clear();
+  return handled;
 }
 
 void Inbox::reportUndecodable(const std::string& channel, const AnyMessage& message, const char* expected) {

@@ -7,6 +7,7 @@
 #include <mutex>
 #include <string>
 #include <type_traits>
+#include <unordered_map>
 #include <vector>
 
 #include "common/bus.hpp"
@@ -31,6 +32,9 @@ class Inbox {
     Route& route = routes_[channel];
     route.drops_repeats = route.drops_repeats || delivery == Delivery::Latched;
     route.handlers.push_back({owner, [this, handler = std::move(handler), channel](const AnyMessage& message) {
+                                // An in-process message reaches the handler as it is: copying it
+                                // (a scan's vectors, a path's points) was most of a delivery.
+                                if (const M* typed = message.as<M>()) return handler(*typed);
                                 M decoded;
                                 if (!message.extract(decoded))
                                   return reportUndecodable(channel, message, M::getTypeName());
@@ -69,10 +73,14 @@ class Inbox {
   bool isRepeat(Route& route, const AnyMessage& message);
   void reportUndecodable(const std::string& channel, const AnyMessage& message, const char* expected);
 
+  using Queue = std::vector<std::pair<std::string, std::shared_ptr<const AnyMessage>>>;
   MessageBus& bus_;
   std::mutex mutex_;
-  std::deque<std::pair<std::string, std::shared_ptr<const AnyMessage>>> queue_;
-  std::map<std::string, Route, std::less<>> routes_;
+  Queue queue_;
+  // The batch drain() is handling: a member, swapped with queue_, so both keep their capacity
+  // from tick to tick (a fresh deque a drain was two allocations and a free of each).
+  Queue draining_;
+  std::unordered_map<std::string, Route> routes_;
   std::size_t undecodable_ = 0;
   std::size_t repeats_dropped_ = 0;
 };

@@ -19,6 +19,13 @@ class AnyMessage {
   virtual std::vector<std::uint8_t> encode() const = 0;
   virtual std::string typeName() const = 0;
 
+  // The typed object itself when the message is an in-process M; nullptr otherwise (another type,
+  // or encoded bytes: extract() decodes those).
+  template <class M>
+  const M* as() const {
+    return static_cast<const M*>(typedObject(M::getHash()));
+  }
+
   // Decodes or casts into M; false when the message is of another type or its bytes are corrupt.
   template <class M>
   bool extract(M& out) const {
