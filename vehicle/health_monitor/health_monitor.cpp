@@ -30,9 +30,15 @@ void HealthMonitor::record(const std::string& device, TimeUs t, std::int8_t heal
 
 void HealthMonitor::recordUsual(const std::string& device, TimeUs t, bool healthy, const std::string& detail,
                                 std::int8_t health_when_bad) {
-  auto [it, added] = devices_.try_emplace(device);
-  record(device, t, healthy ? health_record_t::HEALTHY : health_when_bad, it->second.usual_severity,
-         healthy ? "ok" : detail);
+  // record() with the device's usual severity, in one look-up and without building the detail
+  // text: every sensor message comes through here.
+  Device& d = devices_.try_emplace(device).first->second;
+  d.seen = true;
+  d.last = t;
+  d.health = healthy ? health_record_t::HEALTHY : health_when_bad;
+  d.severity = d.usual_severity;
+  if (healthy) d.detail = "ok";
+  else d.detail = detail;
 }
 
 void HealthMonitor::onSensor(const std::string& device, TimeUs t, bool valid) { recordUsual(device, t, valid, "no reading"); }
