@@ -107,9 +107,9 @@ void Chart::computeBlockBounds() {
   }
 }
 
-double Chart::depthAt(double x, double y) const {
-  const double fr = (x - origin_x_) / cell_;
-  const double fc = (y - origin_y_) / cell_;
+double Chart::depthAt(double x, double y) const { return depthAtGrid((x - origin_x_) / cell_, (y - origin_y_) / cell_); }
+
+double Chart::depthAtGrid(double fr, double fc) const {
   if (!(fr >= 0 && fc >= 0 && fr <= rows_ - 1 && fc <= cols_ - 1)) return kNaN;
   const int r = std::min(static_cast<int>(fr), rows_ - 2 < 0 ? 0 : rows_ - 2);
   const int c = std::min(static_cast<int>(fc), cols_ - 2 < 0 ? 0 : cols_ - 2);
@@ -142,30 +142,11 @@ double Chart::metresToSquareEdge(double fr, double fc, const double cells_per_me
   return std::min(toEdge(fr, cells_per_metre[0], row), toEdge(fc, cells_per_metre[1], col));
 }
 
-bool Chart::exitAboveBlock(const Ray& ray, double s, double& exit) const {
-  const double* origin = ray.origin;
-  const double* direction = ray.direction;
-  const double fr = (origin[0] + direction[0] * s - origin_x_) / cell_;
-  const double fc = (origin[1] + direction[1] * s - origin_y_) / cell_;
-  if (!(fr >= 0 && fc >= 0 && fr <= rows_ - 1 && fc <= cols_ - 1)) return false;
-  const int br = std::min(static_cast<int>(fr) / kBlockCells, block_rows_ - 1);
-  const int bc = std::min(static_cast<int>(fc) / kBlockCells, block_cols_ - 1);
-  const double leaves = s + metresToSquareEdge(fr, fc, ray.cells_per_metre, br * kBlockCells, bc * kBlockCells, kBlockCells);
-  const double lowest_z = origin[2] + direction[2] * (direction[2] < 0 ? leaves : s);
-  // Bilinear depths are weighted means of the corners, so none is shallower than the shallowest
-  // corner; the margin absorbs the rounding of those means.
-  constexpr double kRoundingMarginM = 1e-6;
-  if (!(lowest_z + block_shallowest_[static_cast<std::size_t>(br) * block_cols_ + bc] > kRoundingMarginM)) return false;
-  exit = leaves;
-  return true;
-}
-
-double Chart::unknownCellStep(double x, double y, const Ray& ray) const {
-  const double fr = (x - origin_x_) / cell_, fc = (y - origin_y_) / cell_;
+double Chart::unknownCellStep(double fr, double fc, const double cells_per_metre[2]) const {
   if (!(fr >= 0 && fc >= 0 && fr <= rows_ - 1 && fc <= cols_ - 1)) return cell_;
   // Inside a cell with a no-data corner all is water, but the next cell may be known: stop there.
   const int r = std::min(static_cast<int>(fr), rows_ - 2), c = std::min(static_cast<int>(fc), cols_ - 2);
-  return metresToSquareEdge(fr, fc, ray.cells_per_metre, r, c, 1) + 1e-6 * cell_;
+  return metresToSquareEdge(fr, fc, cells_per_metre, r, c, 1) + 1e-6 * cell_;
 }
 
 double Chart::refineCrossing(const double origin[3], const double direction[3], double above, double below,
@@ -200,27 +181,48 @@ double Chart::refineCrossing(const double origin[3], const double direction[3], 
 std::optional<double> Chart::raySeabed(const double origin[3], const double direction[3], double max_range,
                                        RayMarch march) const {
   if (!(max_range >= 0)) return std::nullopt;
-  const Ray ray{origin, direction, {direction[0] / cell_, direction[1] / cell_}};
+  const double cells_per_metre[2] = {direction[0] / cell_, direction[1] / cell_};
   // The gap can close at most at rate (descent rate + slope * horizontal rate) per metre of ray.
   // Worked out at the first look that steps by the gap: most rays cross only deep blocks.
   double closing = kNaN;
   const double min_step = 0.05 * cell_;
+  // The block a descending ray was last found possibly to meet the seabed in. Its lowest point in
+  // a block is where it leaves it, the same from every look, so while it is in that block every
+  // look would find the same; the test is skipped only when its clearance was 0 or less, so that
+  // the rounding of a look's exit point could not have tipped the comparison.
+  int seabed_block = -1;
   double s = 0;
   double previous_s = 0;
   bool have_previous = false;
   // The last look is at max_range itself, so a crossing between the last step and it is found.
   while (true) {
-    double exit = 0;
-    if (march == RayMarch::SkipDeepBlocks && exitAboveBlock(ray, s, exit)) {
-      if (exit >= max_range) return std::nullopt;
-      // The block's edge is clear too; the nudge past it lands the next look in the next block.
-      previous_s = exit;
-      have_previous = true;
-      s = std::min(exit + 1e-6 * cell_, max_range);
-      continue;
-    }
     const double px = origin[0] + direction[0] * s, py = origin[1] + direction[1] * s, pz = origin[2] + direction[2] * s;
-    const double depth = depthAt(px, py);
+    const double fr = (px - origin_x_) / cell_, fc = (py - origin_y_) / cell_;
+    const bool on_grid = fr >= 0 && fc >= 0 && fr <= rows_ - 1 && fc <= cols_ - 1;
+    if (march == RayMarch::SkipDeepBlocks && on_grid) {
+      const int br = std::min(static_cast<int>(fr) / kBlockCells, block_rows_ - 1);
+      const int bc = std::min(static_cast<int>(fc) / kBlockCells, block_cols_ - 1);
+      const int block = br * block_cols_ + bc;
+      if (block != seabed_block) {
+        const double exit =
+            s + metresToSquareEdge(fr, fc, cells_per_metre, br * kBlockCells, bc * kBlockCells, kBlockCells);
+        const double lowest_z = direction[2] < 0 ? origin[2] + direction[2] * exit : pz;
+        // Bilinear depths are weighted means of the corners, so none is shallower than the
+        // shallowest corner; the margin absorbs the rounding of those means.
+        constexpr double kRoundingMarginM = 1e-6;
+        const double clearance = lowest_z + block_shallowest_[static_cast<std::size_t>(block)];
+        if (clearance > kRoundingMarginM) {
+          if (exit >= max_range) return std::nullopt;
+          // The block's edge is clear too; the nudge past it lands the next look in the next block.
+          previous_s = exit;
+          have_previous = true;
+          s = std::min(exit + 1e-6 * cell_, max_range);
+          continue;
+        }
+        if (direction[2] < 0 && clearance <= 0) seabed_block = block;
+      }
+    }
+    const double depth = on_grid ? depthAtGrid(fr, fc) : kNaN;
     const double gap = std::isfinite(depth) ? pz + depth : kInfinity;  // height above seabed
     if (gap <= 0) return have_previous ? refineCrossing(origin, direction, previous_s, s, gap) : 0.0;
     if (s >= max_range) return std::nullopt;
@@ -231,7 +233,7 @@ std::optional<double> Chart::raySeabed(const double origin[3], const double dire
       if (std::isnan(closing)) closing = std::max(0.0, -direction[2]) + max_slope_ * std::hypot(direction[0], direction[1]);
       step = closing > 1e-9 ? gap / closing : max_range;
     } else {
-      step = unknownCellStep(px, py, ray);
+      step = unknownCellStep(fr, fc, cells_per_metre);
     }
     s = std::min(s + std::max(step, min_step), max_range);
   }

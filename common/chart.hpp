@@ -66,24 +66,19 @@ class Chart {
 
   void computeSlopeBound();
   void computeBlockBounds();
-  // A marched ray with what its looks share, worked out once a ray instead of at every look.
-  struct Ray {
-    const double* origin;
-    const double* direction;
-    double cells_per_metre[2];  // direction[0] / cell_, direction[1] / cell_
-  };
-  // Where the ray leaves the block under its point at parameter `s`, in `exit`, if it stays above
-  // that block's shallowest seabed until then; false when it may meet the seabed in the block.
-  // (A bool and an out-parameter: an optional<double> returned through memory stalled every look.)
-  bool exitAboveBlock(const Ray& ray, double s, double& exit) const;
+  // depthAt at grid coordinates fr = (x - origin_x) / cell, fc = (y - origin_y) / cell: the march
+  // works them out once a look for both the block test and the depth.
+  double depthAtGrid(double fr, double fc) const;
   // Metres of ray from grid coordinates (fr, fc) to where it leaves the square of `side` cells
-  // whose first row and column are `row` and `col`.
+  // whose first row and column are `row` and `col`; the ray crosses cells_per_metre[0] rows and
+  // cells_per_metre[1] columns per metre.
   double metresToSquareEdge(double fr, double fc, const double cells_per_metre[2], int row, int col, int side) const;
   // The first seabed crossing between ray parameters `above` (over the seabed) and `below`.
   double refineCrossing(const double origin[3], const double direction[3], double above, double below,
                         double gap_below) const;
-  // The march's step from (x, y), where the depth is unknown: to the next cell, or a cell outside.
-  double unknownCellStep(double x, double y, const Ray& ray) const;
+  // The march's step from grid coordinates (fr, fc), where the depth is unknown: to the next
+  // cell, or a cell outside.
+  double unknownCellStep(double fr, double fc, const double cells_per_metre[2]) const;
 
   int rows_ = 0, cols_ = 0;
   double cell_ = 1;
