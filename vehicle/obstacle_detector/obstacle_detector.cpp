@@ -12,14 +12,12 @@
 namespace starfish {
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 // The sines and cosines of a ray's beam angle and of its elevation above the beam's axis.
 struct RayAngles {
   double cos_beam, sin_beam, cos_elevation, sin_elevation;
 };
-RayAngles rayAngles(double beam_angle, double elevation) {
-  return {std::cos(beam_angle), std::sin(beam_angle), std::cos(elevation), std::sin(elevation)};
-}
 
 // The local (north, east, down) direction of the ray at those angles.
 Eigen::Vector3d rayDirection(const Eigen::Matrix3d& body_to_ned, const RayAngles& a) {
@@ -41,9 +39,9 @@ struct ScanGeometry {
         sin_bottom(std::sin(-beam_height_rad / 2)),
         rise(std::atan(seabed_slope)),
         cos_rise(std::cos(rise)) {}
-  Eigen::Vector3d edge(double cos_beam, double sin_beam, bool top) const {
-    return rayDirection(body_to_ned, top ? RayAngles{cos_beam, sin_beam, cos_top, sin_top}
-                                         : RayAngles{cos_beam, sin_beam, cos_bottom, sin_bottom});
+  Eigen::Vector3d edge(const BeamAngle& beam, bool top) const {
+    return rayDirection(body_to_ned, top ? RayAngles{beam.cos, beam.sin, cos_top, sin_top}
+                                         : RayAngles{beam.cos, beam.sin, cos_bottom, sin_bottom});
   }
 };
 
@@ -69,25 +67,23 @@ SonarPose sonarPose(const nav_state_t& nav, double forward_m) {
 }
 
 namespace {
-EchoLimits echoLimitsOf(const SonarPose& pose, const ScanGeometry& g, double beam_angle_rad, double margin_m) {
+EchoLimits echoLimitsOf(const SonarPose& pose, const ScanGeometry& g, const BeamAngle& beam, double margin_m) {
   // Eqs. 3.5.1 and 3.5.2, s = 17.5 deg + pitch and b = 17.5 deg - pitch on the axis beam at no roll
   // (the thesis's pitch is nose down positive), here for any beam, pitch and roll: the edges' angles.
-  const double cos_beam = std::cos(beam_angle_rad), sin_beam = std::sin(beam_angle_rad);
-  const double s = elevationOf(g.edge(cos_beam, sin_beam, true));
-  const double b = -elevationOf(g.edge(cos_beam, sin_beam, false));
+  const double s = elevationOf(g.edge(beam, true));
+  const double b = -elevationOf(g.edge(beam, false));
   // Eq. 3.5.4; eq. 3.5.5 for a seabed that may rise ahead at `seabed_slope` (0 is the thesis's flat
   // seabed): the lower edge meets it where r sin b = altitude - slope r cos b. The altitude is
   // already AUV_Altitude (eq. 3.5.3, in the Navigator).
   return {lengthTo(pose.depth_m - margin_m, s), lengthTo(pose.altitude_m - margin_m, b + g.rise) * g.cos_rise};
 }
 
-LocatedEcho locateEchoOf(const SonarPose& pose, const ScanGeometry& g, double beam_angle_rad, double range_m) {
-  const double cos_beam = std::cos(beam_angle_rad), sin_beam = std::sin(beam_angle_rad);
-  const Eigen::Vector3d axis = rayDirection(g.body_to_ned, rayAngles(beam_angle_rad, 0));
+LocatedEcho locateEchoOf(const SonarPose& pose, const ScanGeometry& g, const BeamAngle& beam, double range_m) {
+  const Eigen::Vector3d axis = rayDirection(g.body_to_ned, RayAngles{beam.cos, beam.sin, 1, 0});  // elevation 0
   const double w = std::atan2(axis.y(), axis.x());  // W, the beam's bearing in the local frame
   const double q = std::asin(std::clamp(axis.z(), -1.0, 1.0));  // Q, below the horizontal
   const auto edgeHeight = [&](bool top) {
-    return pose.z_m + range_m * std::sin(elevationOf(g.edge(cos_beam, sin_beam, top)));
+    return pose.z_m + range_m * std::sin(elevationOf(g.edge(beam, top)));
   };
   // Eq. 3.5.6, with z up: Q below the datum lowers the point.
   return {pose.x_m + range_m * std::cos(w) * std::cos(q),
@@ -96,17 +92,17 @@ LocatedEcho locateEchoOf(const SonarPose& pose, const ScanGeometry& g, double be
           edgeHeight(false),
           edgeHeight(true),
           range_m,
-          beam_angle_rad};
+          beam.rad};
 }
 }  // namespace
 
 EchoLimits echoLimits(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double margin_m,
                       double seabed_slope) {
-  return echoLimitsOf(pose, ScanGeometry(pose, beam_height_rad, seabed_slope), beam_angle_rad, margin_m);
+  return echoLimitsOf(pose, ScanGeometry(pose, beam_height_rad, seabed_slope), BeamAngle(beam_angle_rad), margin_m);
 }
 
 LocatedEcho locateEcho(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double range_m) {
-  return locateEchoOf(pose, ScanGeometry(pose, beam_height_rad, 0), beam_angle_rad, range_m);
+  return locateEchoOf(pose, ScanGeometry(pose, beam_height_rad, 0), BeamAngle(beam_angle_rad), range_m);
 }
 
 double ObstacleDetector::positionTolerance(double range_m, double beam_width_rad) const {
@@ -121,17 +117,20 @@ std::optional<std::string> ObstacleDetector::scanBlindness(const sonar_scan_t& s
   return std::nullopt;
 }
 
-ObstacleDetector::ScanReturns ObstacleDetector::nearReturns(const sonar_scan_t& scan, const SonarPose& pose) const {
+ObstacleDetector::ScanReturns ObstacleDetector::nearReturns(const sonar_scan_t& scan, const SonarPose& pose) {
   ScanReturns kept{{}, scan.max_range_m};
   const ScanGeometry geometry(pose, scan.beam_height_rad, settings_.seabed_slope);
+  beams_.resize(static_cast<std::size_t>(std::max<int>(scan.beam_count, 0)), BeamAngle(kNaN));
   for (int i = 0; i < scan.beam_count; ++i) {
-    const EchoLimits limits = echoLimitsOf(pose, geometry, scan.beam_angle_rad[i], settings_.boundary_margin_m);
+    BeamAngle& beam = beams_[static_cast<std::size_t>(i)];
+    if (!(beam.rad == scan.beam_angle_rad[i])) beam = BeamAngle(scan.beam_angle_rad[i]);
+    const EchoLimits limits = echoLimitsOf(pose, geometry, beam, settings_.boundary_margin_m);
     const double reach = std::min(limits.surface_length_m, limits.seabed_length_m);
     kept.reach_m = std::min(kept.reach_m, reach);
     // Thesis 3.5.1: a return shorter than both S_Length and B_Length is an object, not a boundary.
     const double range = scan.range_m[i];
     if (range < scan.max_range_m && range < reach)
-      kept.echoes.push_back(locateEchoOf(pose, geometry, scan.beam_angle_rad[i], range));
+      kept.echoes.push_back(locateEchoOf(pose, geometry, beam, range));
   }
   return kept;
 }

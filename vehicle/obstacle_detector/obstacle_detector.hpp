@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +39,12 @@ struct LocatedEcho {
   double range_m, beam_angle_rad;
 };
 LocatedEcho locateEcho(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double range_m);
+
+// A beam's angle with its cosine and sine.
+struct BeamAngle {
+  explicit BeamAngle(double angle_rad) : rad(angle_rad), cos(std::cos(angle_rad)), sin(std::sin(angle_rad)) {}
+  double rad, cos, sin;
+};
 // The EVENTS note for a newly confirmed obstacle; the bearing is the beam's, starboard positive.
 std::string describeObstacle(const LocatedEcho& obstacle);
 
@@ -79,7 +86,7 @@ class ObstacleDetector {
     std::vector<LocatedEcho> echoes;  // shorter than S_Length and B_Length
     double reach_m;                   // the shortest beam's min(S_Length, B_Length, maximum range)
   };
-  ScanReturns nearReturns(const sonar_scan_t& scan, const SonarPose& pose) const;
+  ScanReturns nearReturns(const sonar_scan_t& scan, const SonarPose& pose);
   void track(const std::vector<LocatedEcho>& echoes, double beam_width_rad);
   // Near a point confirmed in an earlier scan or announced in this one.
   bool partOfKnownObstacle(const LocatedEcho& echo) const;
@@ -91,6 +98,9 @@ class ObstacleDetector {
   std::optional<std::string> scan_blindness_ = "no sonar scan yet";
   double reach_m_ = 0;  // of the last scan that could see
   std::vector<Track> tracks_;
+  // The beams of the last scan, kept from scan to scan since the sonar's beams do not move: their
+  // sines and cosines are worked out again only for an angle that changed.
+  std::vector<BeamAngle> beams_;
   std::vector<LocatedEcho> new_obstacles_;
 };
 
