@@ -149,8 +149,8 @@ double Chart::unknownCellStep(double fr, double fc, const double cells_per_metre
   return metresToSquareEdge(fr, fc, cells_per_metre, r, c, 1) + 1e-6 * cell_;
 }
 
-double Chart::refineCrossing(const double origin[3], const double direction[3], double above, double below,
-                             double gap_below) const {
+double Chart::refineCrossing(const double origin[3], const double direction[3], double above, double gap_above,
+                             double below, double gap_below) const {
   auto gapAt = [&](double s) {
     const double d = depthAt(origin[0] + direction[0] * s, origin[1] + direction[1] * s);
     return std::isfinite(d) ? origin[2] + direction[2] * s + d : kInfinity;
@@ -159,7 +159,7 @@ double Chart::refineCrossing(const double origin[3], const double direction[3], 
   // converges in a few looks where bisection took 20; halving the weight of an end that keeps
   // its place stops one end from sticking. It keeps a bracket like bisection: gap > 0 at `above`.
   constexpr double kResolutionM = 1e-5;
-  double gap_above = gapAt(above);
+  if (std::isnan(gap_above)) gap_above = gapAt(above);
   int kept = 0;  // +1: `above` moved last, -1: `below` moved last
   for (int i = 0; i < 60 && below - above > kResolutionM; ++i) {
     double s = std::isfinite(gap_above) ? (above * gap_below - below * gap_above) / (gap_below - gap_above) : kNaN;
@@ -193,6 +193,7 @@ std::optional<double> Chart::raySeabed(const double origin[3], const double dire
   int seabed_block = -1;
   double s = 0;
   double previous_s = 0;
+  double previous_gap = kNaN;  // at previous_s; NaN after a block's exit, where no depth was read
   bool have_previous = false;
   // The last look is at max_range itself, so a crossing between the last step and it is found.
   while (true) {
@@ -215,6 +216,7 @@ std::optional<double> Chart::raySeabed(const double origin[3], const double dire
           if (exit >= max_range) return std::nullopt;
           // The block's edge is clear too; the nudge past it lands the next look in the next block.
           previous_s = exit;
+          previous_gap = kNaN;
           have_previous = true;
           s = std::min(exit + 1e-6 * cell_, max_range);
           continue;
@@ -224,9 +226,10 @@ std::optional<double> Chart::raySeabed(const double origin[3], const double dire
     }
     const double depth = on_grid ? depthAtGrid(fr, fc) : kNaN;
     const double gap = std::isfinite(depth) ? pz + depth : kInfinity;  // height above seabed
-    if (gap <= 0) return have_previous ? refineCrossing(origin, direction, previous_s, s, gap) : 0.0;
+    if (gap <= 0) return have_previous ? refineCrossing(origin, direction, previous_s, previous_gap, s, gap) : 0.0;
     if (s >= max_range) return std::nullopt;
     previous_s = s;
+    previous_gap = gap;
     have_previous = true;
     double step;
     if (std::isfinite(gap)) {

@@ -73,9 +73,10 @@ class Chart {
   // whose first row and column are `row` and `col`; the ray crosses cells_per_metre[0] rows and
   // cells_per_metre[1] columns per metre.
   double metresToSquareEdge(double fr, double fc, const double cells_per_metre[2], int row, int col, int side) const;
-  // The first seabed crossing between ray parameters `above` (over the seabed) and `below`.
-  double refineCrossing(const double origin[3], const double direction[3], double above, double below,
-                        double gap_below) const;
+  // The first seabed crossing between ray parameters `above` (over the seabed) and `below`, given
+  // the gaps there; NaN for gap_above when the march did not look at the depth there.
+  double refineCrossing(const double origin[3], const double direction[3], double above, double gap_above,
+                        double below, double gap_below) const;
   // The march's step from grid coordinates (fr, fc), where the depth is unknown: to the next
   // cell, or a cell outside.
   double unknownCellStep(double fr, double fc, const double cells_per_metre[2]) const;
