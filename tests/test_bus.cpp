@@ -60,6 +60,26 @@ TEST_SUITE("test_bus") {
     CHECK_FALSE(truncated->extract(out));
   }
 
+  TEST_CASE("an in-process message reaches every handler as the published object, not a copy") {
+    InMemoryBus bus;
+    Inbox a(bus), b(bus);
+    depth_t sent{};
+    sent.depth_m = 3.25;
+    const auto message = AnyMessage::of(sent);
+    std::vector<const depth_t*> seen;
+    a.on<depth_t>("DEPTH", [&](const depth_t& m) { seen.push_back(&m); });
+    b.on<depth_t>("DEPTH", [&](const depth_t& m) { seen.push_back(&m); });
+    bus.publish("DEPTH", message);
+    a.drain();
+    b.drain();
+    REQUIRE(seen.size() == 2);
+    CHECK(seen[0] == message->as<depth_t>());
+    CHECK(seen[1] == message->as<depth_t>());
+    CHECK(message->as<leak_t>() == nullptr);
+    const auto bytes = message->encode();
+    CHECK(AnyMessage::fromBytes(bytes.data(), bytes.size(), 0)->as<depth_t>() == nullptr);
+  }
+
   TEST_CASE("taps see every message with its channel; detached inboxes get nothing") {
     InMemoryBus bus;
     std::vector<std::string> channels;
