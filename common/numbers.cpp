@@ -54,7 +54,10 @@ std::string formatRounded(double value, int decimals) {
   return formatNumber(std::round(value * scale) / scale);
 }
 
-double wrapAngle(double radians) { return std::remainder(radians, 2 * std::numbers::pi); }
+double wrapAngle(double radians) {
+  // Already within half a turn, the remainder is the angle itself, exactly: no library call.
+  return std::abs(radians) <= std::numbers::pi ? radians : std::remainder(radians, 2 * std::numbers::pi);
+}
 
 double wrapTwoPi(double radians) {
   const double wrapped = std::fmod(radians, 2 * std::numbers::pi);

@@ -7,6 +7,10 @@ namespace starfish::sim {
 namespace {
 constexpr double kDeg = std::numbers::pi / 180;
 constexpr double kPostStallLiftFraction = 0.6;  // of the peak, just past the stall (docs/simulator.md)
+// std::remainder(x, y) for y > 0. When |x| <= y / 2 the nearest multiple of y is 0 and the
+// remainder is x itself, exactly; a fin's angle nearly always is, and the library call, mostly
+// from here, was about 2 % of a mission's time.
+double remainderOf(double x, double y) { return std::abs(x) <= y / 2 ? x : std::remainder(x, y); }
 }  // namespace
 
 HullCoefficients HullCoefficients::remus100() {
@@ -95,8 +99,8 @@ Matrix6 HullCoefficients::addedMass() const {
 
 double finLiftAngle(double angle, double stall) {
   // Water meeting the fin from behind sees the same profile turned half a turn, lifting the other way.
-  const double towards = std::remainder(angle, 2 * std::numbers::pi);
-  const double a = std::remainder(towards, std::numbers::pi);
+  const double towards = remainderOf(angle, 2 * std::numbers::pi);
+  const double a = remainderOf(towards, std::numbers::pi);
   const double sign = std::abs(towards) > std::numbers::pi / 2 ? -1.0 : 1.0;
   if (std::abs(a) <= stall) return sign * a;
   // Past the stall the lift drops to a fraction of its peak and falls to zero broadside (flat plate).
