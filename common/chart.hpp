@@ -66,17 +66,20 @@ class Chart {
 
   void computeSlopeBound();
   void computeBlockBounds();
-  // Where the ray leaves the block under its point at parameter `s`, if it stays above that
-  // block's shallowest seabed until then; nullopt when it may meet the seabed in the block.
-  std::optional<double> exitAboveBlock(const double origin[3], const double direction[3], double s) const;
+  // depthAt at grid coordinates fr = (x - origin_x) / cell, fc = (y - origin_y) / cell: the march
+  // works them out once a look for both the block test and the depth.
+  double depthAtGrid(double fr, double fc) const;
   // Metres of ray from grid coordinates (fr, fc) to where it leaves the square of `side` cells
-  // whose first row and column are `row` and `col`.
-  double metresToSquareEdge(double fr, double fc, const double direction[3], int row, int col, int side) const;
-  // The first seabed crossing between ray parameters `above` (over the seabed) and `below`.
-  double refineCrossing(const double origin[3], const double direction[3], double above, double below,
-                        double gap_below) const;
-  // The march's step from (x, y), where the depth is unknown: to the next cell, or a cell outside.
-  double unknownCellStep(double x, double y, const double direction[3]) const;
+  // whose first row and column are `row` and `col`; the ray crosses cells_per_metre[0] rows and
+  // cells_per_metre[1] columns per metre.
+  double metresToSquareEdge(double fr, double fc, const double cells_per_metre[2], int row, int col, int side) const;
+  // The first seabed crossing between ray parameters `above` (over the seabed) and `below`, given
+  // the gaps there; NaN for gap_above when the march did not look at the depth there.
+  double refineCrossing(const double origin[3], const double direction[3], double above, double gap_above,
+                        double below, double gap_below) const;
+  // The march's step from grid coordinates (fr, fc), where the depth is unknown: to the next
+  // cell, or a cell outside.
+  double unknownCellStep(double fr, double fc, const double cells_per_metre[2]) const;
 
   int rows_ = 0, cols_ = 0;
   double cell_ = 1;

@@ -12,13 +12,38 @@
 namespace starfish {
 namespace {
 constexpr double kInfinity = std::numeric_limits<double>::infinity();
+constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-// The local (north, east, down) direction of a ray of the beam at `elevation` above its axis.
-Eigen::Vector3d rayDirection(const SonarPose& p, double beam_angle, double elevation) {
-  const Eigen::Vector3d body(std::cos(elevation) * std::cos(beam_angle), std::cos(elevation) * std::sin(beam_angle),
-                             -std::sin(elevation));
-  return bodyToNed(p.heading_rad, p.pitch_rad, p.roll_rad) * body;
+// The sines and cosines of a ray's beam angle and of its elevation above the beam's axis.
+struct RayAngles {
+  double cos_beam, sin_beam, cos_elevation, sin_elevation;
+};
+
+// The local (north, east, down) direction of the ray at those angles.
+Eigen::Vector3d rayDirection(const Eigen::Matrix3d& body_to_ned, const RayAngles& a) {
+  const Eigen::Vector3d body(a.cos_elevation * a.cos_beam, a.cos_elevation * a.sin_beam, -a.sin_elevation);
+  return body_to_ned * body;
 }
+
+// What the beams of one scan share: the pose's rotation, the fan's edges and the seabed's rise.
+// Working them out once a scan instead of once a beam was most of the detector's time.
+struct ScanGeometry {
+  Eigen::Matrix3d body_to_ned;
+  double cos_top, sin_top, cos_bottom, sin_bottom;  // of the upper and lower edges' elevations
+  double rise, cos_rise;                            // atan(seabed slope)
+  ScanGeometry(const SonarPose& p, double beam_height_rad, double seabed_slope)
+      : body_to_ned(bodyToNed(p.heading_rad, p.pitch_rad, p.roll_rad)),
+        cos_top(std::cos(beam_height_rad / 2)),
+        sin_top(std::sin(beam_height_rad / 2)),
+        cos_bottom(std::cos(-beam_height_rad / 2)),
+        sin_bottom(std::sin(-beam_height_rad / 2)),
+        rise(std::atan(seabed_slope)),
+        cos_rise(std::cos(rise)) {}
+  Eigen::Vector3d edge(const BeamAngle& beam, bool top) const {
+    return rayDirection(body_to_ned, top ? RayAngles{beam.cos, beam.sin, cos_top, sin_top}
+                                         : RayAngles{beam.cos, beam.sin, cos_bottom, sin_bottom});
+  }
+};
 
 // The angle of a ray above the horizontal.
 double elevationOf(const Eigen::Vector3d& ned) { return std::asin(std::clamp(-ned.z(), -1.0, 1.0)); }
@@ -41,34 +66,43 @@ SonarPose sonarPose(const nav_state_t& nav, double forward_m) {
   return p;
 }
 
-EchoLimits echoLimits(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double margin_m,
-                      double seabed_slope) {
+namespace {
+EchoLimits echoLimitsOf(const SonarPose& pose, const ScanGeometry& g, const BeamAngle& beam, double margin_m) {
   // Eqs. 3.5.1 and 3.5.2, s = 17.5 deg + pitch and b = 17.5 deg - pitch on the axis beam at no roll
   // (the thesis's pitch is nose down positive), here for any beam, pitch and roll: the edges' angles.
-  const double s = elevationOf(rayDirection(pose, beam_angle_rad, beam_height_rad / 2));
-  const double b = -elevationOf(rayDirection(pose, beam_angle_rad, -beam_height_rad / 2));
+  const double s = elevationOf(g.edge(beam, true));
+  const double b = -elevationOf(g.edge(beam, false));
   // Eq. 3.5.4; eq. 3.5.5 for a seabed that may rise ahead at `seabed_slope` (0 is the thesis's flat
   // seabed): the lower edge meets it where r sin b = altitude - slope r cos b. The altitude is
   // already AUV_Altitude (eq. 3.5.3, in the Navigator).
-  const double rise = std::atan(seabed_slope);
-  return {lengthTo(pose.depth_m - margin_m, s), lengthTo(pose.altitude_m - margin_m, b + rise) * std::cos(rise)};
+  return {lengthTo(pose.depth_m - margin_m, s), lengthTo(pose.altitude_m - margin_m, b + g.rise) * g.cos_rise};
 }
 
-LocatedEcho locateEcho(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double range_m) {
-  const Eigen::Vector3d axis = rayDirection(pose, beam_angle_rad, 0);
+LocatedEcho locateEchoOf(const SonarPose& pose, const ScanGeometry& g, const BeamAngle& beam, double range_m) {
+  const Eigen::Vector3d axis = rayDirection(g.body_to_ned, RayAngles{beam.cos, beam.sin, 1, 0});  // elevation 0
   const double w = std::atan2(axis.y(), axis.x());  // W, the beam's bearing in the local frame
   const double q = std::asin(std::clamp(axis.z(), -1.0, 1.0));  // Q, below the horizontal
-  const auto edgeHeight = [&](double elevation) {
-    return pose.z_m + range_m * std::sin(elevationOf(rayDirection(pose, beam_angle_rad, elevation)));
+  const auto edgeHeight = [&](bool top) {
+    return pose.z_m + range_m * std::sin(elevationOf(g.edge(beam, top)));
   };
   // Eq. 3.5.6, with z up: Q below the datum lowers the point.
   return {pose.x_m + range_m * std::cos(w) * std::cos(q),
           pose.y_m + range_m * std::sin(w) * std::cos(q),
           pose.z_m - range_m * std::sin(q),
-          edgeHeight(-beam_height_rad / 2),
-          edgeHeight(beam_height_rad / 2),
+          edgeHeight(false),
+          edgeHeight(true),
           range_m,
-          beam_angle_rad};
+          beam.rad};
+}
+}  // namespace
+
+EchoLimits echoLimits(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double margin_m,
+                      double seabed_slope) {
+  return echoLimitsOf(pose, ScanGeometry(pose, beam_height_rad, seabed_slope), BeamAngle(beam_angle_rad), margin_m);
+}
+
+LocatedEcho locateEcho(const SonarPose& pose, double beam_angle_rad, double beam_height_rad, double range_m) {
+  return locateEchoOf(pose, ScanGeometry(pose, beam_height_rad, 0), BeamAngle(beam_angle_rad), range_m);
 }
 
 double ObstacleDetector::positionTolerance(double range_m, double beam_width_rad) const {
@@ -83,7 +117,7 @@ std::optional<std::string> ObstacleDetector::scanBlindness(const sonar_scan_t& s
   return std::nullopt;
 }
 
-ObstacleDetector::ScanReturns ObstacleDetector::nearReturns(const sonar_scan_t& scan, const SonarPose& pose) const {
+ObstacleDetector::ScanReturns ObstacleDetector::nearReturns(const sonar_scan_t& scan, const SonarPose& pose) {
   ScanReturns kept{{}, scan.max_range_m};
   // The pitch is known to a degree, and to less while it changes: the navigation's pitch may lag
   // the scan by up to a scan period. The surface and seabed are taken at the nearer of both tilts.
@@ -91,18 +125,21 @@ ObstacleDetector::ScanReturns ObstacleDetector::nearReturns(const sonar_scan_t& 
   SonarPose up = pose, down = pose;
   up.pitch_rad += pitch_uncertainty;
   down.pitch_rad -= pitch_uncertainty;
+  const ScanGeometry geometry(pose, scan.beam_height_rad, settings_.seabed_slope);
+  const ScanGeometry tilted_up(up, scan.beam_height_rad, settings_.seabed_slope);
+  const ScanGeometry tilted_down(down, scan.beam_height_rad, settings_.seabed_slope);
+  beams_.resize(static_cast<std::size_t>(std::max<int>(scan.beam_count, 0)), BeamAngle(kNaN));
   for (int i = 0; i < scan.beam_count; ++i) {
-    const auto limitsAt = [&](const SonarPose& tilted) {
-      return echoLimits(tilted, scan.beam_angle_rad[i], scan.beam_height_rad, settings_.boundary_margin_m,
-                        settings_.seabed_slope);
-    };
-    const EchoLimits a = limitsAt(up), b = limitsAt(down);
+    BeamAngle& beam = beams_[static_cast<std::size_t>(i)];
+    if (!(beam.rad == scan.beam_angle_rad[i])) beam = BeamAngle(scan.beam_angle_rad[i]);
+    const EchoLimits a = echoLimitsOf(up, tilted_up, beam, settings_.boundary_margin_m);
+    const EchoLimits b = echoLimitsOf(down, tilted_down, beam, settings_.boundary_margin_m);
     const double reach = std::min({a.surface_length_m, a.seabed_length_m, b.surface_length_m, b.seabed_length_m});
     kept.reach_m = std::min(kept.reach_m, reach);
     // Thesis 3.5.1: a return shorter than both S_Length and B_Length is an object, not a boundary.
     const double range = scan.range_m[i];
     if (range < scan.max_range_m && range < reach)
-      kept.echoes.push_back(locateEcho(pose, scan.beam_angle_rad[i], scan.beam_height_rad, range));
+      kept.echoes.push_back(locateEchoOf(pose, geometry, beam, range));
   }
   return kept;
 }
