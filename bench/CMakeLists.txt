@@ -5,7 +5,8 @@ add_executable(planner_bench planner_bench.cpp)
 target_link_libraries(planner_bench PRIVATE starfish_source_root starfish_vehicle starfish_common)
 
 add_executable(sonar_bench sonar_bench.cpp)
-target_link_libraries(sonar_bench PRIVATE starfish_source_root starfish_sim starfish_obstacle_detector starfish_common)
+target_link_libraries(sonar_bench PRIVATE starfish_source_root starfish_sim starfish_obstacle_detector starfish_chart_checker
+  starfish_common)
 
 add_executable(stack_bench stack_bench.cpp)
 target_link_libraries(stack_bench PRIVATE starfish_source_root starfish_headless)

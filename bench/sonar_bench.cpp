@@ -1,7 +1,8 @@
 // Cost of one forward-looking sonar scan (30 beams x 8 rays, docs/simulator.md) over a shipped
 // chart: the scan alone, every other sensor silenced, from positions a few metres above the seabed
 // in random headings as a survey would fly. Prints microseconds per scan, median of several runs;
-// then the Obstacle_Detector's cost of reading those same scans (its navigation, the scan, its report).
+// then the Obstacle_Detector's cost of reading those same scans (its navigation, the scan, its report),
+// and the detector and the Chart_Checker together along a survey line past unknown cylinders.
 #include <cmath>
 #include <cstdlib>
 #include <numbers>
@@ -10,6 +11,7 @@
 
 #include "bench_support.hpp"
 #include "sim/sensors.hpp"
+#include "vehicle/chart_checker/chart_checker.hpp"
 #include "vehicle/obstacle_detector/obstacle_detector.hpp"
 
 using namespace starfish;
@@ -37,11 +39,32 @@ struct ScanInput {
   std::vector<sonar_scan_t> scans;
 };
 
-double secondsForScans(const Environment& sea, int scans, ScanInput* keep = nullptr) {
+// Each pose's scan, with the navigation the detector would have had there: the true pose.
+ScanInput record(const Environment& sea, const std::vector<SensedWorld>& poses) {
   LocalFrame frame(sea.chart().datumLatitude(), sea.chart().datumLongitude());
   SensorSuite suite(1, frame);
   for (const std::string& name : SensorSuite::names())
     if (name != "fls") suite.setDropout(name, std::numeric_limits<TimeUs>::max());
+  ScanInput input;
+  const Emit store = [&input](std::string_view, std::shared_ptr<const AnyMessage> message) {
+    sonar_scan_t scan;
+    if (message->extract(scan)) input.scans.push_back(std::move(scan));
+  };
+  for (std::size_t k = 0; k < poses.size(); ++k) {
+    const SensedWorld& w = poses[k];
+    suite.sample(periodicTime(5, static_cast<std::int64_t>(k)), w, sea, store);
+    nav_state_t nav{};
+    nav.utime = periodicTime(5, static_cast<std::int64_t>(k));
+    for (int i = 0; i < 3; ++i) nav.position_m[i] = w.hull.position[i];
+    nav.heading_rad = w.hull.euler.z();
+    nav.depth_m = -w.hull.position.z();
+    nav.altitude_m = sea.seabedDepth(w.hull.position.x(), w.hull.position.y()) + w.hull.position.z();
+    input.navs.push_back(nav);
+  }
+  return input;
+}
+
+std::vector<SensedWorld> randomPoses(const Environment& sea, int scans) {
   std::mt19937_64 rng(42);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   const Chart& chart = sea.chart();
@@ -50,35 +73,30 @@ double secondsForScans(const Environment& sea, int scans, ScanInput* keep = null
     poses.push_back(hullAt(sea, chart.originX() + unit(rng) * (chart.maxX() - chart.originX()),
                            chart.originY() + unit(rng) * (chart.maxY() - chart.originY()), 3 + 12 * unit(rng),
                            unit(rng) * 2 * std::numbers::pi));
-  int published = 0;
+  return poses;
+}
+
+// A survey line: north at 1 m/s, 8 m above the seabed, one scan every 0.2 s.
+std::vector<SensedWorld> transitPoses(const Environment& sea, int scans, double y) {
+  std::vector<SensedWorld> poses;
+  for (int k = 0; k < scans; ++k) poses.push_back(hullAt(sea, sea.chart().originX() + 50 + 0.2 * k, y, 8, 0));
+  return poses;
+}
+
+double secondsForScans(const Environment& sea, const std::vector<SensedWorld>& poses) {
+  LocalFrame frame(sea.chart().datumLatitude(), sea.chart().datumLongitude());
+  SensorSuite suite(1, frame);
+  for (const std::string& name : SensorSuite::names())
+    if (name != "fls") suite.setDropout(name, std::numeric_limits<TimeUs>::max());
+  std::size_t published = 0;
   const Emit count = [&published](std::string_view, std::shared_ptr<const AnyMessage>) { ++published; };
   const double seconds = bench::wallSeconds([&] {
-    for (int k = 0; k < scans; ++k) suite.sample(periodicTime(5, k), poses[static_cast<std::size_t>(k)], sea, count);
+    for (std::size_t k = 0; k < poses.size(); ++k)
+      suite.sample(periodicTime(5, static_cast<std::int64_t>(k)), poses[k], sea, count);
   });
-  if (published != scans) {
-    std::fprintf(stderr, "expected %d scans, got %d messages\n", scans, published);
+  if (published != poses.size()) {
+    std::fprintf(stderr, "expected %zu scans, got %zu messages\n", poses.size(), published);
     std::exit(1);
-  }
-  if (keep != nullptr) {
-    // Again, untimed, keeping each scan with its pose's navigation.
-    SensorSuite again(1, frame);
-    for (const std::string& name : SensorSuite::names())
-      if (name != "fls") again.setDropout(name, std::numeric_limits<TimeUs>::max());
-    const Emit store = [keep](std::string_view, std::shared_ptr<const AnyMessage> message) {
-      sonar_scan_t scan;
-      if (message->extract(scan)) keep->scans.push_back(std::move(scan));
-    };
-    for (int k = 0; k < scans; ++k) {
-      const SensedWorld& w = poses[static_cast<std::size_t>(k)];
-      again.sample(periodicTime(5, k), w, sea, store);
-      nav_state_t nav{};
-      nav.utime = periodicTime(5, k);
-      for (int i = 0; i < 3; ++i) nav.position_m[i] = w.hull.position[i];
-      nav.heading_rad = w.hull.euler.z();
-      nav.depth_m = -w.hull.position.z();
-      nav.altitude_m = sea.seabedDepth(w.hull.position.x(), w.hull.position.y()) + w.hull.position.z();
-      keep->navs.push_back(nav);
-    }
   }
   return seconds;
 }
@@ -98,6 +116,38 @@ double detectorSeconds(const ScanInput& input) {
   return seconds;
 }
 
+// The obstacles container as it runs: the detector, and the Chart_Checker reading the same scans
+// and reports, marking what the chart does not explain and checking a 400 m path against it.
+double detectorAndCheckerSeconds(const ScanInput& input, const Chart& known, int& marked) {
+  ObstacleDetector detector;
+  ChartChecker checker(known, {});
+  mission_path_t path{};
+  path.count = 1;
+  path.x_m = {known.maxX()};
+  path.y_m = {input.navs.front().position_m[1]};
+  path.z_m = {input.navs.front().position_m[2]};
+  path.leg = {0};
+  path.leg_end = {true};
+  mission_tasks_t tasks{};
+  tasks.tasks = {mission_task_t{}};
+  tasks.tasks[0].safety_distance_m = 5;
+  int threats = 0;
+  const double seconds = bench::wallSeconds([&] {
+    for (std::size_t k = 0; k < input.scans.size(); ++k) {
+      const nav_state_t& nav = input.navs[k];
+      detector.onNavState(nav);
+      detector.onScan(input.scans[k]);
+      checker.onScan(input.scans[k]);
+      checker.onReport(detector.report(input.scans[k].utime));
+      const PathPoints ahead{{nav.position_m[0], nav.position_m[1], nav.position_m[2]}, {path.x_m[0], path.y_m[0], path.z_m[0]}};
+      threats += checker.threats(ahead, 0, path, tasks).count;
+    }
+  });
+  if (threats < 0) std::exit(1);
+  marked = static_cast<int>(checker.room().obstacles().size());
+  return seconds;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -111,20 +161,38 @@ int main(int argc, char** argv) {
     for (const auto& item : d.all()) std::fprintf(stderr, "%s\n", item.str().c_str());
     return 1;
   }
+  const Chart known = *chart;  // the chart the vehicle knows: all but the transit's cylinders
   const Environment sea(std::move(*chart), {});
+  const std::vector<SensedWorld> random = randomPoses(sea, scans);
   std::vector<double> us_per_scan;
-  ScanInput input;
-  for (int i = 0; i < runs; ++i) us_per_scan.push_back(1e6 * secondsForScans(sea, scans, i == 0 ? &input : nullptr) / scans);
+  for (int i = 0; i < runs; ++i) us_per_scan.push_back(1e6 * secondsForScans(sea, random) / scans);
+  const ScanInput input = record(sea, random);
   std::vector<double> detector_us;
   for (int i = 0; i < runs; ++i) detector_us.push_back(1e6 * detectorSeconds(input) / scans);
+  // A 400 m survey line past five unknown cylinders (5 m radius, 6 m tall) 60-80 m apart.
+  const double line_y = 0.5 * (known.originY() + known.maxY());
+  std::vector<Obstacle> cylinders;
+  for (int c = 0; c < 5; ++c) cylinders.push_back({known.originX() + 100 + 70 * c, line_y + (c % 2 ? 4 : -4), 5, 6});
+  const Environment surveyed(Chart(known), cylinders);
+  const ScanInput transit = record(surveyed, transitPoses(surveyed, scans, line_y));
+  std::vector<double> transit_detector_us, transit_both_us;
+  int marked = 0;
+  for (int i = 0; i < runs; ++i) {  // alternated, so the ratio is taken within one run
+    transit_detector_us.push_back(1e6 * detectorSeconds(transit) / scans);
+    transit_both_us.push_back(1e6 * detectorAndCheckerSeconds(transit, known, marked) / scans);
+  }
+  const auto line = [runs](const char* what, const std::vector<double>& us) {
+    std::printf("  %s: median %.2f us over %d runs (min %.2f, max %.2f)\n", what, bench::median(us), runs,
+                *std::min_element(us.begin(), us.end()), *std::max_element(us.begin(), us.end()));
+  };
   std::printf("forward-looking sonar, 30 beams x 8 rays, %d scans 3-15 m above the seabed, 1 core\n", scans);
   std::printf("  chart: %s\n", path.c_str());
-  std::printf("  per scan: median %.1f us over %d runs (min %.1f, max %.1f)\n", bench::median(us_per_scan), runs,
-              *std::min_element(us_per_scan.begin(), us_per_scan.end()),
-              *std::max_element(us_per_scan.begin(), us_per_scan.end()));
+  line("per scan", us_per_scan);
   std::printf("Obstacle_Detector reading those %d scans (onNavState, onScan, report), 1 core\n", scans);
-  std::printf("  per scan: median %.2f us over %d runs (min %.2f, max %.2f)\n", bench::median(detector_us), runs,
-              *std::min_element(detector_us.begin(), detector_us.end()),
-              *std::max_element(detector_us.begin(), detector_us.end()));
+  line("per scan", detector_us);
+  std::printf("a 400 m survey line 8 m above the seabed past 5 unknown cylinders, %d scans at 5 Hz, 1 core\n", scans);
+  line("Obstacle_Detector per scan", transit_detector_us);
+  line("Obstacle_Detector + Chart_Checker per scan", transit_both_us);
+  std::printf("  Chart Room afterwards: %d marks\n", marked);
   return 0;
 }
