@@ -203,5 +203,12 @@ TEST_SUITE("test_planners") {
     REQUIRE(replan.ok);
     CHECK(replan.path.leg.front() == 1);
     CHECK(replan.path.x_m.back() == 400);
+
+    // Its top 14 m deep: 4 m under the leg clears MinimumAltitude (3 m) but not SafetyDistance (5 m),
+    // which the Chart_Checker keeps over an obstacle: the plan goes round, not over into a threat.
+    for (Leg& leg : mission.legs) leg.parameters.safety_distance_m = 5;
+    room.top_z_m = {-14};
+    planner.setObstacles(room);
+    CHECK(planner.plan(mission, 0, 0, 0, 5).length_m > 401);
   }
 }

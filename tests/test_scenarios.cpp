@@ -8,6 +8,7 @@
 #include <lcm/lcm-cpp.hpp>
 #include <map>
 #include <nlohmann/json.hpp>
+#include <starfish/ground_truth_t.hpp>
 
 #include "test_support.hpp"
 
@@ -227,7 +228,26 @@ TEST_SUITE("test_scenarios") {
   }
 
   TEST_CASE("Fig. 5.4: the same two cylinders in altitude mode: over them on the xy path, and back down") {
-    const Scenario s = run("fig-5-4-altitude-mode");
+    const test::TempDir dir("fig-5-4");
+    const std::string log = dir.file("fig-5-4.lcm");
+    const Scenario s = test::runScenario("fig-5-4-altitude-mode", " --log " + log);
+    // Over each cylinder (tops at 15 m, 5 m radius) the vehicle was above its top by SafetyDistance.
+    lcm::LogFile file(log, "r");
+    REQUIRE(file.good());
+    double deepest_over[2] = {-1, -1};
+    const double centres[2][2] = {{150, 2}, {300, -3}};
+    for (const lcm::LogEvent* e = file.readNextEvent(); e; e = file.readNextEvent()) {
+      if (e->channel != "SIM_TRUTH") continue;
+      ground_truth_t truth;
+      if (truth.decode(e->data, 0, e->datalen) < 0) continue;
+      for (int c = 0; c < 2; ++c)
+        if (std::hypot(truth.position_m[0] - centres[c][0], truth.position_m[1] - centres[c][1]) < 5)
+          deepest_over[c] = std::max(deepest_over[c], -truth.position_m[2]);
+    }
+    for (const double depth : deepest_over) {
+      CHECK(depth > 0);             // it passed over the cylinder, not round it
+      CHECK(depth <= 15.0 - 2.0);  // and SafetyDistance above its top
+    }
     CHECK(s.summary["outcome"] == "COMPLETED");
     CHECK(s.summary["collisions"] == 0);
     CHECK(s.summary["min_clearance_m"].get<double>() >= 2.0);  // the mission's SafetyDistance
@@ -237,6 +257,18 @@ TEST_SUITE("test_scenarios") {
     CHECK(s.summary["cross_track_max_m"].get<double>() <= 5.0);  // stayed on the xy path
     const double final_depth = -s.summary["final_position"]["z"].get<double>();
     CHECK(final_depth == doctest::Approx(20).epsilon(0.05));  // back at the leg's depth
+  }
+
+  TEST_CASE("altitude mode in a following current: where it cannot go over in time, a safe stop that names it") {
+    // Measured limit (docs/obstacles.md): a 0.5 m/s current behind the vehicle brings it within
+    // SafetyDistance of the first cylinder before the Chart Room's bound is proven; it must stop
+    // short, not drift onto it.
+    const Scenario s = run("fig-5-4-following-current");
+    CHECK(s.summary["collisions"] == 0);
+    if (s.summary["outcome"] != "COMPLETED") {
+      CHECK(s.summary["outcome"] == "ABORTED");
+      CHECK(s.summary["abort_reason"].get<std::string>().find("the obstacle at") != std::string::npos);
+    }
   }
 
   TEST_CASE("a ring of unknown cylinders round the destination: no way through, a safe abort that names it") {

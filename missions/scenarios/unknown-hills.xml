@@ -1,6 +1,6 @@
 <?xml version="1.0"?>
 <!-- The chart the vehicle knows is not the sea (issue 9): 1.8 km east at 13.5 m, planned on a flat
-     30 m seabed (--seabed-depth 30) and flown over missions/charts/terrain-15m.grid
+     20 m seabed (--seabed-depth 20) and flown over missions/charts/terrain-15m.grid
      (--world-chart), whose hills rise to 12.7 m on this line, above the path.
      Mission 1 avoids in depth mode, mission 2 in altitude mode. -->
 <missions>
