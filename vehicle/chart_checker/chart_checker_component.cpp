@@ -20,9 +20,8 @@ std::string describeMark(const MarkedObstacle& o) {
 // on PATH_OBSTACLES (every tick) out.
 class ChartCheckerComponent final : public C2Component {
  public:
-  ChartCheckerComponent(const std::string& name, ComponentContext& context, std::shared_ptr<const Chart> chart,
-                        CheckerSettings settings)
-      : C2Component(name, context), chart_(std::move(chart)), settings_(settings), checker_(*chart_, settings_) {
+  ChartCheckerComponent(const std::string& name, ComponentContext& context, const Chart& chart, CheckerSettings settings)
+      : C2Component(name, context), checker_(chart, settings) {
     subscribe(channel::kSonar, [this](const sonar_scan_t& m) { checker_.onScan(m); });
     subscribe(channel::kObstacles, [this](const obstacle_report_t& m) { onReport(m); });
     subscribe(channel::kNavState, [this](const nav_state_t& m) { nav_ = m; });
@@ -72,8 +71,6 @@ class ChartCheckerComponent final : public C2Component {
     threats_out_.send(threats);
   }
 
-  std::shared_ptr<const Chart> chart_;
-  CheckerSettings settings_;
   ChartChecker checker_;
   std::size_t marked_ = 0;  // marks already announced on EVENTS
   int revision_ = 0;
@@ -94,7 +91,7 @@ std::unique_ptr<C2Component> makeChartCheckerComponent(const std::string& name, 
                                    "1-sigma range noise of the sonar, in the tolerance of a return to the charted seabed"});
   s.cluster_gap_m = settings.real({"cluster_gap_m", "m", s.cluster_gap_m, 0, 50,
                                    "returns on neighbouring beams nearer than this (plus the beams' width) are one obstacle"});
-  return std::make_unique<ChartCheckerComponent>(name, context, knownChart(settings), s);
+  return std::make_unique<ChartCheckerComponent>(name, context, *knownChart(settings), s);
 }
 
 }  // namespace starfish

@@ -31,6 +31,32 @@ bool segmentMeetsDisc(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const 
 
 }  // namespace
 
+ObstacleAvoidance::Order ObstacleAvoidance::Order::steerTo(const Eigen::Vector2d& point) {
+  Order o;
+  o.kind = Kind::SteerTo;
+  o.steer_to = point;
+  return o;
+}
+ObstacleAvoidance::Order ObstacleAvoidance::Order::holdAbove(double depth_ceiling, bool stop_to_rise) {
+  Order o;
+  o.kind = Kind::HoldAbove;
+  o.depth_ceiling = depth_ceiling;
+  o.stop_to_rise = stop_to_rise;
+  return o;
+}
+ObstacleAvoidance::Order ObstacleAvoidance::Order::replan(std::string reason) {
+  Order o;
+  o.kind = Kind::Replan;
+  o.reason = std::move(reason);
+  return o;
+}
+ObstacleAvoidance::Order ObstacleAvoidance::Order::blocked(std::string reason) {
+  Order o;
+  o.kind = Kind::Blocked;
+  o.reason = std::move(reason);
+  return o;
+}
+
 std::vector<std::string> ObstacleAvoidance::takeNotes() { return std::exchange(notes_, {}); }
 
 ObstacleAvoidance::Order ObstacleAvoidance::guide(const Situation& s) {
@@ -70,9 +96,8 @@ std::optional<ObstacleAvoidance::Order> ObstacleAvoidance::begin(const Situation
     m.side = away_length <= kOtherSideShare * other_length ? away : -away;
     const double length = std::min(away_length, other_length);
     if (length > settings_.detour_limit_m)
-      return Order{Order::Kind::Replan, {}, 0,
-                   "the way round the obstacle at " + where(threat.obstacle.centre) + " is about " +
-                       formatRounded(length, 0) + " m, over the " + formatNumber(settings_.detour_limit_m) + " m limit"};
+      return Order::replan("the way round the obstacle at " + where(threat.obstacle.centre) + " is about " +
+                           formatRounded(length, 0) + " m, over the " + formatNumber(settings_.detour_limit_m) + " m limit");
     ++manoeuvres_;
     active_ = m;
     notes_.push_back("avoiding obstacle at " + where(threat.obstacle.centre) + " (depth mode): passing it to " +
@@ -156,7 +181,7 @@ ObstacleAvoidance::Order ObstacleAvoidance::goRound(const Situation& s) {
                                " has grown to about " + formatRounded(length, 0) + " m, over the " +
                                formatNumber(settings_.detour_limit_m) + " m limit";
     active_.reset();
-    return {Order::Kind::Replan, {}, 0, reason};
+    return Order::replan(reason);
   }
   std::optional<double> bearing = tangentBearing(s, active_->group, active_->side);
   if (!bearing && !active_->side_changed) {
@@ -170,9 +195,9 @@ ObstacleAvoidance::Order ObstacleAvoidance::goRound(const Situation& s) {
   if (!bearing) {
     const std::string reason = "no way round the obstacle at " + where(active_->group.front().centre) + " on either side";
     active_.reset();
-    return {Order::Kind::Replan, {}, 0, reason};
+    return Order::replan(reason);
   }
-  return {Order::Kind::SteerTo, s.position + 50 * Eigen::Vector2d(std::cos(*bearing), std::sin(*bearing)), 0, {}};
+  return Order::steerTo(s.position + 50 * Eigen::Vector2d(std::cos(*bearing), std::sin(*bearing)));
 }
 
 // Altitude mode: hold the xy course and keep SafetyDistance (at least MinimumAltitude) above the
@@ -193,21 +218,18 @@ ObstacleAvoidance::Order ObstacleAvoidance::goOver(const Situation& s) {
     const std::string reason = "cannot go over " + obstacle + ": its top may be " + formatRounded(std::max(-top, 0.0), 1) +
                                " m deep, and " + formatNumber(clearance) + " m above it is within " +
                                formatNumber(settings_.surface_clearance_m) + " m of the surface";
-    return {Order::Kind::Blocked, {}, 0, reason};
+    return Order::blocked(reason);
   }
   // Inside its SafetyDistance and still too deep: going over has failed.
   const double rise = s.depth - std::max(ceiling, settings_.surface_clearance_m);
   if (nearest_edge <= 0 && rise > 1)
-    return {Order::Kind::Blocked, {}, 0,
-            "could not climb over " + obstacle + ": " + formatRounded(rise, 1) + " m too deep at its SafetyDistance"};
+    return Order::blocked("could not climb over " + obstacle + ": " + formatRounded(rise, 1) + " m too deep at its SafetyDistance");
   // Climbing on ahead brings the fans near enough to sweep over the obstacle's top; near it and
   // still too deep, the vehicle stops over the ground and rises on its buoyancy while the fans,
   // rising with it, sweep over the obstacle and lower its top bound.
   if (nearest_edge < settings_.decide_within_m + kBrakingM && rise > kRisenM) active_->rising = true;
   if (rise <= kRisenM) active_->rising = false;
-  Order order{Order::Kind::HoldAbove, {}, std::max(ceiling, settings_.surface_clearance_m), {}};
-  order.stop_to_rise = active_->rising;
-  return order;
+  return Order::holdAbove(std::max(ceiling, settings_.surface_clearance_m), active_->rising);
 }
 
 // Depth mode: abeam of every obstacle of the group, with the line to the path's aim point clear

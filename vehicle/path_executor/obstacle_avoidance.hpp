@@ -50,7 +50,12 @@ class ObstacleAvoidance {
     Eigen::Vector2d steer_to = Eigen::Vector2d::Zero();  // SteerTo: a point to head straight for
     double depth_ceiling = 0;                            // HoldAbove: hold no deeper than this, climbing at up to climb_pitch_rad
     std::string reason;                                  // Replan and Blocked: why, naming the obstacle
-    bool stop_to_rise = false;                           // HoldAbove: the climb does not fit the way left: brake, rise on buoyancy
+    bool stop_to_rise = false;                           // HoldAbove: the climb does not fit the way left: keep station and rise
+
+    static Order steerTo(const Eigen::Vector2d& point);
+    static Order holdAbove(double depth_ceiling, bool stop_to_rise);
+    static Order replan(std::string reason);
+    static Order blocked(std::string reason);
   };
 
   explicit ObstacleAvoidance(AvoidanceSettings settings = {}) : settings_(settings) {}

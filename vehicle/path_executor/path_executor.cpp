@@ -309,12 +309,12 @@ void PathExecutor::advance(TimeUs now) {
 ObstacleAvoidance::Order PathExecutor::avoid(TimeUs now, const VehicleEstimate& v, const LegTask& leg,
                                              const Eigen::Vector2d& target) {
   using Kind = ObstacleAvoidance::Order::Kind;
-  if (progress_.blocked) return {Kind::Blocked, {}, 0, progress_.blocked_reason};
+  if (progress_.blocked) return ObstacleAvoidance::Order::blocked(progress_.blocked_reason);
   if (replan_since_ >= 0) {
-    if (toSeconds(now - replan_since_) <= settings_.replan_wait_s) return {Kind::Replan, {}, 0, {}};
+    if (toSeconds(now - replan_since_) <= settings_.replan_wait_s) return ObstacleAvoidance::Order::replan({});
     progress_.blocked = true;
     progress_.blocked_reason = "no new path within " + formatNumber(settings_.replan_wait_s) + " s of asking for one";
-    return {Kind::Blocked, {}, 0, progress_.blocked_reason};
+    return ObstacleAvoidance::Order::blocked(progress_.blocked_reason);
   }
   ObstacleAvoidance::Situation s;
   s.mode = leg.avoidance;
