@@ -34,6 +34,7 @@
 #include <starfish/plan_status_t.hpp>
 #include <starfish/power_cut_t.hpp>
 #include <starfish/replan_request_t.hpp>
+#include <starfish/safety_action_t.hpp>
 #include <starfish/reply_t.hpp>
 #include <starfish/request_t.hpp>
 #include <starfish/sim_clock_t.hpp>
@@ -133,6 +134,8 @@ inline constexpr Channel<chart_room_t> kChartRoom{
 inline constexpr Channel<replan_request_t> kReplanRequest{
     "REPLAN_REQUEST", D::Latched, "the Path_Executor asks for a path from where it is round the Chart Room's obstacles"};
 inline constexpr Channel<health_report_t> kHealth{"HEALTH", D::Periodic, "one health record per device"};
+inline constexpr Channel<safety_action_t> kSafetyAction{
+    "SAFETY_ACTION", D::Latched, "the Safety_Officer's emergency action taken, or the abort it demands of the Captain"};
 inline constexpr Channel<payload_cmd_t> kPayloadCmd{"PAYLOAD_CMD", D::Latched, "payload orders"};
 inline constexpr Channel<modem_frame_t> kModemTx{"MODEM_TX", D::BestEffort, "frames to the acoustic modem"};
 inline constexpr Channel<modem_frame_t> kModemRx{"MODEM_RX", D::BestEffort, "frames from the acoustic modem"};

@@ -10,6 +10,7 @@
 #include <starfish/mission_path_t.hpp>
 #include <starfish/mission_state_t.hpp>
 #include <starfish/mission_tasks_t.hpp>
+#include <starfish/safety_action_t.hpp>
 #include <starfish/sim_event_t.hpp>
 
 #include "common/time.hpp"
@@ -47,6 +48,7 @@ class MissionEvaluator {
   void onState(const mission_state_t& state);
   void onEvent(const sim_event_t& event);
   void onChartRoom(const chart_room_t& layer);
+  void onSafety(const safety_action_t& action) { safety_.push_back({toSeconds(action.utime), action.action, action.reason}); }
 
   double distance() const { return distance_; }
   int waypointsTotal() const { return path_ ? path_->count : 0; }
@@ -71,6 +73,12 @@ class MissionEvaluator {
     int depth = 0, altitude = 0;  // by avoidance mode
   };
   const Manoeuvres& avoidanceManoeuvres() const { return manoeuvres_; }
+  struct SafetyAction {
+    double t;
+    std::int8_t action;  // safety_action_t::ABORT or EMERGENCY
+    std::string reason;
+  };
+  const std::vector<SafetyAction>& safetyActions() const { return safety_; }
   // Replans the Task_Planner answered, with a path or without.
   int replans() const { return replans_; }
   const mission_state_t& state() const { return state_; }
@@ -90,6 +98,7 @@ class MissionEvaluator {
   int obstacles_marked_ = 0;
   Manoeuvres manoeuvres_;
   int replans_ = 0;
+  std::vector<SafetyAction> safety_;
   std::optional<ground_truth_t> last_;
   std::optional<mission_path_t> path_;
   std::optional<mission_tasks_t> tasks_;

@@ -38,7 +38,7 @@ struct SensorRate {
 // In the order of SensorSuite::Id.
 constexpr std::array<SensorRate, 11> kRates{{
     {"depth", 10}, {"altimeter", 5}, {"compass", 10}, {"imu", 20}, {"dvl", 5}, {"gps", 1},
-    {"fls", 5},    {"leak", 1},      {"temperature", 0.2}, {"battery", 1}, {"actuators", 5}}};
+    {"fls", 5},    {"leak", 4},      {"temperature", 1}, {"battery", 1}, {"actuators", 5}}};
 
 Eigen::Vector3d nedToUp(const Eigen::Vector3d& ned) { return {ned.x(), ned.y(), -ned.z()}; }
 

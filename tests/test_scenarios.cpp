@@ -289,6 +289,26 @@ TEST_SUITE("test_scenarios") {
     }
   }
 
+  TEST_CASE("a leak: the Safety_Officer drops the ballast and cuts the power within 1 s, the vehicle surfaces") {
+    const Scenario s = run("leak-emergency");
+    CHECK(s.exit_code == 1);
+    CHECK(s.summary["outcome"] == "EMERGENCY");
+    REQUIRE(s.summary["safety_actions"].size() == 1);
+    const auto& action = s.summary["safety_actions"][0];
+    CHECK(action["action"] == "EMERGENCY");
+    CHECK(action["t"].get<double>() >= 100.0);
+    CHECK(action["t"].get<double>() <= 101.0);
+    bool ballast = false, power = false;
+    for (const auto& e : s.summary["events"]) {
+      const std::string text = e["event"];
+      ballast = ballast || (text.starts_with("ballast released") && e["t"].get<double>() <= 101.0);
+      power = power || (text.starts_with("power cut") && e["t"].get<double>() <= 101.0);
+    }
+    CHECK(ballast);
+    CHECK(power);
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);  // afloat
+  }
+
   TEST_CASE("starfish sim records every channel in an LCM log that LogFile reads back") {
     const test::TempDir dir("sim-log");
     const std::string log = dir.file("sim.lcm");

@@ -238,7 +238,7 @@ struct SensorStream {
 };
 const std::vector<SensorStream> kStreams{
     {"DEPTH", 10, 1}, {"ALTIMETER", 5, 1}, {"ATTITUDE", 10, 1}, {"IMU", 20, 1},         {"DVL", 5, 1},
-    {"GPS", 1, 1},    {"FLS", 5, 1},       {"LEAK", 1, 4},      {"TEMPERATURE", 0.2, 1}, {"BATTERY", 1, 1},
+    {"GPS", 1, 1},    {"FLS", 5, 1},       {"LEAK", 4, 4},      {"TEMPERATURE", 1, 1}, {"BATTERY", 1, 1},
     {"ACTUATORS", 5, 3}};
 
 // The sample times on a channel, read from whichever message type it carries.

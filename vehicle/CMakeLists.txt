@@ -19,6 +19,8 @@ starfish_add_component(starfish_path_executor vehicle/path_executor
   path_executor/control.cpp path_executor/obstacle_avoidance.cpp path_executor/path_executor.cpp path_executor/path_executor_component.cpp
   path_executor/station_keeping.cpp path_executor/wheel_over.cpp
   LINKS Eigen3::Eigen)
+starfish_add_component(starfish_safety_officer vehicle/safety_officer
+  safety_officer/safety_officer.cpp safety_officer/safety_officer_component.cpp)
 starfish_add_component(starfish_task_planner vehicle/task_planner
   task_planner/a_star.cpp task_planner/charted_obstacles.cpp task_planner/grid_search.cpp
   task_planner/particle_planner.cpp task_planner/planning_grid.cpp task_planner/task_planner.cpp
@@ -26,10 +28,10 @@ starfish_add_component(starfish_task_planner vehicle/task_planner
 
 set(STARFISH_VEHICLE_COMPONENTS
   starfish_captain starfish_chart_checker starfish_health_monitor starfish_navigator starfish_obstacle_detector
-  starfish_path_executor starfish_task_planner PARENT_SCOPE)
+  starfish_path_executor starfish_safety_officer starfish_task_planner PARENT_SCOPE)
 
 # The registry of factories: the one place in vehicle/ that sees every component.
 add_library(starfish_vehicle STATIC components.cpp)
 target_link_libraries(starfish_vehicle PUBLIC starfish_source_root starfish_captain starfish_chart_checker
-  starfish_health_monitor starfish_navigator starfish_obstacle_detector starfish_path_executor starfish_task_planner
-  starfish_common)
+  starfish_health_monitor starfish_navigator starfish_obstacle_detector starfish_path_executor starfish_safety_officer
+  starfish_task_planner starfish_common)

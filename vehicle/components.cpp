@@ -6,6 +6,7 @@
 #include "vehicle/navigator/navigator_component.hpp"
 #include "vehicle/obstacle_detector/obstacle_detector_component.hpp"
 #include "vehicle/path_executor/path_executor_component.hpp"
+#include "vehicle/safety_officer/safety_officer_component.hpp"
 #include "vehicle/task_planner/task_planner_component.hpp"
 
 namespace starfish {
@@ -30,6 +31,10 @@ void registerVehicleComponents(ComponentRegistry& registry) {
   registry.add("Path_Executor",
                "vehicle level (thesis 3.5.3): SteerToXY with current compensation, MaintainPosition, abort manoeuvres",
                makePathExecutorComponent);
+  registry.add("Safety_Officer",
+               "supervisory level (thesis 3.3.3, Algorithm 1): health records and limits every tick; drops the "
+               "ballast and cuts the power itself in an emergency, demands an abort of the Captain otherwise",
+               makeSafetyOfficerComponent);
   registry.add("Task_Planner",
                "mission level (thesis 3.4.1): mission script to tasks, and the path over the chart",
                makeTaskPlannerComponent);

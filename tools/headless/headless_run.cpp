@@ -69,6 +69,7 @@ class EvaluatorTap final : public Tickable {
     inbox_.on(ch, channel::kMissionState, [&e](const mission_state_t& m) { e.onState(m); });
     inbox_.on(ch, channel::kEvents, [&e](const sim_event_t& m) { e.onEvent(m); });
     inbox_.on(ch, channel::kChartRoom, [&e](const chart_room_t& m) { e.onChartRoom(m); });
+    inbox_.on(ch, channel::kSafetyAction, [&e](const safety_action_t& m) { e.onSafety(m); });
   }
   void tick(TimeUs) override { inbox_.drain(); }
   TimeUs period() const override { return 20'000; }
@@ -78,6 +79,8 @@ class EvaluatorTap final : public Tickable {
   Inbox inbox_;
   std::string name_ = "evaluator";
 };
+
+constexpr double kAfloatDepthM = 0.5;
 
 const char* abortModeName(std::int8_t mode) {
   switch (mode) {
@@ -233,8 +236,11 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
       std::this_thread::sleep_until(due);
     }
     const auto mode = result.evaluation.state().mode;
+    // After an emergency the dark vehicle rises on its dropped ballast: the run ends at the surface.
+    const auto& truth = result.evaluation.lastTruth();
+    const bool afloat = !truth || -truth->position_m[2] < kAfloatDepthM;
     const bool ended = mode == mission_state_t::COMPLETED || mode == mission_state_t::SURFACED ||
-                       mode == mission_state_t::FAULT || mode == mission_state_t::EMERGENCY ||
+                       mode == mission_state_t::FAULT || (mode == mission_state_t::EMERGENCY && afloat) ||
                        (mode == mission_state_t::IDLE && result.evaluation.state().mission != 0);
     // The run ends when the mission has ended and the operator has nothing more to say.
     if (ended && operator_script.finished() && finished_at < 0) finished_at = now;

@@ -78,6 +78,13 @@ nlohmann::json trackJson(const sim::TrackScorer& track) {
           {"turns", turns}};
 }
 
+nlohmann::json safetyActions(const sim::MissionEvaluator& e) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& a : e.safetyActions())
+    list.push_back({{"t", a.t}, {"action", a.action == safety_action_t::EMERGENCY ? "EMERGENCY" : "ABORT"}, {"reason", a.reason}});
+  return list;
+}
+
 nlohmann::json toJson(const HeadlessResult& r) {
   const auto& e = r.evaluation;
   nlohmann::json keeping = nlohmann::json::array();
@@ -115,6 +122,7 @@ nlohmann::json toJson(const HeadlessResult& r) {
                                                       {"depth", e.avoidanceManoeuvres().depth},
                                                       {"altitude", e.avoidanceManoeuvres().altitude}}},
                             {"replans", e.replans()},
+                            {"safety_actions", safetyActions(e)},
                             {"max_depth_m", e.maxDepth()},
                             {"min_altitude_m", finite(e.minAltitude())},
                             {"final_position", final_position},

@@ -123,6 +123,18 @@ void Captain::onPlan(const plan_status_t& plan, TimeUs now) {
   state_.reason = "following the path (" + plan.reason + ")";
 }
 
+// IF the Safety_Officer took the emergency action THEN mode EMERGENCY (its ballast and power cut
+// need no order); IF it demands an abort THEN abort where the vehicle is (a depth or altitude
+// breach climbs first: the abort surfaces before any transit).
+void Captain::onSafety(const safety_action_t& action) {
+  if (action.action == safety_action_t::EMERGENCY) {
+    if (transition(MissionEvent::Emergency, mission_state_t::CAUSE_SAFETY, "emergency: " + action.reason))
+      orders_.events.push_back("EMERGENCY (Safety_Officer): " + action.reason);
+    return;
+  }
+  if (missionActive()) abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_SAFETY, "safety: " + action.reason);
+}
+
 std::optional<std::pair<double, double>> Captain::abortTarget(std::int8_t mode) const {
   if (!tasks_ || tasks_->tasks.empty()) return std::nullopt;
   if (mode == mission_state_t::ABORT_START) return start_position_;

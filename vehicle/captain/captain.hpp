@@ -13,6 +13,7 @@
 #include <starfish/mission_tasks_t.hpp>
 #include <starfish/operator_command_t.hpp>
 #include <starfish/plan_status_t.hpp>
+#include <starfish/safety_action_t.hpp>
 
 #include "common/state_machine.hpp"
 #include "mission_mode.hpp"
@@ -44,6 +45,8 @@ class Captain {
   void onTasks(const mission_tasks_t& tasks) { tasks_ = tasks; }
   void onProgress(const leg_progress_t& progress) { progress_ = progress; }
   void onPosition(double x, double y) { position_ = {x, y}; }
+  // The Safety_Officer's SAFETY_ACTION: an emergency it has taken, or an abort it demands.
+  void onSafety(const safety_action_t& action);
   // Applies the time-driven rules; returns everything ordered since the last call.
   Orders tick(TimeUs now);
   const mission_state_t& missionState() const { return state_; }

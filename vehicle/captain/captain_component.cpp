@@ -28,6 +28,7 @@ class CaptainComponent final : public C2Component {
     subscribe(channel::kMissionTasks, [this](const mission_tasks_t& m) { captain_.onTasks(m); });
     subscribe(channel::kLegProgress, [this](const leg_progress_t& m) { captain_.onProgress(m); });
     subscribe(channel::kNavState, [this](const nav_state_t& m) { captain_.onPosition(m.position_m[0], m.position_m[1]); });
+    subscribe(channel::kSafetyAction, [this](const safety_action_t& m) { captain_.onSafety(m); });
   }
 
  protected:

@@ -1,8 +1,13 @@
 #include "health_monitor.hpp"
 
+#include <algorithm>
+
 #include <cmath>
 
 namespace starfish {
+namespace {
+constexpr double kSilentPeriods = 2.5;
+}  // namespace
 
 HealthMonitor::HealthMonitor(Thresholds thresholds) : thresholds_(thresholds) {
   for (const char* device : {"depth", "attitude", "imu", "battery", "fls", "thruster", "rudder", "elevator"})
@@ -21,6 +26,7 @@ void HealthMonitor::record(const std::string& device, TimeUs t, std::int8_t heal
   auto [it, added] = devices_.try_emplace(device);
   Device& d = it->second;
   if (added) d.usual_severity = severity;
+  if (d.seen) d.period = t - d.last;
   d.seen = true;
   d.last = t;
   d.health = health;
@@ -33,6 +39,7 @@ void HealthMonitor::recordUsual(const std::string& device, TimeUs t, bool health
   // record() with the device's usual severity, in one look-up and without building the detail
   // text: every sensor message comes through here.
   Device& d = devices_.try_emplace(device).first->second;
+  if (d.seen) d.period = t - d.last;
   d.seen = true;
   d.last = t;
   d.health = healthy ? health_record_t::HEALTHY : health_when_bad;
@@ -90,7 +97,10 @@ std::vector<health_record_t> HealthMonitor::records(TimeUs now) const {
     r.health = d.health;
     r.severity = d.severity;
     r.detail = d.detail;
-    if (!d.seen || now - d.last > thresholds_.device_timeout) {
+    // Silent for the device timeout, or for several of its own reporting periods if it reports
+    // more slowly than that (the temperature sensors report every 5 s).
+    const TimeUs timeout = std::max(thresholds_.device_timeout, static_cast<TimeUs>(kSilentPeriods * d.period));
+    if (!d.seen || now - d.last > timeout) {
       r.health = health_record_t::NO_DATA;
       r.severity = d.usual_severity;
       r.detail = d.seen ? "silent for " + std::to_string(toSeconds(now - d.last)).substr(0, 5) + " s" : "no report yet";

@@ -47,6 +47,7 @@ class HealthMonitor {
     std::int8_t usual_severity = health_record_t::ABORT;
     bool seen = false;
     TimeUs last = 0;
+    TimeUs period = 0;  // between its last two reports
     std::int8_t health = health_record_t::NO_DATA;
     std::int8_t severity = health_record_t::ABORT;
     std::string detail = "no report yet";

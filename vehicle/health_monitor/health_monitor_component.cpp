@@ -79,7 +79,7 @@ std::unique_ptr<C2Component> makeHealthMonitorComponent(const std::string& name,
                                                         const VehicleConfig& config) {
   HealthMonitor::Thresholds t;
   t.device_timeout = fromSeconds(settings.real(
-      {"device_timeout_s", "s", 3, 0.1, 600, "a device silent for longer is NO_DATA"}));
+      {"device_timeout_s", "s", 3, 0.1, 600, "a device silent for longer (or for 2.5 of its own reporting periods, if longer) is NO_DATA"}));
   t.maximum_temperature_c = config.limits.maximum_temperature_c;
   t.minimum_battery_fraction = config.limits.minimum_battery_fraction;
   const double period_s = settings.real({"publish_period_s", "s", 1, 0.05, 60, "how often HEALTH is published"});

@@ -457,12 +457,15 @@ ActuatorCommand PathExecutor::step(TimeUs now, double dt, const VehicleEstimate&
     if (!order.stop_to_rise) rise_point_.reset();
     if (order.stop_to_rise || order.kind == Kind::Replan) best_time_ = now;
     watchProgress(now, distance);
-    if (progress_.no_progress && avoidance_.avoiding()) {
-      // Blocked while going round: a new path, not the Captain's no-progress abort.
+    if (avoidance_.avoiding()) last_avoiding_ = now;
+    const bool obstacles_in_the_way = !threats_.empty() || (last_avoiding_ >= 0 &&
+                                      toSeconds(now - last_avoiding_) <= settings_.no_progress_window_s);
+    if (progress_.no_progress && obstacles_in_the_way) {
+      // Blocked by obstacles on the path: a new path, not the Captain's no-progress abort.
       progress_.no_progress = false;
       avoidance_.pathChanged();
-      notes_.push_back("asking for a new path: no progress while going round an obstacle");
-      replan_request_ = "no progress while going round an obstacle";
+      notes_.push_back("asking for a new path: no progress past the obstacles on the path");
+      replan_request_ = "no progress past the obstacles on the path";
       replan_since_ = now;
     }
     // PointReached(p): within WaypointRadius; a corner of the planned path also counts once the

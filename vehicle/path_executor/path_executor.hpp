@@ -152,6 +152,7 @@ class PathExecutor {
   std::optional<std::string> replan_request_;
   TimeUs replan_since_ = -1;  // waiting for a new path since
   std::optional<Eigen::Vector2d> rise_point_;  // altitude mode: where station is kept while climbing
+  TimeUs last_avoiding_ = -1;                  // the last tick a manoeuvre was under way
   leg_progress_t progress_{};
 };
 

@@ -1,0 +1,119 @@
+// The Safety_Officer's law (thesis 3.3.3, Algorithm 1): which breach is an EMERGENCY and which an
+// ABORT, after how long (docs/safety.md), once per cause, and nothing after an emergency.
+#include <doctest/doctest.h>
+
+#include <cmath>
+
+#include "vehicle/safety_officer/safety_officer.hpp"
+
+using namespace starfish;
+
+namespace {
+constexpr TimeUs kSecond = kMicrosPerSecond;
+
+nav_state_t at(double depth, double altitude = 20, double pitch = 0, double roll = 0) {
+  nav_state_t n{};
+  n.depth_m = depth;
+  n.altitude_m = altitude;
+  n.pitch_rad = pitch;
+  n.roll_rad = roll;
+  return n;
+}
+health_report_t oneRecord(const std::string& device, std::int8_t health, std::int8_t severity) {
+  health_report_t r{};
+  health_record_t rec{};
+  rec.device = device;
+  rec.health = health;
+  rec.severity = severity;
+  rec.detail = "detail";
+  r.records = {rec};
+  r.count = 1;
+  return r;
+}
+SafetyOfficer officer() { return SafetyOfficer(SafetyLimits{}, SafetyDebounce{}); }
+}  // namespace
+
+TEST_SUITE("test_safety_officer") {
+  TEST_CASE("a wet leak detector is an emergency at once; a dry or dead one is not") {
+    SafetyOfficer o = officer();
+    leak_t dry{0, "nose", false, true}, dead{0, "nose", true, false}, wet{0, "c3", true, true};
+    o.onLeak(dry, 0);
+    o.onLeak(dead, 0);
+    CHECK(o.take().empty());
+    o.onLeak(wet, 5 * kSecond);
+    const auto actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].action == +safety_action_t::EMERGENCY);
+    CHECK(actions[0].utime == 5 * kSecond);
+    CHECK(actions[0].reason == "water in c3");
+    CHECK(o.emergency());
+  }
+
+  TEST_CASE("Algorithm 1 lines 2-10: unhealthy records by severity; healthy and INFO ones do nothing") {
+    SafetyOfficer o = officer();
+    o.onHealth(oneRecord("depth", health_record_t::HEALTHY, health_record_t::ABORT), 0);
+    o.onHealth(oneRecord("gps", health_record_t::NO_DATA, health_record_t::INFO), 0);
+    CHECK(o.take().empty());
+    o.onHealth(oneRecord("depth", health_record_t::FAILED, health_record_t::ABORT), kSecond);
+    o.onHealth(oneRecord("depth", health_record_t::FAILED, health_record_t::ABORT), 2 * kSecond);  // once per cause
+    auto actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].action == +safety_action_t::ABORT);
+    CHECK(actions[0].reason == "depth: detail");
+    o.onHealth(oneRecord("leak.tail", health_record_t::FAILED, health_record_t::EMERGENCY), 3 * kSecond);
+    actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].action == +safety_action_t::EMERGENCY);
+    o.onHealth(oneRecord("thruster", health_record_t::FAILED, health_record_t::ABORT), 4 * kSecond);
+    CHECK(o.take().empty());  // after an emergency, nothing more: it is latched
+  }
+
+  TEST_CASE("MaximumDepth: an abort after 1 s beyond it, an emergency 3 m deeper after 0.5 s; the mission's tighter") {
+    SafetyOfficer o = officer();
+    mission_tasks_t tasks{};
+    mission_task_t leg{};
+    leg.maximum_depth_m = 30;
+    tasks.tasks = {leg};
+    o.onMission(tasks);
+    o.onNav(at(30.5), 0);
+    o.onNav(at(30.5), kSecond - 1);
+    CHECK(o.take().empty());  // not yet for the debounce
+    o.onNav(at(30.5), kSecond);
+    auto actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].action == +safety_action_t::ABORT);
+    CHECK(actions[0].reason == "depth 30.5 m beyond MaximumDepth 30 m");
+    o.onNav(at(33.5), 2 * kSecond);
+    o.onNav(at(33.5), 2 * kSecond + kSecond / 2);
+    actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].action == +safety_action_t::EMERGENCY);
+  }
+
+  TEST_CASE("a breach that clears before its debounce counts for nothing, and may count again later") {
+    SafetyOfficer o = officer();
+    o.onNav(at(10, 0.5), 0);            // below the 1 m MinimumAltitude
+    o.onNav(at(10, 3), kSecond);        // back above: the timer restarts
+    o.onNav(at(10, 0.5), 2 * kSecond);
+    o.onNav(at(10, 0.5), 3 * kSecond);
+    CHECK(o.take().empty());
+    o.onNav(at(10, 0.5), 4 * kSecond);  // 2 s below
+    const auto actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].reason == "altitude 0.5 m below MinimumAltitude 1 m");
+  }
+
+  TEST_CASE("pitch and roll beyond their limits for 3 s abort; NaN navigation trips nothing") {
+    SafetyOfficer o = officer();
+    o.onNav(at(10, 20, 0.8), 0);
+    o.onNav(at(10, 20, 0.8), 3 * kSecond);
+    auto actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].reason == "pitch 46 deg beyond 40 deg");
+    SafetyOfficer quiet = officer();
+    const double nan = std::nan("");
+    quiet.onNav(at(nan, nan), 0);
+    quiet.onNav(at(nan, nan), 10 * kSecond);
+    CHECK(quiet.take().empty());
+  }
+}

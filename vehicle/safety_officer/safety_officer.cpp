@@ -1,0 +1,84 @@
+#include "safety_officer.hpp"
+
+#include <algorithm>
+#include <cmath>
+#include <utility>
+
+#include "common/numbers.hpp"
+
+namespace starfish {
+
+void SafetyOfficer::onMission(const mission_tasks_t& tasks) {
+  limits_ = vehicle_;
+  for (const mission_task_t& t : tasks.tasks) {
+    if (t.maximum_depth_m > 0) limits_.maximum_depth_m = std::min(limits_.maximum_depth_m, t.maximum_depth_m);
+    limits_.minimum_altitude_m = std::max(limits_.minimum_altitude_m, t.minimum_altitude_m);
+  }
+}
+
+void SafetyOfficer::onHealth(const health_report_t& report, TimeUs now) {
+  for (const health_record_t& r : report.records) {
+    const bool unhealthy = r.health != health_record_t::HEALTHY;
+    const std::string cause = "health." + r.device;
+    if (!unhealthy) {
+      acted_.erase(cause);
+      continue;
+    }
+    if (r.severity == health_record_t::EMERGENCY) act(cause, safety_action_t::EMERGENCY, r.device + ": " + r.detail, now);
+    else if (r.severity == health_record_t::ABORT) act(cause, safety_action_t::ABORT, r.device + ": " + r.detail, now);
+  }
+}
+
+void SafetyOfficer::onLeak(const leak_t& leak, TimeUs now) {
+  if (leak.valid && leak.leak) act("leak." + leak.section, safety_action_t::EMERGENCY, "water in " + leak.section, now);
+}
+
+void SafetyOfficer::onNav(const nav_state_t& nav, TimeUs now) {
+  const double depth = nav.depth_m;
+  if (std::isfinite(depth)) {
+    breach("MaximumDepth", depth > limits_.maximum_depth_m, now, debounce_.depth, safety_action_t::ABORT,
+           "depth " + formatRounded(depth, 1) + " m beyond MaximumDepth " + formatNumber(limits_.maximum_depth_m) + " m");
+    const double runaway = limits_.maximum_depth_m + limits_.runaway_margin_m;
+    breach("runaway depth", depth > runaway, now, debounce_.runaway, safety_action_t::EMERGENCY,
+           "runaway dive: " + formatRounded(depth, 1) + " m, beyond MaximumDepth plus " +
+               formatNumber(limits_.runaway_margin_m) + " m");
+  }
+  if (std::isfinite(nav.altitude_m))
+    breach("MinimumAltitude", nav.altitude_m < limits_.minimum_altitude_m, now, debounce_.altitude, safety_action_t::ABORT,
+           "altitude " + formatRounded(nav.altitude_m, 1) + " m below MinimumAltitude " +
+               formatNumber(limits_.minimum_altitude_m) + " m");
+  const auto degrees = [](double rad) { return formatRounded(rad * 180 / 3.14159265358979323846, 0); };
+  breach("maximum pitch", std::abs(nav.pitch_rad) > limits_.maximum_pitch_rad, now, debounce_.attitude,
+         safety_action_t::ABORT, "pitch " + degrees(nav.pitch_rad) + " deg beyond " + degrees(limits_.maximum_pitch_rad) + " deg");
+  breach("maximum roll", std::abs(nav.roll_rad) > limits_.maximum_roll_rad, now, debounce_.attitude,
+         safety_action_t::ABORT, "roll " + degrees(nav.roll_rad) + " deg beyond " + degrees(limits_.maximum_roll_rad) + " deg");
+}
+
+// A threshold crossed for its whole debounce time counts; crossing back resets it.
+void SafetyOfficer::breach(const std::string& cause, bool over, TimeUs now, TimeUs debounce, std::int8_t action,
+                           const std::string& reason) {
+  if (!over) {
+    over_since_.erase(cause);
+    acted_.erase(cause);
+    return;
+  }
+  const TimeUs since = over_since_.try_emplace(cause, now).first->second;
+  if (now - since >= debounce) act(cause, action, reason, now);
+}
+
+// Each cause once until it clears; nothing after an emergency, which is latched.
+void SafetyOfficer::act(const std::string& cause, std::int8_t action, const std::string& reason, TimeUs now) {
+  if (emergency_ || acted_[cause]) return;
+  acted_[cause] = true;
+  emergency_ = action == safety_action_t::EMERGENCY;
+  safety_action_t a{};
+  a.utime = now;
+  a.action = action;
+  a.cause = cause;
+  a.reason = reason;
+  actions_.push_back(std::move(a));
+}
+
+std::vector<safety_action_t> SafetyOfficer::take() { return std::exchange(actions_, {}); }
+
+}  // namespace starfish

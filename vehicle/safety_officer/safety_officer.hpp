@@ -1,0 +1,65 @@
+#pragma once
+#include <map>
+#include <string>
+#include <vector>
+
+#include <starfish/health_report_t.hpp>
+#include <starfish/leak_t.hpp>
+#include <starfish/mission_tasks_t.hpp>
+#include <starfish/nav_state_t.hpp>
+#include <starfish/safety_action_t.hpp>
+
+#include "common/time.hpp"
+
+namespace starfish {
+
+// The limits the Safety_Officer holds the vehicle to: the vehicle config's `<limits>`, tightened by
+// the mission's MaximumDepth and MinimumAltitude while one runs.
+struct SafetyLimits {
+  double maximum_depth_m = 50;
+  double runaway_margin_m = 3;     // this much deeper than MaximumDepth is a runaway: EMERGENCY
+  double minimum_altitude_m = 1;
+  double maximum_pitch_rad = 0.7;
+  double maximum_roll_rad = 0.61;
+};
+
+// How long each breach must last before it counts (docs/safety.md gives the reasons).
+struct SafetyDebounce {
+  TimeUs depth = kMicrosPerSecond;
+  TimeUs runaway = kMicrosPerSecond / 2;
+  TimeUs altitude = 2 * kMicrosPerSecond;
+  TimeUs attitude = 3 * kMicrosPerSecond;
+};
+
+// Thesis 3.3.3, Algorithm 1: the vehicle's health records and its limits, checked every tick; an
+// EMERGENCY (water in a section, a runaway dive) is acted on at once and latched, an ABORT is
+// demanded of the Captain, once per cause. Knows nothing of the bus.
+class SafetyOfficer {
+ public:
+  SafetyOfficer(SafetyLimits vehicle, SafetyDebounce debounce) : vehicle_(vehicle), limits_(vehicle), debounce_(debounce) {}
+  // The mission's own limits, where tighter than the vehicle's.
+  void onMission(const mission_tasks_t& tasks);
+  // Algorithm 1, lines 2-10.
+  void onHealth(const health_report_t& report, TimeUs now);
+  // A wet leak detector is an emergency the moment it is read (it does not wait for the Health_Monitor).
+  void onLeak(const leak_t& leak, TimeUs now);
+  // Algorithm 1, lines 11-15: depth, altitude, pitch and roll against the limits.
+  void onNav(const nav_state_t& nav, TimeUs now);
+  // What to do since the last call, in order.
+  std::vector<safety_action_t> take();
+  bool emergency() const { return emergency_; }
+
+ private:
+  void breach(const std::string& cause, bool over, TimeUs now, TimeUs debounce, std::int8_t action,
+              const std::string& reason);
+  void act(const std::string& cause, std::int8_t action, const std::string& reason, TimeUs now);
+
+  SafetyLimits vehicle_, limits_;
+  SafetyDebounce debounce_;
+  std::map<std::string, TimeUs> over_since_;  // per cause: when its threshold was first crossed
+  std::map<std::string, bool> acted_;         // per cause: already reported
+  bool emergency_ = false;
+  std::vector<safety_action_t> actions_;
+};
+
+}  // namespace starfish
