@@ -6,6 +6,11 @@
 #include "common/xml_input.hpp"
 
 namespace starfish {
+namespace {
+// How far a leg must keep from MaximumDepth and MinimumAltitude: the depth loop overshoots a dive
+// by up to 0.7 m (docs/navigation.md), and the altimeter reads 0.05 m noise over relief.
+constexpr double kDepthKeepingMarginM = 1.0;
+}  // namespace
 
 const char* nameOf(AvoidanceMode mode) { return mode == AvoidanceMode::Altitude ? "altitude" : "depth"; }
 
@@ -169,6 +174,12 @@ std::optional<Leg> readLeg(const XMLElement& element, const MissionParameters& d
                  formatNumber(leg.parameters.minimum_altitude_m) + " m");
     return std::nullopt;
   }
+  // A legal mission must not trip its own limit: the Safety_Officer aborts beyond it (docs/safety.md).
+  if (leg.altitude_m && *leg.altitude_m < leg.parameters.minimum_altitude_m + kDepthKeepingMarginM) {
+    reader.error("altitude " + formatNumber(*leg.altitude_m) + " m is within the " + formatNumber(kDepthKeepingMarginM) +
+                 " m depth-keeping margin of MinimumAltitude " + formatNumber(leg.parameters.minimum_altitude_m) + " m");
+    return std::nullopt;
+  }
   if (leg.z > 0) {
     reader.error("z = " + std::to_string(leg.z) + " is above the surface (z is up, z = -depth)");
     return std::nullopt;
@@ -176,6 +187,11 @@ std::optional<Leg> readLeg(const XMLElement& element, const MissionParameters& d
   if (-leg.z > leg.parameters.maximum_depth_m) {
     reader.error("leg depth " + std::to_string(-leg.z) + " m is deeper than MaximumDepth " +
                  std::to_string(leg.parameters.maximum_depth_m) + " m");
+    return std::nullopt;
+  }
+  if (-leg.z > leg.parameters.maximum_depth_m - kDepthKeepingMarginM) {
+    reader.error("leg depth " + formatNumber(-leg.z) + " m is within the " + formatNumber(kDepthKeepingMarginM) +
+                 " m depth-keeping margin of MaximumDepth " + formatNumber(leg.parameters.maximum_depth_m) + " m");
     return std::nullopt;
   }
   return leg;

@@ -203,6 +203,17 @@ TEST_SUITE("test_mission_script") {
           "m.xml:4: <leg>: altitude 2 m is below MinimumAltitude 3 m");  // the leg's effective MinimumAltitude
   }
 
+  TEST_CASE("a leg within the depth-keeping margin of MaximumDepth or MinimumAltitude is refused, word for word") {
+    auto error = [](const std::string& leg) { return firstError(wrap(leg)).str(); };
+    CHECK(error(R"(<leg type="STEER" x="1" y="2" z="-49.5"/>)") ==
+          "m.xml:4: <leg>: leg depth 49.5 m is within the 1 m depth-keeping margin of MaximumDepth 50 m");
+    CHECK(error(R"(<leg type="STEER" x="1" y="2" altitude="1.5"/>)") ==
+          "m.xml:4: <leg>: altitude 1.5 m is within the 1 m depth-keeping margin of MinimumAltitude 1 m");
+    Diagnostics d;
+    CHECK(parseMissionScript(wrap(R"(<leg type="STEER" x="1" y="2" z="-49"/><leg type="STEER" x="1" y="2" altitude="2"/>)"),
+                             "m.xml", d));  // exactly the margin away: legal
+  }
+
   TEST_CASE("AvoidanceMode: depth by default, altitude on request, per leg; anything else is an error") {
     const std::string leg = R"(<leg type="STEER" x="1" y="2" z="-3"/>)";
     const std::string altitude_leg = R"(<leg type="STEER" x="1" y="2" z="-3"><parameter AvoidanceMode="altitude"/></leg>)";

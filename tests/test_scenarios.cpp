@@ -309,6 +309,15 @@ TEST_SUITE("test_scenarios") {
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);  // afloat
   }
 
+  TEST_CASE("the operator's EMERGENCY is the Safety_Officer's emergency action") {
+    const Scenario s = run("operator-emergency");
+    CHECK(s.summary["outcome"] == "EMERGENCY");
+    REQUIRE(s.summary["safety_actions"].size() == 1);
+    CHECK(s.summary["safety_actions"][0]["reason"] == "operator EMERGENCY");
+    CHECK(s.summary["safety_actions"][0]["t"].get<double>() <= 101.0);
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
+  }
+
   TEST_CASE("starfish sim records every channel in an LCM log that LogFile reads back") {
     const test::TempDir dir("sim-log");
     const std::string log = dir.file("sim.lcm");

@@ -82,6 +82,8 @@ void Captain::onOperator(const operator_command_t& command, TimeUs now) {
         orders_.events.push_back("mission stopped by the operator");
       }
       break;
+    case operator_command_t::EMERGENCY:
+      break;  // the Safety_Officer's to act on, at once and without the Captain (docs/safety.md)
     default:
       orders_.events.push_back("operator command " + std::to_string(command.command) + " is not the Captain's");
   }

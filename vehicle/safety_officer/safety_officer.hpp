@@ -43,6 +43,8 @@ class SafetyOfficer {
   void onHealth(const health_report_t& report, TimeUs now);
   // A wet leak detector is an emergency the moment it is read (it does not wait for the Health_Monitor).
   void onLeak(const leak_t& leak, TimeUs now);
+  // The operator's EMERGENCY: the same action as for a leak.
+  void onOperatorEmergency(TimeUs now) { act("operator", safety_action_t::EMERGENCY, "operator EMERGENCY", now); }
   // Algorithm 1, lines 11-15: depth, altitude, pitch and roll against the limits.
   void onNav(const nav_state_t& nav, TimeUs now);
   // What to do since the last call, in order.

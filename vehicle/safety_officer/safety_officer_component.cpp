@@ -10,7 +10,8 @@ namespace {
 
 constexpr TimeUs kHealthTimeout = kMicrosPerSecond;
 
-// Wiring only: every tick GET health from the Health_Monitor; LEAK, NAV_STATE and MISSION_TASKS in;
+// Wiring only: every tick GET health from the Health_Monitor; LEAK, NAV_STATE, MISSION_TASKS and the
+// operator's EMERGENCY in;
 // on an emergency BALLAST_RELEASE, POWER_CUT and ACTUATOR_INHIBIT with the safety authority, itself;
 // every action on SAFETY_ACTION for the Captain, and on EVENTS.
 class SafetyOfficerComponent final : public C2Component {
@@ -26,6 +27,9 @@ class SafetyOfficerComponent final : public C2Component {
     subscribe(channel::kLeak, [this](const leak_t& m) { officer_.onLeak(m, now()); });
     subscribe(channel::kNavState, [this](const nav_state_t& m) { officer_.onNav(m, now()); });
     subscribe(channel::kMissionTasks, [this](const mission_tasks_t& m) { officer_.onMission(m); });
+    subscribe(channel::kOperatorCommand, [this](const operator_command_t& m) {
+      if (m.command == operator_command_t::EMERGENCY) officer_.onOperatorEmergency(now());
+    });
   }
 
  protected:
