@@ -309,6 +309,15 @@ TEST_SUITE("test_scenarios") {
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);  // afloat
   }
 
+  TEST_CASE("a battery draining fast: the Safety_Officer has the mission aborted before it is empty") {
+    const Scenario s = run("low-battery-abort");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    CHECK(s.summary["abort_reason"].get<std::string>().starts_with("safety: battery"));
+    REQUIRE(s.summary["safety_actions"].size() == 1);
+    CHECK(s.summary["safety_actions"][0]["action"] == "ABORT");
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);  // the abort surfaced it
+  }
+
   TEST_CASE("the operator's EMERGENCY is the Safety_Officer's emergency action") {
     const Scenario s = run("operator-emergency");
     CHECK(s.summary["outcome"] == "EMERGENCY");
