@@ -10,9 +10,9 @@ namespace starfish::sim {
 
 // A fault injected at a sim time (docs/simulator.md lists the kinds and how each shows).
 struct Fault {
-  enum class Kind { Leak, Stuck, Dropout, Noisy, ThrusterFailure, GpsLoss, BatteryDrain };
+  enum class Kind { Leak, Stuck, Dropout, Noisy, ThrusterFailure, GpsLoss, BatteryDrain, Kill };
   Kind kind = Kind::Leak;
-  std::string target;     // section (leak) or sensor name (stuck, dropout, noisy)
+  std::string target;     // section (leak), sensor name (stuck, dropout, noisy) or component (kill)
   double factor = 1;      // noisy: noise multiplier; battery_drain: consumption multiplier
   TimeUs at = 0;
   TimeUs duration = -1;   // dropout only; < 0 = for the rest of the run

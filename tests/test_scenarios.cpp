@@ -309,6 +309,18 @@ TEST_SUITE("test_scenarios") {
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);  // afloat
   }
 
+  TEST_CASE("the Captain killed mid-mission, then a leak: the Safety_Officer still drops the ballast and cuts the power") {
+    const Scenario s = run("leak-captain-dead");
+    CHECK(s.summary["outcome"] == "EMERGENCY");
+    REQUIRE(s.summary["safety_actions"].size() == 1);
+    CHECK(s.summary["safety_actions"][0]["t"].get<double>() <= 101.0);
+    bool captain_heard_after_kill = false;
+    for (const auto& e : s.summary["events"])
+      captain_heard_after_kill = captain_heard_after_kill || (e["source"] == "Captain" && e["t"].get<double>() > 60.5);
+    CHECK_FALSE(captain_heard_after_kill);  // it really was dead
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
+  }
+
   TEST_CASE("a battery draining fast: the Safety_Officer has the mission aborted before it is empty") {
     const Scenario s = run("low-battery-abort");
     CHECK(s.summary["outcome"] == "ABORTED");

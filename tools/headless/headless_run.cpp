@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <limits>
 #include <thread>
 
 #include "common/component_registry.hpp"
@@ -81,6 +82,26 @@ class EvaluatorTap final : public Tickable {
 };
 
 constexpr double kAfloatDepthM = 0.5;
+
+// A container that stops responding at `dies_at` (`--fault kill:COMPONENT@T`): it is no longer
+// ticked, so its components neither read nor send anything again, as if its process had died.
+class Killable final : public Tickable {
+ public:
+  Killable(Tickable& inner, TimeUs dies_at) : inner_(inner), dies_at_(dies_at) {}
+  void tick(TimeUs now) override {
+    if (now < dies_at_) inner_.tick(now);
+  }
+  TimeUs period() const override { return inner_.period(); }
+  const std::string& name() const override { return inner_.name(); }
+
+ private:
+  Tickable& inner_;
+  TimeUs dies_at_;
+};
+
+bool emergencyTaken(const sim::MissionEvaluator& e) {
+  return std::ranges::any_of(e.safetyActions(), [](const auto& a) { return a.action == safety_action_t::EMERGENCY; });
+}
 
 const char* abortModeName(std::int8_t mode) {
   switch (mode) {
@@ -221,7 +242,24 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   EvaluatorTap evaluator(bus, channels, result.evaluation);
   LockstepScheduler scheduler;
   scheduler.add(simulator);
-  for (auto& c : containers) scheduler.add(*c);
+  for (const sim::Fault& f : options.faults) {
+    const bool known = std::ranges::any_of(containers, [&](const auto& c) {
+      return std::ranges::any_of(c->components(), [&](const auto& component) { return component->name() == f.target; });
+    });
+    if (f.kind == sim::Fault::Kind::Kill && !known) {
+      errors.error(options.config_file, 0, "fault '" + f.text + "': no component '" + f.target + "' in the configuration");
+      return std::nullopt;
+    }
+  }
+  std::vector<std::unique_ptr<Killable>> killable;
+  for (auto& c : containers) {
+    TimeUs dies_at = std::numeric_limits<TimeUs>::max();
+    for (const sim::Fault& f : options.faults)
+      if (f.kind == sim::Fault::Kind::Kill)
+        for (const auto& component : c->components())
+          if (component->name() == f.target) dies_at = std::min(dies_at, f.at);
+    scheduler.add(*killable.emplace_back(std::make_unique<Killable>(*c, dies_at)));
+  }
   scheduler.add(operator_script);
   scheduler.add(evaluator);
 
@@ -239,8 +277,10 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     // After an emergency the dark vehicle rises on its dropped ballast: the run ends at the surface.
     const auto& truth = result.evaluation.lastTruth();
     const bool afloat = !truth || -truth->position_m[2] < kAfloatDepthM;
+    // The Safety_Officer's emergency ends the mission even when the Captain is dead to say so.
+    const bool emergency = mode == mission_state_t::EMERGENCY || emergencyTaken(result.evaluation);
     const bool ended = mode == mission_state_t::COMPLETED || mode == mission_state_t::SURFACED ||
-                       mode == mission_state_t::FAULT || (mode == mission_state_t::EMERGENCY && afloat) ||
+                       mode == mission_state_t::FAULT || (emergency && afloat) ||
                        (mode == mission_state_t::IDLE && result.evaluation.state().mission != 0);
     // The run ends when the mission has ended and the operator has nothing more to say.
     if (ended && operator_script.finished() && finished_at < 0) finished_at = now;
@@ -265,7 +305,11 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     default:
       result.outcome = state.cause == mission_state_t::CAUSE_TIMEOUT ? "TIMEOUT" : "ABORTED";
   }
-  if (hit_limit) {
+  if (state.mode != mission_state_t::EMERGENCY && emergencyTaken(result.evaluation)) {
+    result.outcome = "EMERGENCY";
+    result.abort_mode = "none";
+    result.abort_reason = "emergency: " + result.evaluation.safetyActions().back().reason + " (no word from the Captain)";
+  } else if (hit_limit) {
     result.outcome = "TIMEOUT";
     result.abort_reason = "simulation limit of " + std::to_string(static_cast<long>(limit_s)) + " s reached";
   }
