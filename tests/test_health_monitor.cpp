@@ -10,6 +10,7 @@
 #include "common/request_reply.hpp"
 #include "test_support.hpp"
 #include "vehicle/components.hpp"
+#include "vehicle/health_monitor/depth_cross_check.hpp"
 #include "vehicle/health_monitor/health_monitor.hpp"
 
 using namespace starfish;
@@ -164,5 +165,38 @@ TEST_SUITE("test_health_monitor") {
     test::Capture<health_report_t> published(bus, "HEALTH");
     containers[0]->tick(1'500'000);  // first publish was at 0.5 s, period 1 s
     CHECK(published.messages().size() == 1);
+  }
+
+  TEST_CASE("a depth sensor that repeats itself while the DVL measures a dive is stuck; one that follows is not") {
+    // 30 deg nose down at 1 m/s: 0.5 m/s downward, 2.5 m in the 5 s window.
+    const double pitch = -30 * 3.14159265358979323846 / 180, ahead[3] = {1, 0, 0};
+    for (const bool stuck : {false, true}) {
+      CAPTURE(stuck);
+      DepthCrossCheck check;
+      check.onAttitude(pitch, 0);
+      double depth = 10;
+      for (int k = 0; k <= 60; ++k) {  // 10 Hz for 6 s
+        const TimeUs t = k * kMicrosPerSecond / 10;
+        check.onDvl(t, ahead);
+        if (!stuck) depth = 10 + 0.5 * toSeconds(t);
+        check.onDepth(t, depth);
+      }
+      CHECK(check.disagreement().empty() != stuck);
+      if (stuck) CHECK(check.disagreement() == "stuck: moved 0 m in 5 s while the DVL measured 2.5 m");
+    }
+  }
+
+  TEST_CASE("level flight at the trim's angle of attack gives the depth cross-check nothing to judge") {
+    // 7 deg nose down, flying level: the DVL's body velocity has the matching downward part.
+    const double pitch = -7 * 3.14159265358979323846 / 180;
+    const double level[3] = {std::cos(pitch), 0, std::sin(pitch)};
+    DepthCrossCheck check;
+    check.onAttitude(pitch, 0);
+    for (int k = 0; k <= 100; ++k) {
+      const TimeUs t = k * kMicrosPerSecond / 10;
+      check.onDvl(t, level);
+      check.onDepth(t, 20);
+    }
+    CHECK(check.disagreement().empty());
   }
 }

@@ -50,6 +50,22 @@ void HealthMonitor::recordUsual(const std::string& device, TimeUs t, bool health
 
 void HealthMonitor::onSensor(const std::string& device, TimeUs t, bool valid) { recordUsual(device, t, valid, "no reading"); }
 
+void HealthMonitor::onDepth(TimeUs t, bool valid, double depth_m) {
+  if (valid) depth_check_.onDepth(t, depth_m);
+  const std::string why = depth_check_.disagreement();
+  recordUsual("depth", t, valid && why.empty(), valid ? why : "no reading");
+}
+
+void HealthMonitor::onAttitude(TimeUs t, bool valid, double pitch_rad, double roll_rad) {
+  if (valid) depth_check_.onAttitude(pitch_rad, roll_rad);
+  onSensor("attitude", t, valid);
+}
+
+void HealthMonitor::onDvl(TimeUs t, bool valid, const double velocity_body[3], bool velocity_valid) {
+  if (valid && velocity_valid) depth_check_.onDvl(t, velocity_body);
+  onSensor("dvl", t, valid);
+}
+
 void HealthMonitor::onLeak(const std::string& section, TimeUs t, bool valid, bool leak) {
   const std::string device = "leak." + section;
   if (!valid) record(device, t, health_record_t::FAILED, health_record_t::ABORT, "detector dead");

@@ -6,6 +6,7 @@
 #include <starfish/health_record_t.hpp>
 
 #include "common/time.hpp"
+#include "depth_cross_check.hpp"
 
 namespace starfish {
 
@@ -30,6 +31,11 @@ class HealthMonitor {
 
   // A sensor's own validity flag: healthy when valid, FAILED with "no reading" when not.
   void onSensor(const std::string& device, TimeUs t, bool valid);
+  // The depth sensor: FAILED when not valid, and when it disagrees with the DVL's vertical travel
+  // (stuck, docs/safety.md); the attitude and the DVL feed that cross-check.
+  void onDepth(TimeUs t, bool valid, double depth_m);
+  void onAttitude(TimeUs t, bool valid, double pitch_rad, double roll_rad);
+  void onDvl(TimeUs t, bool valid, const double velocity_body[3], bool velocity_valid);
   // Water in a section is an EMERGENCY; a dead detector demands an ABORT.
   void onLeak(const std::string& section, TimeUs t, bool valid, bool leak);
   // Over the limit is DEGRADED and demands an ABORT; an unreadable sensor is only INFO.
@@ -60,6 +66,7 @@ class HealthMonitor {
 
   Thresholds thresholds_;
   std::map<std::string, Device> devices_;
+  DepthCrossCheck depth_check_;
 };
 
 }  // namespace starfish

@@ -34,11 +34,15 @@ class HealthMonitorComponent final : public C2Component {
 
  private:
   void subscribeSensors() {
-    subscribe(channel::kDepth, [this](const depth_t& m) { monitor_.onSensor("depth", m.utime, m.valid); });
+    subscribe(channel::kDepth, [this](const depth_t& m) { monitor_.onDepth(m.utime, m.valid, m.depth_m); });
     subscribe(channel::kAltimeter, [this](const altimeter_t& m) { monitor_.onSensor("altimeter", m.utime, m.valid); });
-    subscribe(channel::kAttitude, [this](const attitude_t& m) { monitor_.onSensor("attitude", m.utime, m.valid); });
+    subscribe(channel::kAttitude,
+              [this](const attitude_t& m) { monitor_.onAttitude(m.utime, m.valid, m.pitch_rad, m.roll_rad); });
     subscribe(channel::kImu, [this](const imu_t& m) { monitor_.onSensor("imu", m.utime, m.valid); });
-    subscribe(channel::kDvl, [this](const dvl_t& m) { monitor_.onSensor("dvl", m.utime, m.valid); });
+    subscribe(channel::kDvl, [this](const dvl_t& m) {
+      // Over ground when bottom-locked, else through the water: no current moves the hull vertically.
+      monitor_.onDvl(m.utime, m.valid, m.bottom_lock ? m.velocity_m_s : m.water_velocity_m_s, m.bottom_lock || m.water_track);
+    });
     subscribe(channel::kGps, [this](const gps_fix_t& m) { monitor_.onSensor("gps", m.utime, true); });
     subscribe(channel::kSonar, [this](const sonar_scan_t& m) { monitor_.onSensor("fls", m.utime, m.valid); });
     subscribe(channel::kLeak, [this](const leak_t& m) { monitor_.onLeak(m.section, m.utime, m.valid, m.leak); });
