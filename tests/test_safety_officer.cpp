@@ -116,4 +116,32 @@ TEST_SUITE("test_safety_officer") {
     quiet.onNav(at(nan, nan), 10 * kSecond);
     CHECK(quiet.take().empty());
   }
+
+  TEST_CASE("the Health_Monitor watched: silent 2 s, restart it; still silent 10 s later, abort; records reset it") {
+    SafetyOfficer o = officer();
+    o.watchHealthMonitor("Health_Monitor", 0);
+    o.onHealth(health_report_t{}, 0);
+    o.watchHealthMonitor("Health_Monitor", 2 * kSecond - 1);
+    CHECK(o.take().empty());
+    o.watchHealthMonitor("Health_Monitor", 2 * kSecond);
+    auto actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].action == +safety_action_t::RESTART);
+    CHECK(actions[0].cause == "Health_Monitor");
+    o.watchHealthMonitor("Health_Monitor", 12 * kSecond);
+    actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].action == +safety_action_t::ABORT);
+    CHECK(actions[0].reason == "no health records from Health_Monitor for 12 s, restart included");
+
+    SafetyOfficer recovered = officer();
+    recovered.watchHealthMonitor("Health_Monitor", 0);
+    recovered.watchHealthMonitor("Health_Monitor", 3 * kSecond);  // restart asked
+    recovered.onHealth(health_report_t{}, 4 * kSecond);           // it answers again
+    recovered.watchHealthMonitor("Health_Monitor", 13 * kSecond);  // silent 9 s since: a second restart, no abort
+    actions = recovered.take();
+    REQUIRE(actions.size() == 2);
+    CHECK(actions[0].action == +safety_action_t::RESTART);
+    CHECK(actions[1].action == +safety_action_t::RESTART);
+  }
 }

@@ -321,6 +321,17 @@ TEST_SUITE("test_scenarios") {
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
   }
 
+  TEST_CASE("the Health_Monitor dead: the Captain restarts it at the Safety_Officer's word, then the mission is aborted") {
+    const Scenario s = run("health-monitor-dead");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    CHECK(s.summary["abort_reason"].get<std::string>().starts_with("safety: no health records from Health_Monitor"));
+    bool restarted = false;
+    for (const auto& e : s.summary["events"])
+      restarted = restarted || (e["source"] == "Captain" && e["event"].get<std::string>().starts_with("Health_Monitor restarted") &&
+                                e["t"].get<double>() <= 100 + 2.5);
+    CHECK(restarted);
+  }
+
   TEST_CASE("a battery draining fast: the Safety_Officer has the mission aborted before it is empty") {
     const Scenario s = run("low-battery-abort");
     CHECK(s.summary["outcome"] == "ABORTED");

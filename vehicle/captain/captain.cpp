@@ -129,6 +129,11 @@ void Captain::onPlan(const plan_status_t& plan, TimeUs now) {
 // need no order); IF it demands an abort THEN abort where the vehicle is (a depth or altitude
 // breach climbs first: the abort surfaces before any transit).
 void Captain::onSafety(const safety_action_t& action) {
+  if (action.action == safety_action_t::RESTART) {
+    order(action.cause, Event::Restart, action.reason);
+    orders_.events.push_back(action.cause + " restarted: " + action.reason + " (Safety_Officer)");
+    return;
+  }
   if (action.action == safety_action_t::EMERGENCY) {
     if (transition(MissionEvent::Emergency, mission_state_t::CAUSE_SAFETY, "emergency: " + action.reason))
       orders_.events.push_back("EMERGENCY (Safety_Officer): " + action.reason);

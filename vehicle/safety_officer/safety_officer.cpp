@@ -17,6 +17,9 @@ void SafetyOfficer::onMission(const mission_tasks_t& tasks) {
 }
 
 void SafetyOfficer::onHealth(const health_report_t& report, TimeUs now) {
+  last_records_ = now;
+  acted_.erase("restart");
+  acted_.erase("no health records");
   for (const health_record_t& r : report.records) {
     const bool unhealthy = r.health != health_record_t::HEALTHY;
     const std::string cause = "health." + r.device;
@@ -27,6 +30,19 @@ void SafetyOfficer::onHealth(const health_report_t& report, TimeUs now) {
     if (r.severity == health_record_t::EMERGENCY) act(cause, safety_action_t::EMERGENCY, r.device + ": " + r.detail, now);
     else if (r.severity == health_record_t::ABORT) act(cause, safety_action_t::ABORT, r.device + ": " + r.detail, now);
   }
+}
+
+void SafetyOfficer::watchHealthMonitor(const std::string& health_monitor, TimeUs now) {
+  if (last_records_ < 0) last_records_ = now;  // from the first look, not from time zero
+  const TimeUs silent = now - last_records_;
+  if (silent >= debounce_.health_silence)
+    act("restart", safety_action_t::RESTART,
+        "no health records from " + health_monitor + " for " + formatRounded(toSeconds(silent), 1) + " s", now,
+        health_monitor);
+  if (silent >= debounce_.health_silence + debounce_.health_restart)
+    act("no health records", safety_action_t::ABORT,
+        "no health records from " + health_monitor + " for " + formatRounded(toSeconds(silent), 0) + " s, restart included",
+        now);
 }
 
 void SafetyOfficer::onLeak(const leak_t& leak, TimeUs now) {
@@ -67,14 +83,15 @@ void SafetyOfficer::breach(const std::string& cause, bool over, TimeUs now, Time
 }
 
 // Each cause once until it clears; nothing after an emergency, which is latched.
-void SafetyOfficer::act(const std::string& cause, std::int8_t action, const std::string& reason, TimeUs now) {
+void SafetyOfficer::act(const std::string& cause, std::int8_t action, const std::string& reason, TimeUs now,
+                        const std::string& component) {
   if (emergency_ || acted_[cause]) return;
   acted_[cause] = true;
   emergency_ = action == safety_action_t::EMERGENCY;
   safety_action_t a{};
   a.utime = now;
   a.action = action;
-  a.cause = cause;
+  a.cause = component.empty() ? cause : component;
   a.reason = reason;
   actions_.push_back(std::move(a));
 }

@@ -29,6 +29,8 @@ struct SafetyDebounce {
   TimeUs runaway = kMicrosPerSecond / 2;
   TimeUs altitude = 2 * kMicrosPerSecond;
   TimeUs attitude = 3 * kMicrosPerSecond;
+  TimeUs health_silence = 2 * kMicrosPerSecond;   // no health records this long: restart the Health_Monitor
+  TimeUs health_restart = 10 * kMicrosPerSecond;  // still none this long after: ABORT
 };
 
 // Thesis 3.3.3, Algorithm 1: the vehicle's health records and its limits, checked every tick; an
@@ -41,6 +43,9 @@ class SafetyOfficer {
   void onMission(const mission_tasks_t& tasks);
   // Algorithm 1, lines 2-10.
   void onHealth(const health_report_t& report, TimeUs now);
+  // Watches the Health_Monitor itself: records missing for health_silence ask the Captain to
+  // restart it, still missing health_restart later demand an ABORT.
+  void watchHealthMonitor(const std::string& health_monitor, TimeUs now);
   // A wet leak detector is an emergency the moment it is read (it does not wait for the Health_Monitor).
   void onLeak(const leak_t& leak, TimeUs now);
   // The operator's EMERGENCY: the same action as for a leak.
@@ -54,13 +59,16 @@ class SafetyOfficer {
  private:
   void breach(const std::string& cause, bool over, TimeUs now, TimeUs debounce, std::int8_t action,
               const std::string& reason);
-  void act(const std::string& cause, std::int8_t action, const std::string& reason, TimeUs now);
+  // `component`: for RESTART, the one to restart (SAFETY_ACTION's cause).
+  void act(const std::string& cause, std::int8_t action, const std::string& reason, TimeUs now,
+           const std::string& component = {});
 
   SafetyLimits vehicle_, limits_;
   SafetyDebounce debounce_;
   std::map<std::string, TimeUs> over_since_;  // per cause: when its threshold was first crossed
   std::map<std::string, bool> acted_;         // per cause: already reported
   bool emergency_ = false;
+  TimeUs last_records_ = -1;  // the last GET health answered; -1 = none yet
   std::vector<safety_action_t> actions_;
 };
 

@@ -49,6 +49,7 @@ class SafetyOfficerComponent final : public C2Component {
         health_report_t report;
         if (reply.decode(report)) officer_.onHealth(report, this->now());
       });
+    officer_.watchHealthMonitor(health_monitor_, now);
     for (const safety_action_t& a : officer_.take()) act(a);
   }
   void act(const safety_action_t& a) {
@@ -71,6 +72,8 @@ class SafetyOfficerComponent final : public C2Component {
       inhibit.reason = a.reason;
       inhibit_out_.send(inhibit);
       event("EMERGENCY: ballast released and power cut: " + a.reason);
+    } else if (a.action == safety_action_t::RESTART) {
+      event(a.reason + ": the Captain is to restart it");
     } else {
       event("ABORT demanded of the Captain: " + a.reason);
     }
