@@ -1,10 +1,11 @@
 #pragma once
 #include <Eigen/Geometry>
+#include <numbers>
 
 namespace starfish {
 
 // How well the navigation knows the pitch in steady flight: a degree (compass/IMU, docs/obstacles.md).
-inline constexpr double kPitchUncertaintyRad = 1.0 * 3.14159265358979323846 / 180;
+inline constexpr double kPitchUncertaintyRad = std::numbers::pi / 180;
 
 // Body (forward, starboard, down) to local (north, east, down): the z-y-x Euler rotation by
 // heading (clockwise from north), pitch (nose up) and roll (starboard down), radians.

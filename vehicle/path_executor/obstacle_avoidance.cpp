@@ -21,15 +21,14 @@ Eigen::Vector2d starboardOf(const Eigen::Vector2d& direction) { return {-directi
 
 std::string where(const Eigen::Vector2d& p) { return "x=" + formatRounded(p.x(), 1) + " y=" + formatRounded(p.y(), 1); }
 
-// Does the segment a-b come within `radius` of `centre`?
+}  // namespace
+
 bool segmentMeetsDisc(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& centre, double radius) {
   const Eigen::Vector2d d = b - a;
   const double length2 = d.squaredNorm();
   const double t = length2 > 1e-12 ? std::clamp((centre - a).dot(d) / length2, 0.0, 1.0) : 0.0;
   return (a + t * d - centre).norm() < radius;
 }
-
-}  // namespace
 
 ObstacleAvoidance::Order ObstacleAvoidance::Order::steerTo(const Eigen::Vector2d& point) {
   Order o;

@@ -13,6 +13,9 @@ struct KnownObstacle {
   double top_z = 0;                                  // upper bound of its top, z up
 };
 
+// Does the segment a-b come within `radius` of `centre`?
+bool segmentMeetsDisc(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& centre, double radius);
+
 struct AvoidanceSettings {
   double react_within_m = 60;     // a threat whose entry is nearer than this is acted on (the sonar's range)
   double margin_m = 3;            // passed this much wider than SafetyDistance: the track's error while going round

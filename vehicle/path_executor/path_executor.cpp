@@ -355,8 +355,7 @@ std::optional<Eigen::Vector2d> PathExecutor::obstacleAhead(const VehicleEstimate
   const Eigen::Vector2d ahead(std::cos(v.heading), std::sin(v.heading));
   const KnownObstacle* nearest = nullptr;
   for (const KnownObstacle& o : known_) {
-    const double along = std::clamp((o.centre - v.position).dot(ahead), 0.0, kSurfacingRunM);
-    const bool in_the_way = (v.position + along * ahead - o.centre).norm() < o.radius + kSurfacingClearM;
+    const bool in_the_way = segmentMeetsDisc(v.position, v.position + kSurfacingRunM * ahead, o.centre, o.radius + kSurfacingClearM);
     if (in_the_way && (!nearest || (o.centre - v.position).norm() < (nearest->centre - v.position).norm())) nearest = &o;
   }
   if (!nearest || (v.position - nearest->centre).norm() < 1e-6) return std::nullopt;

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 #include <utility>
 
 #include "common/numbers.hpp"
@@ -63,7 +64,7 @@ void SafetyOfficer::onNav(const nav_state_t& nav, TimeUs now) {
     breach("MinimumAltitude", nav.altitude_m < limits_.minimum_altitude_m, now, debounce_.altitude, safety_action_t::ABORT,
            "altitude " + formatRounded(nav.altitude_m, 1) + " m below MinimumAltitude " +
                formatNumber(limits_.minimum_altitude_m) + " m");
-  const auto degrees = [](double rad) { return formatRounded(rad * 180 / 3.14159265358979323846, 0); };
+  const auto degrees = [](double rad) { return formatRounded(rad * 180 / std::numbers::pi, 0); };
   breach("maximum pitch", std::abs(nav.pitch_rad) > limits_.maximum_pitch_rad, now, debounce_.attitude,
          safety_action_t::ABORT, "pitch " + degrees(nav.pitch_rad) + " deg beyond " + degrees(limits_.maximum_pitch_rad) + " deg");
   breach("maximum roll", std::abs(nav.roll_rad) > limits_.maximum_roll_rad, now, debounce_.attitude,
