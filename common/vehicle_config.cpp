@@ -21,15 +21,7 @@ void readLimits(const XMLElement& element, VehicleLimits& limits, const std::str
       else field = *v;
     }
   };
-  read("maximum_depth_m", limits.maximum_depth_m);
-  read("minimum_altitude_m", limits.minimum_altitude_m);
-  read("maximum_pitch_deg", limits.maximum_pitch_deg);
-  read("maximum_roll_deg", limits.maximum_roll_deg);
-  read("maximum_speed_m_s", limits.maximum_speed_m_s);
-  read("maximum_turn_rate_deg_s", limits.maximum_turn_rate_deg_s);
-  read("maximum_fin_deg", limits.maximum_fin_deg);
-  read("maximum_temperature_c", limits.maximum_temperature_c);
-  read("minimum_battery_fraction", limits.minimum_battery_fraction);
+  for (const LimitField& f : limitFields()) read(f.name, limits.*f.field);
   reader.warnUnknownAttributes();
 }
 
@@ -73,6 +65,21 @@ std::optional<ContainerConfig> readContainer(const XMLElement& element, const st
 }
 
 }  // namespace
+
+std::span<const LimitField> limitFields() {
+  static constexpr LimitField kFields[] = {
+      {"maximum_depth_m", &VehicleLimits::maximum_depth_m},
+      {"minimum_altitude_m", &VehicleLimits::minimum_altitude_m},
+      {"maximum_pitch_deg", &VehicleLimits::maximum_pitch_deg},
+      {"maximum_roll_deg", &VehicleLimits::maximum_roll_deg},
+      {"maximum_speed_m_s", &VehicleLimits::maximum_speed_m_s},
+      {"maximum_turn_rate_deg_s", &VehicleLimits::maximum_turn_rate_deg_s},
+      {"maximum_fin_deg", &VehicleLimits::maximum_fin_deg},
+      {"maximum_temperature_c", &VehicleLimits::maximum_temperature_c},
+      {"minimum_battery_fraction", &VehicleLimits::minimum_battery_fraction},
+  };
+  return kFields;
+}
 
 ComponentSettings::ComponentSettings(std::string file, int line, std::map<std::string, std::string> values)
     : file_(std::move(file)), line_(line), values_(std::move(values)) {}

@@ -2,6 +2,7 @@
 #include <map>
 #include <optional>
 #include <set>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,13 @@ struct VehicleLimits {
   double maximum_temperature_c = 60;
   double minimum_battery_fraction = 0.1;
 };
+
+// The limits by their attribute names in <limits>, for reading them and for `starfish sim --limit`.
+struct LimitField {
+  const char* name;
+  double VehicleLimits::*field;
+};
+std::span<const LimitField> limitFields();
 
 // A component's own settings: XML attributes read through declarations (common/parameters.hpp),
 // so every value is checked against its kind and range, unread keys can be reported, and

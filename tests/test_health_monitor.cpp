@@ -179,10 +179,10 @@ TEST_SUITE("test_health_monitor") {
         const TimeUs t = k * kMicrosPerSecond / 10;
         check.onDvl(t, ahead);
         if (!stuck) depth = 10 + 0.5 * toSeconds(t);
-        check.onDepth(t, depth);
+        check.onDepth(t, depth + 0.01 * (k % 3 - 1));  // stuck in the water, not in its electronics: its noise goes on
       }
       CHECK(check.disagreement().empty() != stuck);
-      if (stuck) CHECK(check.disagreement() == "stuck: moved 0 m in 5 s while the DVL measured 2.5 m");
+      if (stuck) CHECK(check.disagreement() == "stuck: moved -0.01 m in 5 s while the DVL measured 2.5 m");
     }
   }
 
@@ -195,8 +195,24 @@ TEST_SUITE("test_health_monitor") {
     for (int k = 0; k <= 100; ++k) {
       const TimeUs t = k * kMicrosPerSecond / 10;
       check.onDvl(t, level);
-      check.onDepth(t, 20);
+      check.onDepth(t, 20 + 0.01 * (k % 3 - 1));  // a pressure sensor's noise
     }
     CHECK(check.disagreement().empty());
+  }
+
+  TEST_CASE("a depth reading repeated exactly for 5 s below the surface is stuck, whatever the DVL says; at the surface it is not") {
+    const double still[3] = {0, 0, 0};
+    for (const double depth : {5.01, 0.0}) {
+      CAPTURE(depth);
+      DepthCrossCheck check;
+      for (int k = 0; k <= 50; ++k) {  // 10 Hz for 5 s
+        const TimeUs t = k * kMicrosPerSecond / 10;
+        check.onDvl(t, still);
+        check.onDepth(t, depth);
+        if (k == 49) CHECK(check.disagreement().empty());
+      }
+      if (depth > 0) CHECK(check.disagreement() == "stuck: the same reading of 5.01 m for 5 s");
+      else CHECK(check.disagreement().empty());
+    }
   }
 }

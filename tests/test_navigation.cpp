@@ -56,6 +56,28 @@ TEST_SUITE("test_navigation") {
     CHECK(nav.state(5 * kMicrosPerSecond).position_m[1] == doctest::Approx(33));  // 30% of the way
   }
 
+  TEST_CASE("a failed depth sensor: the depth is its last changing reading plus the DVL's vertical travel; a GPS fix puts it at the surface") {
+    Navigator nav;
+    nav.onGpsFix(0, 0);
+    nav.onAttitude(0, 0, -30 * kDeg, 0);  // 30 deg nose down at 1 m/s: 0.5 m/s down
+    const double ahead[3] = {1, 0, 0};
+    TimeUs t = 0;
+    for (; t <= 10 * kMicrosPerSecond; t += 100'000) {
+      nav.onDvl(t, true, ahead);
+      // a pressure sensor that sticks at 12 m after 4 s (its reading stops changing at the sample of 4 s)
+      nav.onDepth(t <= 4 * kMicrosPerSecond ? 10 + 0.5 * toSeconds(t) : 12.0);
+    }
+    CHECK(nav.state(t).depth_m == doctest::Approx(12.0));  // trusted until the Health_Monitor says otherwise
+    nav.onDepthTrusted(false);
+    const nav_state_t s = nav.state(t);
+    CHECK(s.depth_m == doctest::Approx(12 + 0.5 * 6).epsilon(1e-6));  // the travel from the sample of 4 s to the DVL's last, at 10 s
+    CHECK(s.position_m[2] == doctest::Approx(-s.depth_m));
+    nav.onGpsFix(0, 0);
+    CHECK(nav.state(t).depth_m == doctest::Approx(0));
+    nav.onDepthTrusted(true);
+    CHECK(nav.state(t).depth_m == doctest::Approx(12.0));  // the sensor again, however wrong
+  }
+
   TEST_CASE("a vehicle put in the water submerged starts from its entered launch position") {
     Navigator nav;
     nav.setInitialPosition(100, 50, 2);

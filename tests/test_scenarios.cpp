@@ -341,6 +341,25 @@ TEST_SUITE("test_scenarios") {
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);  // the abort surfaced it
   }
 
+  TEST_CASE("the depth sensor stuck as the vehicle dives over a 16 m seabed: aborted and surfaced before MinimumAltitude is broken") {
+    const Scenario s = run("stuck-depth-dive");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    CHECK(s.summary["abort_reason"].get<std::string>().starts_with("safety: depth: stuck"));
+    REQUIRE(s.summary["safety_actions"].size() >= 1);
+    CHECK(s.summary["safety_actions"][0]["t"].get<double>() <= 1140 + 5.0);
+    CHECK(s.summary["min_altitude_m"].get<double>() > 1.0);  // MinimumAltitude of the mission
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);  // surfaced on the DVL's depth, not the stuck one
+  }
+
+  TEST_CASE("pitch beyond a 10 deg limit for 3 s: aborted, the limit named") {
+    const Scenario s = run("pitch-limit-abort");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    const std::string reason = s.summary["abort_reason"];
+    CHECK(reason.starts_with("safety: pitch "));
+    CHECK(reason.ends_with(" deg beyond 10 deg"));
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
+  }
+
   TEST_CASE("the operator's EMERGENCY is the Safety_Officer's emergency action") {
     const Scenario s = run("operator-emergency");
     CHECK(s.summary["outcome"] == "EMERGENCY");

@@ -162,6 +162,9 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   }
   auto config = loadVehicleConfig(options.config_file, errors);
   if (!config) return std::nullopt;
+  for (const auto& [name, value] : options.limits)
+    for (const LimitField& f : limitFields())
+      if (name == f.name) config->limits.*f.field = value;
   sim::SimSettings settings;
   // The sea the simulator flies in: the world chart when given, else the chart the vehicle knows.
   const std::string& world = options.world_chart_file.empty() ? options.chart_file : options.world_chart_file;

@@ -33,6 +33,7 @@ struct HeadlessOptions {
   std::vector<sim::Obstacle> obstacles;
   sim::StartPose start;
   std::vector<sim::Fault> faults;
+  std::vector<std::pair<std::string, double>> limits;  // <limits> attributes replaced for this run
   std::vector<TimedCommand> commands;  // START is added at 2 s unless one is given
   std::uint64_t seed = 1;
   std::string log_file;

@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <iomanip>
 #include <iostream>
 #include <sstream>
@@ -5,6 +6,8 @@
 
 #include "commands.hpp"
 #include "data_dir.hpp"
+#include "common/numbers.hpp"
+#include "common/vehicle_config.hpp"
 #include "tools/headless/headless_run.hpp"
 
 namespace starfish::cli {
@@ -14,9 +17,27 @@ struct SimOptions {
   HeadlessOptions run;
   std::string current, start;
   double current_variation = 0;
-  std::vector<std::string> obstacles, commands, faults;
+  std::vector<std::string> obstacles, commands, faults, limits;
   bool realtime = false, json = false;
 };
+
+// NAME=VALUE, NAME one of the <limits> attributes, VALUE finite and non-negative.
+std::optional<std::pair<std::string, double>> parseLimit(const std::string& text, std::string& error) {
+  const auto equals = text.find('=');
+  const std::string name = text.substr(0, equals);
+  std::string names;
+  for (const LimitField& f : limitFields()) names += std::string(names.empty() ? "" : ", ") + f.name;
+  if (std::ranges::none_of(limitFields(), [&](const LimitField& f) { return name == f.name; })) {
+    error = "limit '" + text + "': expected NAME=VALUE with NAME one of " + names;
+    return std::nullopt;
+  }
+  const auto value = equals == std::string::npos ? std::nullopt : parseReal(text.substr(equals + 1));
+  if (!value || *value < 0) {
+    error = "limit '" + text + "': the value must be a non-negative number";
+    return std::nullopt;
+  }
+  return std::pair{name, *value};
+}
 
 bool translate(SimOptions& o) {
   std::string error;
@@ -47,6 +68,11 @@ bool translate(SimOptions& o) {
     auto fault = sim::parseFault(text, error);
     if (!fault) return fail(error);
     o.run.faults.push_back(*fault);
+  }
+  for (const auto& text : o.limits) {
+    auto limit = parseLimit(text, error);
+    if (!limit) return fail(error);
+    o.run.limits.push_back(*limit);
   }
   for (const auto& text : o.commands) {
     auto command = parseTimedCommand(text, o.run.mission, error);
@@ -228,6 +254,7 @@ void addSimCommand(CLI::App& app, Runner& run) {
   sim->add_option("--obstacle", o->obstacles, "unknown obstacle X,Y,RADIUS,HEIGHT (repeatable)");
   sim->add_option("--start", o->start, "start pose X,Y,Z,HEADING (default 0,0,0,0: surface, heading north)");
   sim->add_option("--command", o->commands, "operator command NAME@SECONDS, e.g. continue@400 (repeatable)");
+  sim->add_option("--limit", o->limits, "replace a vehicle limit for this run NAME=VALUE, e.g. maximum_pitch_deg=10 (repeatable)");
   sim->add_option("--fault", o->faults, "fault KIND[:ARG[,FACTOR]]@SECONDS[+DURATION] (repeatable)");
   sim->add_option("--seed", o->run.seed, "random seed (runs are deterministic for a seed)");
   sim->add_option("--log", o->run.log_file, "record every channel to this LCM log");

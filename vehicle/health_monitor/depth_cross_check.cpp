@@ -22,6 +22,14 @@ void DepthCrossCheck::onDvl(TimeUs t, const double v[3]) {
 
 void DepthCrossCheck::onDepth(TimeUs t, double depth_m) {
   if (!std::isfinite(depth_m)) return;
+  if (depth_m != last_depth_) same_since_ = t;
+  last_depth_ = depth_m;
+  if (depth_m > settings_.flat_below_m && t - same_since_ >= settings_.flat_line) {
+    disagreement_ = "stuck: the same reading of " + formatRounded(depth_m, 2) + " m for " +
+                    formatRounded(toSeconds(t - same_since_), 0) + " s";
+    samples_.clear();  // the travel test starts afresh once the reading moves again
+    return;
+  }
   samples_.push_back({t, depth_m, travel_});
   while (samples_.size() > 1 && t - samples_.front().t > settings_.window) samples_.pop_front();
   const Sample& first = samples_.front();

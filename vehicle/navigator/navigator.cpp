@@ -36,7 +36,10 @@ void Navigator::onGyro(TimeUs t, double q, double r) {
   last_gyro_ = t;
 }
 
-void Navigator::onDepth(double depth_m) { depth_ = depth_m; }
+void Navigator::onDepth(double depth_m) {
+  depth_ = depth_m;
+  depth_fallback_.onDepth(depth_m);
+}
 
 void Navigator::onAltimeter(TimeUs t, double range_m, bool echo) {
   altitude_ = echo && std::isfinite(range_m) ? range_m * std::cos(pitch_) : std::nan("");  // eq. 3.5.3
@@ -51,6 +54,7 @@ Eigen::Vector3d Navigator::bodyToLocal(const double v[3]) const {
 void Navigator::onDvl(TimeUs t, bool bottom_lock, const double v[3]) {
   if (!bottom_lock || !allFinite(v)) return;
   const Eigen::Vector3d local = bodyToLocal(v);
+  depth_fallback_.onDownSpeed(t, -local.z());
   vx_ = local.x();
   vy_ = local.y();
   vz_ = local.z();
@@ -60,11 +64,14 @@ void Navigator::onDvl(TimeUs t, bool bottom_lock, const double v[3]) {
 
 void Navigator::onWaterTrack(TimeUs t, const double v[3]) {
   if (!allFinite(v)) return;
-  water_velocity_ = bodyToLocal(v).head<2>();
+  const Eigen::Vector3d local = bodyToLocal(v);
+  if (last_velocity_ != t) depth_fallback_.onDownSpeed(t, -local.z());  // no bottom lock in this sample
+  water_velocity_ = local.head<2>();
   last_water_velocity_ = t;
 }
 
 void Navigator::onGpsFix(double x_m, double y_m) {
+  depth_fallback_.onSurfaceFix();
   if (!have_position_) {
     x_ = x_m;
     y_ = y_m;
@@ -104,7 +111,8 @@ nav_state_t Navigator::state(TimeUs now) const {
   s.utime = now;
   s.position_m[0] = x_;
   s.position_m[1] = y_;
-  s.position_m[2] = -depth_;
+  const double depth = depth_trusted_ ? depth_ : depth_fallback_.depth();
+  s.position_m[2] = -depth;
   s.velocity_m_s[0] = vx_;
   s.velocity_m_s[1] = vy_;
   s.velocity_m_s[2] = vz_;
@@ -116,7 +124,7 @@ nav_state_t Navigator::state(TimeUs now) const {
   s.roll_rad = roll_;
   // A silent altimeter is no altitude: a held value would let the vehicle fly on an old one.
   s.altitude_m = last_altimeter_ >= 0 && now - last_altimeter_ <= kStaleAfter ? altitude_ : std::nan("");
-  s.depth_m = depth_;
+  s.depth_m = depth;
   s.velocity_valid = velocity_valid_;
   s.position_error_m = error_m_;
   return s;

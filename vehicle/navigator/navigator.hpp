@@ -6,11 +6,13 @@
 #include <starfish/nav_state_t.hpp>
 
 #include "common/time.hpp"
+#include "depth_fallback.hpp"
 
 namespace starfish {
 
 // Dead reckoning: DVL velocity over ground rotated by the compass attitude, reset towards GPS
-// fixes at the surface. Passes on the DVL's water-track velocity, rotated the same way. Depth from the pressure sensor, altitude by eq. 3.5.3.
+// fixes at the surface. Passes on the DVL's water-track velocity, rotated the same way. Depth from the
+// pressure sensor, or, once the Health_Monitor has found it failed, from its DepthFallback; altitude by eq. 3.5.3.
 class Navigator {
  public:
   void onAttitude(TimeUs t, double heading, double pitch, double roll);
@@ -23,6 +25,9 @@ class Navigator {
   // Body-frame velocity through the water (DVL water track).
   void onWaterTrack(TimeUs t, const double velocity_body[3]);
   void onGpsFix(double x_m, double y_m);
+  // The Health_Monitor's verdict on the pressure sensor: false while it is failed or silent.
+  void onDepthTrusted(bool trusted) { depth_trusted_ = trusted; }
+  bool depthTrusted() const { return depth_trusted_; }
   // Where the vehicle was put in the water, as the operator entered it (no fix needed to start).
   void setInitialPosition(double x_m, double y_m, double error_m);
   // Advances the position to `now` on the last velocity; false until a first position is known.
@@ -43,6 +48,8 @@ class Navigator {
   double heading_ = 0, pitch_ = 0, roll_ = 0;
   TimeUs last_compass_ = -1, last_gyro_ = -1;
   double depth_ = 0;
+  bool depth_trusted_ = true;
+  DepthFallback depth_fallback_;
   double altitude_ = std::nan("");
   TimeUs last_altimeter_ = -1;
   double error_m_ = 100;

@@ -31,6 +31,7 @@ class NavigatorComponent final : public C2Component {
     subscribe(channel::kGps, [this](const gps_fix_t& m) {
       if (m.fix) navigator_.onGpsFix(m.x_m, m.y_m);
     });
+    subscribe(channel::kHealth, [this](const health_report_t& m) { onHealth(m); });
   }
 
  protected:
@@ -54,6 +55,17 @@ class NavigatorComponent final : public C2Component {
     const double error = settings.real({"initial_error_m", "m", 10, 0, 1e4, "uncertainty of the launch position"});
     if (!settings.has("initial_x") && !settings.has("initial_y")) return std::nullopt;
     return Launch{x, y, error};
+  }
+  // The pressure sensor failed or silent: depth from the DVL's travel since its last good reading.
+  void onHealth(const health_report_t& report) {
+    for (const health_record_t& r : report.records) {
+      if (r.device != "depth") continue;
+      const bool trusted = r.health == health_record_t::HEALTHY || r.health == health_record_t::DEGRADED;
+      if (trusted == navigator_.depthTrusted()) return;
+      navigator_.onDepthTrusted(trusted);
+      event(trusted ? "depth from the pressure sensor again"
+                    : "depth sensor " + r.detail + ": depth from the DVL's vertical travel since its last reading");
+    }
   }
   // Navigation is needed in every state, mission or not.
   void publish(TimeUs now) {
