@@ -80,7 +80,7 @@ std::optional<StartPose> parseStartPose(const std::string& text, std::string& er
 std::optional<Fault> parseFault(const std::string& text, std::string& error) {
   const auto at = text.find('@');
   const std::string usage = "fault '" + text + "': expected KIND[:ARG[,FACTOR]]@TIME[+DURATION] with KIND one of "
-                            "leak, stuck, dropout, noisy, thruster, gps_loss, battery_drain, kill";
+                            "leak, stuck, dropout, noisy, thruster, gps_loss, battery_drain, kill, hang";
   if (at == std::string::npos) {
     error = usage;
     return std::nullopt;
@@ -118,6 +118,7 @@ std::optional<Fault> parseFault(const std::string& text, std::string& error) {
   else if (kind == "gps_loss") f.kind = Fault::Kind::GpsLoss;
   else if (kind == "battery_drain") f.kind = Fault::Kind::BatteryDrain;
   else if (kind == "kill") f.kind = Fault::Kind::Kill;
+  else if (kind == "hang") f.kind = Fault::Kind::Hang;
   else {
     error = usage;
     return std::nullopt;
@@ -129,8 +130,8 @@ std::optional<Fault> parseFault(const std::string& text, std::string& error) {
     }
     f.target.clear();
   }
-  if (f.kind == Fault::Kind::Kill && f.target.empty()) {
-    error = "fault '" + text + "': kill names a component, e.g. kill:Captain@100";
+  if ((f.kind == Fault::Kind::Kill || f.kind == Fault::Kind::Hang) && f.target.empty()) {
+    error = "fault '" + text + "': " + kind + " names a component, e.g. " + kind + ":Captain@100";
     return std::nullopt;
   }
   if (f.kind == Fault::Kind::Leak && f.target.empty()) f.target = "c3";

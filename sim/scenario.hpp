@@ -10,7 +10,7 @@ namespace starfish::sim {
 
 // A fault injected at a sim time (docs/simulator.md lists the kinds and how each shows).
 struct Fault {
-  enum class Kind { Leak, Stuck, Dropout, Noisy, ThrusterFailure, GpsLoss, BatteryDrain, Kill };
+  enum class Kind { Leak, Stuck, Dropout, Noisy, ThrusterFailure, GpsLoss, BatteryDrain, Kill, Hang };
   Kind kind = Kind::Leak;
   std::string target;     // section (leak), sensor name (stuck, dropout, noisy) or component (kill)
   double factor = 1;      // noisy: noise multiplier; battery_drain: consumption multiplier

@@ -73,7 +73,8 @@ void SimWorld::injectFaults(const Emit& emit) {
       case Fault::Kind::ThrusterFailure: thruster_failed_ = true; break;
       case Fault::Kind::GpsLoss: gps_lost_ = true; break;
       case Fault::Kind::BatteryDrain: drain_factor_ = f.factor; break;
-      case Fault::Kind::Kill: break;  // the run stops ticking that component's container (tools/headless)
+      case Fault::Kind::Kill:
+      case Fault::Kind::Hang: break;  // the run stops ticking that component's container (tools/headless)
     }
     event(emit, "fault injected: " + f.text);
   }

@@ -198,7 +198,45 @@ TEST_SUITE("test_captain") {
     f.captain.onStatus("Navigator", State::Error);
     f.captain.tick(3 * kMicrosPerSecond);
     CHECK(f.captain.missionState().mode == +mission_state_t::ABORTING);
-    CHECK(f.captain.missionState().reason == "Navigator keeps failing");
+    CHECK(f.captain.missionState().reason == "Navigator keeps failing (in ERROR)");
+  }
+
+  TEST_CASE("a heartbeat missing for 2 s: RESTART; still silent 10 s after each restart, again; the third time, abort") {
+    Fixture f;
+    f.startAndPlan();
+    const auto at = [](double s) { return fromSeconds(s); };
+    f.captain.onStatus("Navigator", State::Run, at(1));
+    CHECK_FALSE(ordered(f.captain.tick(at(3)), "Navigator", Event::Restart));  // 2.0 s: not yet
+    auto orders = f.captain.tick(at(3.2));
+    CHECK(ordered(orders, "Navigator", Event::Restart));
+    REQUIRE(orders.events.size() == 1);
+    CHECK(orders.events[0] == "Navigator silent for 2.2 s: restart");
+    CHECK(f.captain.tick(at(4)).commands.empty());  // one order per silence
+    CHECK(f.captain.tick(at(13.2)).commands.empty());
+    CHECK(ordered(f.captain.tick(at(13.4)), "Navigator", Event::Restart));  // 10 s after the restart, still silent
+    CHECK(f.captain.missionState().mode == +mission_state_t::RUNNING);
+    orders = f.captain.tick(at(23.6));
+    CHECK_FALSE(ordered(orders, "Navigator", Event::Restart));
+    CHECK(f.captain.missionState().mode == +mission_state_t::ABORTING);
+    CHECK(f.captain.missionState().reason == "Navigator keeps failing (silent for 22.6 s)");
+    CHECK(f.captain.tick(at(40)).events.empty());  // given up on: no more orders nor events
+  }
+
+  TEST_CASE("a restarted component heard again is watched afresh; a silent Path_Executor restarted mid-mission aborts it") {
+    Fixture f;
+    f.startAndPlan();
+    const auto at = [](double s) { return fromSeconds(s); };
+    f.captain.onStatus("Navigator", State::Run, at(1));
+    CHECK(ordered(f.captain.tick(at(3.2)), "Navigator", Event::Restart));
+    f.captain.onStatus("Navigator", State::Init, at(4));  // back, in a new process
+    CHECK(f.captain.tick(at(5.9)).commands.empty());
+    CHECK(f.captain.missionState().mode == +mission_state_t::RUNNING);
+
+    f.captain.onStatus("Path_Executor", State::Run, at(6));
+    const auto orders = f.captain.tick(at(8.2));
+    CHECK(ordered(orders, "Path_Executor", Event::Restart));
+    CHECK(f.captain.missionState().mode == +mission_state_t::ABORTING);
+    CHECK(f.captain.missionState().reason == "Path_Executor restarted mid-mission");
   }
 
   TEST_CASE("after an operator STOP, a new START restarts the stopped components and then starts") {

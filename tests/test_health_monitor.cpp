@@ -24,13 +24,17 @@ TEST_SUITE("test_health_monitor") {
 
   TEST_CASE("the STARFISH devices are expected with their severities, NO_DATA until they report") {
     HealthMonitor monitor({});
-    const auto records = monitor.records(0);
+    monitor.watchFrom(kMicrosPerSecond);
+    const auto just_started = monitor.records(4 * kMicrosPerSecond), records = monitor.records(4'000'001);
     for (const char* device : {"depth", "attitude", "imu", "battery", "fls", "thruster", "rudder", "elevator"}) {
       CAPTURE(device);
       const auto* r = find(records, device);
       REQUIRE(r != nullptr);
       CHECK(r->health == +health_record_t::NO_DATA);
       CHECK(r->severity == +health_record_t::ABORT);
+      // Within the 3 s device timeout of the monitor's start, not heard from yet is no failure.
+      CHECK(find(just_started, device)->health == +health_record_t::NO_DATA);
+      CHECK(find(just_started, device)->severity == +health_record_t::INFO);
     }
     for (const char* device : {"altimeter", "dvl", "gps"}) {
       CAPTURE(device);

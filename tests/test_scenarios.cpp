@@ -321,15 +321,41 @@ TEST_SUITE("test_scenarios") {
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
   }
 
-  TEST_CASE("the Health_Monitor dead: the Captain restarts it at the Safety_Officer's word, then the mission is aborted") {
+  TEST_CASE("the Health_Monitor hung: the Captain's restart cannot reach it, and the Safety_Officer has the mission aborted") {
     const Scenario s = run("health-monitor-dead");
     CHECK(s.summary["outcome"] == "ABORTED");
     CHECK(s.summary["abort_reason"].get<std::string>().starts_with("safety: no health records from Health_Monitor"));
     bool restarted = false;
     for (const auto& e : s.summary["events"])
-      restarted = restarted || (e["source"] == "Captain" && e["event"].get<std::string>().starts_with("Health_Monitor restarted") &&
-                                e["t"].get<double>() <= 100 + 2.5);
+      restarted = restarted || (e["source"] == "Captain" && e["event"].get<std::string>().starts_with("Health_Monitor ") &&
+                                e["event"].get<std::string>().ends_with(": restart") && e["t"].get<double>() <= 100 + 2.5);
     CHECK(restarted);
+  }
+
+  TEST_CASE("a killed component: silent 2 s, the Captain restarts it (a new process), the mission completes") {
+    const Scenario s = run("killed-component-restarted");
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    CHECK(s.summary["waypoints_reached"] == s.summary["waypoints_total"]);
+    bool restarted = false;
+    for (const auto& e : s.summary["events"])
+      restarted = restarted || (e["source"] == "Captain" && e["event"].get<std::string>().starts_with("Health_Monitor silent for") &&
+                                e["t"].get<double>() <= 300 + 2.5);
+    CHECK(restarted);
+    CHECK(s.summary["safety_actions"].size() <= 1);  // at most the Safety_Officer's own RESTART request
+  }
+
+  TEST_CASE("a component killed again and again: restarted twice, the third failure within 60 s aborts") {
+    const Scenario s = run("killed-again-and-again");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    CHECK(s.summary["abort_reason"].get<std::string>().starts_with("Health_Monitor keeps failing (silent for"));
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
+  }
+
+  TEST_CASE("the Path_Executor killed mid-mission: its restart loses the mission, aborted; the idle hull rises by itself") {
+    const Scenario s = run("path-executor-killed");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    CHECK(s.summary["abort_reason"] == "Path_Executor restarted mid-mission");
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
   }
 
   TEST_CASE("a battery draining fast: the Safety_Officer has the mission aborted before it is empty") {
@@ -411,6 +437,8 @@ TEST_SUITE("test_scenarios") {
         {" --mission 9", "default.xml:0: no mission number 9 in the script"},
         {" --chart /nonexistent.grid", "/nonexistent.grid:0: cannot open file"},
         {" --nav sideways", "starfish: --nav: sideways not in {path,waypoint}"},
+        {" --limit maximum_pitch=10", "starfish sim: limit 'maximum_pitch=10': expected NAME=VALUE with NAME one of maximum_depth_m, "},
+        {" --limit maximum_depth_m=nan", "starfish sim: limit 'maximum_depth_m=nan': the value must be a non-negative number"},
     };
     for (const auto& [args, expected] : cases) {
       CAPTURE(args);

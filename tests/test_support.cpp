@@ -24,7 +24,7 @@ Scenario runScenario(const std::string& name, const std::string& extra) {
   std::string line = args.str();
   line.erase(line.find_last_not_of(" \n") + 1);
   const auto result =
-      runCommand("cd " + sourcePath("") + " && " + starfishBinary() + " sim " + line + extra + " --json 2>/dev/null");
+      runCommand("{ cd " + sourcePath("") + " && " + starfishBinary() + " sim " + line + extra + " --json 2>/dev/null; }");
   Scenario s{result.exit_code, nlohmann::json::parse(result.output, nullptr, false)};
   REQUIRE_FALSE(s.summary.is_discarded());
   INFO(name << ": " << s.summary["outcome"] << " " << s.summary["abort_reason"]);

@@ -10,6 +10,7 @@
 #include "common/mission_script.hpp"
 #include "common/numbers.hpp"
 #include "common/scheduler.hpp"
+#include "mortal_container.hpp"
 #include "sim/simulator_component.hpp"
 #include "vehicle/components.hpp"
 
@@ -82,22 +83,6 @@ class EvaluatorTap final : public Tickable {
 };
 
 constexpr double kAfloatDepthM = 0.5;
-
-// A container that stops responding at `dies_at` (`--fault kill:COMPONENT@T`): it is no longer
-// ticked, so its components neither read nor send anything again, as if its process had died.
-class Killable final : public Tickable {
- public:
-  Killable(Tickable& inner, TimeUs dies_at) : inner_(inner), dies_at_(dies_at) {}
-  void tick(TimeUs now) override {
-    if (now < dies_at_) inner_.tick(now);
-  }
-  TimeUs period() const override { return inner_.period(); }
-  const std::string& name() const override { return inner_.name(); }
-
- private:
-  Tickable& inner_;
-  TimeUs dies_at_;
-};
 
 bool emergencyTaken(const sim::MissionEvaluator& e) {
   return std::ranges::any_of(e.safetyActions(), [](const auto& a) { return a.action == safety_action_t::EMERGENCY; });
@@ -224,7 +209,7 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   simulator.add(sim::makeSimulatorComponent("Simulator", simulator.context(), std::move(settings), options.warp, clock_period));
   ComponentRegistry registry;
   registerVehicleComponents(registry);
-  auto containers = registry.build(*config, bus, errors);
+  auto built = registry.build(*config, bus, errors);
   if (errors.hasErrors()) return std::nullopt;
 
   std::vector<TimedCommand> commands = options.commands;
@@ -245,23 +230,29 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   EvaluatorTap evaluator(bus, channels, result.evaluation);
   LockstepScheduler scheduler;
   scheduler.add(simulator);
+  // Each container as a process that a `kill:` or `hang:` fault can end (mortal_container.hpp).
+  std::vector<std::unique_ptr<MortalContainer>> containers;
+  for (auto& container : built) {
+    const ContainerConfig& cc = *std::ranges::find(config->containers, container->name(), &ContainerConfig::name);
+    std::vector<MortalContainer::Death> deaths;
+    for (const sim::Fault& f : options.faults)
+      if ((f.kind == sim::Fault::Kind::Kill || f.kind == sim::Fault::Kind::Hang) &&
+          std::ranges::any_of(cc.components, [&](const ComponentConfig& c) { return c.name == f.target; }))
+        deaths.push_back({f.at, f.kind == sim::Fault::Kind::Hang});
+    const auto spawn = [&registry, &config, &bus, name = cc.name] {
+      Diagnostics already_checked;
+      return std::move(registry.build(*config, bus, already_checked, name).front());
+    };
+    scheduler.add(*containers.emplace_back(std::make_unique<MortalContainer>(std::move(container), spawn, std::move(deaths), bus)));
+  }
   for (const sim::Fault& f : options.faults) {
     const bool known = std::ranges::any_of(containers, [&](const auto& c) {
-      return std::ranges::any_of(c->components(), [&](const auto& component) { return component->name() == f.target; });
+      return std::ranges::find(c->componentNames(), f.target) != c->componentNames().end();
     });
-    if (f.kind == sim::Fault::Kind::Kill && !known) {
+    if ((f.kind == sim::Fault::Kind::Kill || f.kind == sim::Fault::Kind::Hang) && !known) {
       errors.error(options.config_file, 0, "fault '" + f.text + "': no component '" + f.target + "' in the configuration");
       return std::nullopt;
     }
-  }
-  std::vector<std::unique_ptr<Killable>> killable;
-  for (auto& c : containers) {
-    TimeUs dies_at = std::numeric_limits<TimeUs>::max();
-    for (const sim::Fault& f : options.faults)
-      if (f.kind == sim::Fault::Kind::Kill)
-        for (const auto& component : c->components())
-          if (component->name() == f.target) dies_at = std::min(dies_at, f.at);
-    scheduler.add(*killable.emplace_back(std::make_unique<Killable>(*c, dies_at)));
   }
   scheduler.add(operator_script);
   scheduler.add(evaluator);

@@ -1,3 +1,4 @@
+#include <spdlog/sinks/stdout_color_sinks.h>
 #include <spdlog/spdlog.h>
 
 #include <iostream>
@@ -25,6 +26,8 @@ int main(int argc, char** argv) {
     std::cerr << "starfish: " << e.what() << " (see starfish --help)\n";
     return starfish::cli::kExitBadInput;
   }
+  // The log goes to stderr: stdout carries a command's result (`sim --json`, `ccl decode`).
+  spdlog::set_default_logger(spdlog::stderr_color_mt("starfish"));
   spdlog::set_pattern("%^%l%$ %v");
   spdlog::set_level(verbose ? spdlog::level::info : spdlog::level::warn);
   try {

@@ -1,10 +1,14 @@
 #include "captain.hpp"
 
 #include <algorithm>
+#include <utility>
+
+#include "common/numbers.hpp"
 
 namespace starfish {
 namespace {
 const char* kAbortNames[] = {"none", "immediate", "next point", "start", "destination"};
+constexpr double kSurfacedDepthM = 0.5;
 }
 
 Captain::Captain(Settings settings, std::vector<std::string> supervised)
@@ -36,16 +40,29 @@ bool Captain::transition(MissionEvent event, std::int8_t cause, const std::strin
   return true;
 }
 
+void Captain::onStatus(const std::string& component, State state, TimeUs now) {
+  last_heard_[component] = now;
+  silence_restarted_.erase(component);
+  onStatus(component, state);
+}
+
 void Captain::onStatus(const std::string& component, State state) {
   const auto previous = states_.find(component);
-  const bool changed = previous == states_.end() || previous->second != state;
+  const bool known = previous != states_.end();
+  const State from = known ? previous->second : State::Init;
   states_[component] = state;
   if (state != State::Stop) restart_ordered_.erase(component);
-  if (!changed) return;
+  if (known && from == state) return;
+  const bool executor = component == settings_.path_executor;
   // IF the Path_Executor finished its abort manoeuvre THEN the vehicle is surfaced and stopped.
-  if (component == settings_.path_executor && state == State::Standby &&
+  if (executor && state == State::Standby && known && from == State::Abort &&
       transition(MissionEvent::AbortFinished, state_.cause, state_.reason))
     orders_.events.push_back("surfaced after abort (" + state_.reason + ")");
+  // IF the Task_Planner or the Path_Executor left RUN for INIT or STANDBY unordered THEN it was
+  // restarted (its process, under `starfish launch`): the mission's plan or progress is lost (rule 8e).
+  if ((executor || component == settings_.task_planner) && known && from == State::Run &&
+      (state == State::Init || state == State::Standby) && missionActive())
+    mission_holders_restarted_.insert(component);
 }
 
 void Captain::onOperator(const operator_command_t& command, TimeUs now) {
@@ -94,6 +111,7 @@ void Captain::startMission(int mission, TimeUs now) {
   state_.mission = static_cast<std::int16_t>(mission);
   state_.abort_mode = mission_state_t::ABORT_NONE;
   state_.leg = -1;
+  executor_lost_abort_ = false;
   tasks_.reset();
   progress_.reset();
   start_position_ = position_;
@@ -130,8 +148,14 @@ void Captain::onPlan(const plan_status_t& plan, TimeUs now) {
 // breach climbs first: the abort surfaces before any transit).
 void Captain::onSafety(const safety_action_t& action) {
   if (action.action == safety_action_t::RESTART) {
-    order(action.cause, Event::Restart, action.reason);
-    orders_.events.push_back(action.cause + " restarted: " + action.reason + " (Safety_Officer)");
+    // One restart for one silence: rule 8d may have restarted it already.
+    const auto& failures = failures_[action.cause];
+    if (!failures.empty() && toSeconds(state_.utime - failures.back()) < settings_.heartbeat_timeout_s) {
+      orders_.events.push_back(action.cause + " already restarted (Safety_Officer: " + action.reason + ")");
+      return;
+    }
+    if (last_heard_.contains(action.cause)) silence_restarted_[action.cause] = state_.utime;
+    failed(action.cause, "named by the Safety_Officer (" + action.reason + ")", false, state_.utime);
     return;
   }
   if (action.action == safety_action_t::EMERGENCY) {
@@ -181,15 +205,45 @@ void Captain::abort(std::int8_t abort_mode, std::int8_t cause, const std::string
 void Captain::superviseFailures(TimeUs now) {
   for (auto& [name, state] : states_) {
     if (state != State::Error) continue;
-    auto& times = failures_[name];
-    std::erase_if(times, [&](TimeUs t) { return toSeconds(now - t) > settings_.failure_window_s; });
-    times.push_back(now);
-    if (times.size() == 1) order(name, Event::Reset, "recovering from ERROR");
-    else if (times.size() == 2) order(name, Event::Restart, "failed again within the window");
-    else abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_COMPONENT_FAILURE, name + " keeps failing");
-    orders_.events.push_back(name + " in ERROR: " + (times.size() == 1 ? "reset" : times.size() == 2 ? "restart" : "abort"));
     state = State::Init;  // until its next status says otherwise
+    failed(name, "in ERROR", true, now);
   }
+}
+
+// IF a component's heartbeat is missing for 2 s THEN restart it (a dead or hung one reads no
+// RESET; under `starfish launch` the restart is a new process); IF it is still silent 10 s after
+// THEN that is its next failure (rule 8d).
+void Captain::superviseHeartbeats(TimeUs now) {
+  std::vector<std::pair<std::string, TimeUs>> silent;
+  for (const auto& [name, heard] : last_heard_) {
+    const auto restarted = silence_restarted_.find(name);
+    const TimeUs since = restarted == silence_restarted_.end() ? heard : restarted->second;
+    const double wait = restarted == silence_restarted_.end() ? settings_.heartbeat_timeout_s : settings_.restart_wait_s;
+    if (toSeconds(now - since) > wait) silent.emplace_back(name, heard);
+  }
+  for (const auto& [name, heard] : silent) {
+    silence_restarted_[name] = now;
+    failed(name, "silent for " + formatRounded(toSeconds(now - heard), 1) + " s", false, now);
+    if (failures_[name].size() >= 3) last_heard_.erase(name);  // given up on until it is heard again
+  }
+}
+
+void Captain::failed(const std::string& name, const std::string& why, bool resettable, TimeUs now) {
+  auto& times = failures_[name];
+  std::erase_if(times, [&](TimeUs t) { return toSeconds(now - t) > settings_.failure_window_s; });
+  if (times.size() >= 3) return;  // already given up on within the window
+  times.push_back(now);
+  const bool reset = times.size() == 1 && resettable;
+  if (times.size() >= 3) {
+    orders_.events.push_back(name + " " + why + ": abort, its failure " + std::to_string(times.size()) + " in " +
+                             formatNumber(settings_.failure_window_s) + " s");
+    abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_COMPONENT_FAILURE, name + " keeps failing (" + why + ")");
+    return;
+  }
+  order(name, reset ? Event::Reset : Event::Restart, reset ? "recovering from ERROR" : name + " " + why);
+  orders_.events.push_back(name + " " + why + ": " + (reset ? "reset" : "restart"));
+  if (!reset && missionActive() && (name == settings_.task_planner || name == settings_.path_executor))
+    mission_holders_restarted_.insert(name);
 }
 
 void Captain::restartStopped() {
@@ -221,6 +275,20 @@ Captain::Orders Captain::tick(TimeUs now) {
     }
   }
   superviseFailures(now);
+  superviseHeartbeats(now);
+  // IF the Task_Planner or the Path_Executor was restarted mid-mission THEN abort: the mission's
+  // plan and progress went with it (rule 8e; docs/captain.md).
+  for (const std::string& name : std::exchange(mission_holders_restarted_, {})) {
+    abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_COMPONENT_FAILURE, name + " restarted mid-mission");
+    executor_lost_abort_ = executor_lost_abort_ || name == settings_.path_executor;
+  }
+  // IF the Path_Executor that would fly the abort was restarted (it waits in STANDBY, thruster off)
+  // THEN the positively buoyant hull rises by itself: SURFACED once it is at the surface.
+  if (executor_lost_abort_ && depth_ && *depth_ < kSurfacedDepthM &&
+      transition(MissionEvent::AbortFinished, state_.cause, state_.reason)) {
+    executor_lost_abort_ = false;
+    orders_.events.push_back("surfaced on its buoyancy after abort (" + state_.reason + ")");
+  }
   if (missionActive() && progress_) {
     state_.leg = progress_->leg;
     if (progress_->path_complete) {

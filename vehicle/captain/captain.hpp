@@ -31,6 +31,8 @@ class Captain {
     std::string path_executor = "Path_Executor";
     double start_wait_s = 10;        // how long START waits for every component to reach STANDBY
     double failure_window_s = 60;    // a second failure within this window escalates RESET to RESTART
+    double heartbeat_timeout_s = 2;  // a component's 1 Hz status missing this long: it is silent
+    double restart_wait_s = 10;      // a restarted component still silent this long fails again
   };
   struct Orders {
     std::vector<component_command_t> commands;
@@ -40,11 +42,14 @@ class Captain {
 
   Captain(Settings settings, std::vector<std::string> supervised);
   void onStatus(const std::string& component, State state);
+  // The same, heard at `now`: its heartbeat is watched from then on.
+  void onStatus(const std::string& component, State state, TimeUs now);
   void onOperator(const operator_command_t& command, TimeUs now);
   void onPlan(const plan_status_t& plan, TimeUs now);
   void onTasks(const mission_tasks_t& tasks) { tasks_ = tasks; }
   void onProgress(const leg_progress_t& progress) { progress_ = progress; }
   void onPosition(double x, double y) { position_ = {x, y}; }
+  void onDepth(double depth_m) { depth_ = depth_m; }
   // The Safety_Officer's SAFETY_ACTION: an emergency it has taken, or an abort it demands.
   void onSafety(const safety_action_t& action);
   // Applies the time-driven rules; returns everything ordered since the last call.
@@ -64,11 +69,20 @@ class Captain {
   void restartStopped();
   std::optional<std::pair<double, double>> abortTarget(std::int8_t mode) const;
   void superviseFailures(TimeUs now);
+  void superviseHeartbeats(TimeUs now);
+  // One failure of `name` counted in the window: the first is answered with RESET where it can
+  // be heard, else RESTART; the second with RESTART; the third aborts the mission.
+  void failed(const std::string& name, const std::string& why, bool resettable, TimeUs now);
 
   Settings settings_;
   std::vector<std::string> supervised_;
   std::map<std::string, State> states_;
   std::map<std::string, std::vector<TimeUs>> failures_;
+  std::map<std::string, TimeUs> last_heard_;
+  std::map<std::string, TimeUs> silence_restarted_;  // restarted for its silence, not heard since
+  std::set<std::string> mission_holders_restarted_;
+  bool executor_lost_abort_ = false;  // the Path_Executor was restarted mid-mission: no one flies the abort
+  std::optional<double> depth_;  // the Task_Planner or Path_Executor, restarted mid-mission
   mission_state_t state_{};
   std::optional<int> pending_start_;
   std::set<std::string> restart_ordered_;

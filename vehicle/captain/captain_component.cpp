@@ -20,14 +20,17 @@ class CaptainComponent final : public C2Component {
       context.inbox.on<component_status_t>(
           context.channels.of(channel::kStatus, component),
           [this](const component_status_t& s) {
-            if (s.state >= 0 && s.state < kStateCount) captain_.onStatus(s.name, static_cast<State>(s.state));
+            if (s.state >= 0 && s.state < kStateCount) captain_.onStatus(s.name, static_cast<State>(s.state), now());
           },
           channel::kStatus.delivery, this);
     subscribe(channel::kOperatorCommand, [this](const operator_command_t& m) { captain_.onOperator(m, now()); });
     subscribe(channel::kPlanStatus, [this](const plan_status_t& m) { captain_.onPlan(m, now()); });
     subscribe(channel::kMissionTasks, [this](const mission_tasks_t& m) { captain_.onTasks(m); });
     subscribe(channel::kLegProgress, [this](const leg_progress_t& m) { captain_.onProgress(m); });
-    subscribe(channel::kNavState, [this](const nav_state_t& m) { captain_.onPosition(m.position_m[0], m.position_m[1]); });
+    subscribe(channel::kNavState, [this](const nav_state_t& m) {
+      captain_.onPosition(m.position_m[0], m.position_m[1]);
+      captain_.onDepth(m.depth_m);
+    });
     subscribe(channel::kSafetyAction, [this](const safety_action_t& m) { captain_.onSafety(m); });
   }
 
@@ -75,6 +78,10 @@ std::unique_ptr<C2Component> makeCaptainComponent(const std::string& name, Compo
                                   "how long START waits for every component to reach STANDBY"});
   s.failure_window_s = settings.real({"failure_window_s", "s", s.failure_window_s, 1, 3600,
                                       "a second failure within this window escalates RESET to RESTART"});
+  s.heartbeat_timeout_s = settings.real({"heartbeat_timeout_s", "s", s.heartbeat_timeout_s, 1.5, 60,
+                                         "a component's 1 Hz status missing this long: restart it"});
+  s.restart_wait_s = settings.real({"restart_wait_s", "s", s.restart_wait_s, 1, 600,
+                                    "a restarted component still silent this long: its next failure"});
   std::vector<std::string> supervised;
   for (const auto& container : config.containers)
     for (const auto& component : container.components)

@@ -118,7 +118,7 @@ std::vector<health_record_t> HealthMonitor::records(TimeUs now) const {
     const TimeUs timeout = std::max(thresholds_.device_timeout, static_cast<TimeUs>(kSilentPeriods * d.period));
     if (!d.seen || now - d.last > timeout) {
       r.health = health_record_t::NO_DATA;
-      r.severity = d.usual_severity;
+      r.severity = d.seen || now - watching_since_ > timeout ? d.usual_severity : health_record_t::INFO;
       r.detail = d.seen ? "silent for " + std::to_string(toSeconds(now - d.last)).substr(0, 5) + " s" : "no report yet";
     }
     out.push_back(std::move(r));

@@ -45,6 +45,9 @@ class HealthMonitor {
   // An actuator fails once its feedback has disagreed with its command for the grace time.
   void onActuator(const std::string& device, TimeUs t, bool valid, double commanded, double measured);
 
+  // From when devices are expected to have reported: one not heard from within its timeout of that
+  // is NO_DATA with its usual severity; before, NO_DATA for information only (a monitor just started).
+  void watchFrom(TimeUs now) { watching_since_ = now; }
   std::vector<health_record_t> records(TimeUs now) const;
   const Thresholds& thresholds() const { return thresholds_; }
 
@@ -67,6 +70,7 @@ class HealthMonitor {
   Thresholds thresholds_;
   std::map<std::string, Device> devices_;
   DepthCrossCheck depth_check_;
+  TimeUs watching_since_ = 0;
 };
 
 }  // namespace starfish

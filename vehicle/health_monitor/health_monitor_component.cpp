@@ -23,7 +23,10 @@ class HealthMonitorComponent final : public C2Component {
  protected:
   void run(TimeUs now) override { publishIfDue(now); }
   void standby(TimeUs now) override { publishIfDue(now); }
-  void initialise(TimeUs) override { apply(Event::Initialised, "monitoring devices"); }
+  void initialise(TimeUs now) override {
+    monitor_.watchFrom(now);
+    apply(Event::Initialised, "monitoring devices");
+  }
   // The monitor runs in every live state: vehicle health matters before and after a mission.
   void suspended(TimeUs now) override { publishIfDue(now); }
   // RESET forgets every device's history: each is NO_DATA until it reports again.
