@@ -31,10 +31,14 @@
 #include <starfish/obstacle_threat_t.hpp>
 #include <starfish/operator_command_t.hpp>
 #include <starfish/payload_cmd_t.hpp>
+#include <starfish/payload_fault_t.hpp>
+#include <starfish/payload_state_t.hpp>
 #include <starfish/plan_status_t.hpp>
 #include <starfish/power_cut_t.hpp>
 #include <starfish/replan_request_t.hpp>
 #include <starfish/safety_action_t.hpp>
+#include <starfish/seabed_targets_t.hpp>
+#include <starfish/side_scan_t.hpp>
 #include <starfish/reply_t.hpp>
 #include <starfish/request_t.hpp>
 #include <starfish/sim_clock_t.hpp>
@@ -136,7 +140,15 @@ inline constexpr Channel<replan_request_t> kReplanRequest{
 inline constexpr Channel<health_report_t> kHealth{"HEALTH", D::Periodic, "one health record per device"};
 inline constexpr Channel<safety_action_t> kSafetyAction{
     "SAFETY_ACTION", D::Latched, "the Safety_Officer's emergency action taken, or the abort it demands of the Captain"};
-inline constexpr Channel<payload_cmd_t> kPayloadCmd{"PAYLOAD_CMD", D::Latched, "payload orders"};
+inline constexpr Channel<payload_cmd_t> kPayloadCmd{"PAYLOAD_CMD", D::Latched,
+                                                  "the Chief_Scientist switches a payload's Scientist on or off"};
+inline constexpr Channel<payload_state_t> kPayloadState{"PAYLOAD_STATE", D::Periodic,
+                                                      "each Scientist's payload: on or off, its health; on change and at 1 Hz"};
+inline constexpr Channel<payload_fault_t> kPayloadFault{
+    "PAYLOAD_FAULT", D::Latched, "the Chief_Scientist tells the Captain a payload failed, and whether the mission needs it"};
+inline constexpr Channel<side_scan_t> kSideScan{"SIDE_SCAN", D::Periodic, "side-scan sonar pings: altitude and contacts"};
+inline constexpr Channel<seabed_targets_t> kSeabedTargets{
+    "SEABED_TARGETS", D::Latched, "every seabed target detected this mission, located; sent whole on each new one"};
 inline constexpr Channel<modem_frame_t> kModemTx{"MODEM_TX", D::BestEffort, "frames to the acoustic modem"};
 inline constexpr Channel<modem_frame_t> kModemRx{"MODEM_RX", D::BestEffort, "frames from the acoustic modem"};
 inline constexpr Channel<sim_clock_t> kSimClock{"SIM_CLOCK", D::Periodic, "simulated time, at the fastest follower's rate; the runners of containers that follow sim time read it"};
@@ -170,7 +182,10 @@ class Channels {
   explicit Channels(std::string prefix = "") : prefix_(std::move(prefix)) {}
   template <class M>
   std::string operator()(const Channel<M>& channel) const {
-    return prefix_ + std::string(channel.name);
+    // Appended, not prefix_ + std::string(...): GCC 12 warns falsely (-Wrestrict) on the latter.
+    std::string name = prefix_;
+    name.append(channel.name);
+    return name;
   }
   // Per-component channels, e.g. C2_STATUS_SAFETY_OFFICER.
   template <class M>

@@ -72,7 +72,79 @@ std::optional<ContainerConfig> readContainer(const XMLElement& element, const st
   return container;
 }
 
+// A <payload> section; nullopt (with FILE:LINE errors) when it cannot be used.
+std::optional<PayloadConfig> readPayload(const XMLElement& element, const std::string& file, Diagnostics& out) {
+  XmlElementReader reader(element, file, out);
+  PayloadConfig payload;
+  payload.line = element.GetLineNum();
+  const auto name = reader.text("name", true);
+  const auto type = reader.text("type", true);
+  bool ok = name && type;
+  if (name && name->empty()) {
+    reader.error("attribute 'name' must not be empty");
+    ok = false;
+  }
+  if (type && *type == nameOf(PayloadConfig::Type::SideScan)) {
+    payload.type = PayloadConfig::Type::SideScan;
+    const auto scientist = reader.text("scientist", true);
+    ok = ok && scientist;
+    payload.scientist = scientist.value_or("");
+    const bool has_range = element.Attribute("range_m") != nullptr;
+    const auto range = reader.number("range_m", false);
+    if (has_range && !range) {
+      ok = false;
+    } else if (range && (*range <= 0 || *range > 500)) {
+      reader.error("attribute 'range_m' must be in (0, 500] metres");
+      ok = false;
+    }
+    const auto low = reader.optionalNonNegative("minimum_altitude_m", "metres", ok);
+    const auto high = reader.optionalNonNegative("maximum_altitude_m", "metres", ok);
+    payload.range_m = range.value_or(payload.range_m);
+    payload.minimum_altitude_m = low.value_or(payload.minimum_altitude_m);
+    payload.maximum_altitude_m = high.value_or(payload.maximum_altitude_m);
+    // Above range_m no beam reaches the seabed; an empty band would never see anything.
+    if (ok && (payload.minimum_altitude_m >= payload.maximum_altitude_m || payload.maximum_altitude_m >= payload.range_m)) {
+      reader.error("the altitude band must rise from minimum_altitude_m to maximum_altitude_m below range_m");
+      ok = false;
+    }
+  } else if (type && *type != nameOf(PayloadConfig::Type::AdvancedNavigation)) {
+    reader.error("attribute 'type' must be advanced_navigation or side_scan, not '" + *type + "'");
+    ok = false;
+  }
+  reader.warnUnknownAttributes();
+  if (!ok) return std::nullopt;
+  payload.name = *name;
+  return payload;
+}
+
+// Every payload's Scientist must be one of the vehicle's components.
+void checkScientists(const VehicleConfig& config, Diagnostics& out) {
+  for (const PayloadConfig& payload : config.payloads) {
+    if (payload.scientist.empty()) continue;
+    const bool found = std::ranges::any_of(config.containers, [&](const ContainerConfig& c) {
+      return std::ranges::any_of(c.components, [&](const ComponentConfig& k) { return k.name == payload.scientist; });
+    });
+    if (!found)
+      out.error(config.file, payload.line,
+                "<payload>: scientist '" + payload.scientist + "' is not a component of this vehicle");
+  }
+}
+
 }  // namespace
+
+const char* nameOf(PayloadConfig::Type type) {
+  return type == PayloadConfig::Type::SideScan ? "side_scan" : "advanced_navigation";
+}
+
+const PayloadConfig* VehicleConfig::findPayload(const std::string& payload_name) const {
+  for (const auto& p : payloads)
+    if (p.name == payload_name) return &p;
+  return nullptr;
+}
+
+bool VehicleConfig::carriesDvl() const {
+  return std::ranges::any_of(payloads, [](const PayloadConfig& p) { return p.type == PayloadConfig::Type::AdvancedNavigation; });
+}
 
 ComponentSettings::ComponentSettings(std::string file, int line, std::map<std::string, std::string> values)
     : file_(std::move(file)), line_(line), values_(std::move(values)) {}
@@ -224,6 +296,13 @@ std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const s
         else
           config.containers.push_back(std::move(*container));
       }
+    } else if (name == "payload") {
+      if (auto payload = readPayload(*e, file, out)) {
+        if (config.findPayload(payload->name))
+          out.error(file, payload->line, "<payload>: duplicate payload name '" + payload->name + "'");
+        else
+          config.payloads.push_back(std::move(*payload));
+      }
     } else {
       out.warning(file, e->GetLineNum(), "unknown element <" + name + "> in <vehicle> ignored");
     }
@@ -233,6 +312,7 @@ std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const s
     for (const auto& component : c.components)
       if (!names.insert(component.name).second)
         out.error(file, component.line, "<component>: duplicate component name '" + component.name + "'");
+  checkScientists(config, out);
   if (config.containers.empty()) out.error(file, root->GetLineNum(), "<vehicle>: no <container>");
   if (out.hasErrorsSince(errors_before)) return std::nullopt;
   return config;

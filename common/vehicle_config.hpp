@@ -23,6 +23,22 @@ struct VehicleLimits {
   double minimum_battery_fraction = 0.1;
 };
 
+// A payload section (thesis 3.3.2, 3.5.4, docs/payloads.md): `name` is the device a mission
+// leg's <payload device="..."/> names. The Advanced Navigation payload carries the DVL; a side
+// scan is processed by its Scientist component.
+struct PayloadConfig {
+  enum class Type { AdvancedNavigation, SideScan };
+  std::string name;
+  Type type = Type::AdvancedNavigation;
+  std::string scientist;  // the component that processes it; "" for the Advanced Navigation payload
+  // Side scan only: the slant range of each side's swath, and the altitude band it works in.
+  double range_m = 50;
+  double minimum_altitude_m = 3;
+  double maximum_altitude_m = 25;
+  int line = 0;
+};
+const char* nameOf(PayloadConfig::Type type);  // "advanced_navigation", "side_scan"
+
 // A component's own settings: XML attributes read through declarations (common/parameters.hpp),
 // so every value is checked against its kind and range, unread keys can be reported, and
 // `starfish describe` can list what a component accepts.
@@ -84,6 +100,10 @@ struct VehicleConfig {
   int modem_address = 1;
   VehicleLimits limits;
   std::vector<ContainerConfig> containers;
+  std::vector<PayloadConfig> payloads;
+  const PayloadConfig* findPayload(const std::string& name) const;
+  // The DVL is the Advanced Navigation payload's: without that section the vehicle has none.
+  bool carriesDvl() const;
   const ContainerConfig* findContainer(const std::string& name) const;
   // The first component of this type, to adjust its settings before building (nullptr if none).
   ComponentConfig* findComponentOfType(const std::string& type);

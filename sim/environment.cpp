@@ -50,8 +50,8 @@ void SeaCurrent::step(double dt) {
 
 Eigen::Vector2d SeaCurrent::velocity() const { return mean_ + deviation_; }
 
-Environment::Environment(Chart chart, std::vector<Obstacle> obstacles)
-    : chart_(std::move(chart)), obstacles_(std::move(obstacles)) {}
+Environment::Environment(Chart chart, std::vector<Obstacle> obstacles, std::vector<SeabedTarget> targets)
+    : chart_(std::move(chart)), obstacles_(std::move(obstacles)), targets_(std::move(targets)) {}
 
 double Environment::seabedDepth(double x, double y) const {
   const double d = chart_.depthAt(x, y);

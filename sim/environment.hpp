@@ -15,6 +15,11 @@ struct Obstacle {
   double height = 1;    // above the seabed at its centre, metres
 };
 
+// A small object lying on the seabed that the side-scan sonar can find (`starfish sim --target`).
+struct SeabedTarget {
+  double x = 0, y = 0;  // local north/east, metres
+};
+
 // Uniform sea current, optionally varying slowly as a first-order Gauss-Markov process.
 struct CurrentSettings {
   double speed_m_s = 0;
@@ -46,7 +51,7 @@ struct RayHit {
 // Seabed (from the chart), obstacles and the surface. Frame x north, y east, z up.
 class Environment {
  public:
-  Environment(Chart chart, std::vector<Obstacle> obstacles);
+  Environment(Chart chart, std::vector<Obstacle> obstacles, std::vector<SeabedTarget> targets = {});
   std::optional<RayHit> castRay(const Eigen::Vector3d& origin, const Eigen::Vector3d& direction, double max_range) const;
   // Seabed depth for the simulation: no-data cells are treated as the chart's deepest water.
   double seabedDepth(double x, double y) const;
@@ -54,11 +59,13 @@ class Environment {
   double obstacleDistance(const Eigen::Vector3d& point) const;
   const Chart& chart() const { return chart_; }
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
+  const std::vector<SeabedTarget>& targets() const { return targets_; }
   double obstacleBase(const Obstacle& o) const { return -seabedDepth(o.x, o.y); }
 
  private:
   Chart chart_;
   std::vector<Obstacle> obstacles_;
+  std::vector<SeabedTarget> targets_;
 };
 
 }  // namespace starfish::sim

@@ -14,6 +14,7 @@
 #include <starfish/sim_event_t.hpp>
 
 #include "common/time.hpp"
+#include "target_scorer.hpp"
 #include "track_scorer.hpp"
 
 namespace starfish::sim {
@@ -48,6 +49,10 @@ class MissionEvaluator {
   void onState(const mission_state_t& state);
   void onEvent(const sim_event_t& event);
   void onChartRoom(const chart_room_t& layer);
+  void onSeabedTargets(const seabed_targets_t& list) { targets_.onTargets(list); }
+  // Seabed targets in the world and the detections scored against them.
+  TargetScorer& targets() { return targets_; }
+  const TargetScorer& targets() const { return targets_; }
   void onSafety(const safety_action_t& action) { safety_.push_back({toSeconds(action.utime), action.action, action.reason}); }
 
   double distance() const { return distance_; }
@@ -108,6 +113,7 @@ class MissionEvaluator {
   std::vector<Episode> episodes_;
   std::vector<Event> events_;
   TrackScorer track_;
+  TargetScorer targets_;
   double distance_ = 0;
   double bearing_error_sum_ = 0;
   long bearing_samples_ = 0;

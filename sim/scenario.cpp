@@ -67,6 +67,17 @@ std::optional<Obstacle> parseObstacle(const std::string& text, std::string& erro
   return Obstacle{(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
 }
 
+std::optional<SeabedTarget> parseTarget(const std::string& text, std::string& error) {
+  auto v = numbers(text, 2, "target", "X,Y", error);
+  if (!v) return std::nullopt;
+  constexpr double kReach = 100'000;  // m: far beyond any chart, near enough for float precision
+  if (std::abs((*v)[0]) > kReach || std::abs((*v)[1]) > kReach) {
+    error = "target '" + text + "': X and Y must be within 100000 m of the origin";
+    return std::nullopt;
+  }
+  return SeabedTarget{(*v)[0], (*v)[1]};
+}
+
 std::optional<StartPose> parseStartPose(const std::string& text, std::string& error) {
   auto v = numbers(text, 4, "start", "X,Y,Z,HEADING", error);
   if (!v) return std::nullopt;

@@ -26,6 +26,7 @@ struct StartPose {
 // Each parser returns the value or sets `error` to a one-line reason naming the field.
 std::optional<CurrentSettings> parseCurrent(const std::string& text, std::string& error);       // KNOTS@BEARING
 std::optional<Obstacle> parseObstacle(const std::string& text, std::string& error);             // X,Y,RADIUS,HEIGHT
+std::optional<SeabedTarget> parseTarget(const std::string& text, std::string& error);         // X,Y
 std::optional<StartPose> parseStartPose(const std::string& text, std::string& error);           // X,Y,Z,HEADING
 std::optional<Fault> parseFault(const std::string& text, std::string& error);                   // KIND[:ARG[,F]]@T[+D]
 std::vector<std::string> splitList(const std::string& text, char separator);

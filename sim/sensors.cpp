@@ -14,6 +14,7 @@
 #include <starfish/gps_fix_t.hpp>
 #include <starfish/imu_t.hpp>
 #include <starfish/leak_t.hpp>
+#include <starfish/side_scan_t.hpp>
 #include <starfish/sonar_scan_t.hpp>
 #include <starfish/temperature_t.hpp>
 
@@ -36,9 +37,12 @@ struct SensorRate {
   double hz;
 };
 // In the order of SensorSuite::Id.
-constexpr std::array<SensorRate, 11> kRates{{
+constexpr std::array<SensorRate, 12> kRates{{
     {"depth", 10}, {"altimeter", 5}, {"compass", 10}, {"imu", 20}, {"dvl", 5}, {"gps", 1},
-    {"fls", 5},    {"leak", 4},      {"temperature", 1}, {"battery", 1}, {"actuators", 5}}};
+    {"fls", 5},    {"leak", 4},      {"temperature", 1}, {"battery", 1}, {"actuators", 5}, {"side_scan", 10}}};
+// The sonar clutter's generator stream: the number it had before the side scan joined kRates,
+// so that the clutter of every run stays as it was.
+constexpr std::uint64_t kClutterStream = 12;
 
 Eigen::Vector3d nedToUp(const Eigen::Vector3d& ned) { return {ned.x(), ned.y(), -ned.z()}; }
 
@@ -57,15 +61,19 @@ const std::vector<std::string>& SensorSuite::names() {
   return names;
 }
 
-SensorSuite::SensorSuite(std::uint64_t seed, const LocalFrame& frame, SonarGeometry sonar)
-    : frame_(frame), sonar_(sonar) {
+SensorSuite::SensorSuite(std::uint64_t seed, const LocalFrame& frame, SonarGeometry sonar, PayloadSensors payloads)
+    : frame_(frame), sonar_(sonar), payloads_(payloads) {
   static_assert(kRates.size() == static_cast<std::size_t>(Id::Count), "one rate per sensor");
   for (std::size_t i = 0; i < kRates.size(); ++i) {
     Sensor& s = sensors_[i];
     s.rate_hz = i == static_cast<std::size_t>(Id::Fls) ? sonar_.rate_hz : kRates[i].hz;
+    if (i == static_cast<std::size_t>(Id::SideScan) && payloads_.side_scan) s.rate_hz = payloads_.side_scan->rate_hz;
     s.rng.seed(seed * 1000003u + i + 1);
   }
-  clutter_rng_.seed(seed * 1000003u + kRates.size() + 1);
+  // A sensor whose payload section is not attached is never due.
+  if (!payloads_.dvl) sensor(Id::Dvl).next_due = std::numeric_limits<TimeUs>::max();
+  if (!payloads_.side_scan) sensor(Id::SideScan).next_due = std::numeric_limits<TimeUs>::max();
+  clutter_rng_.seed(seed * 1000003u + kClutterStream);
   // The rays' directions in the body frame never change: their trigonometry was a third of a scan.
   for (int b = 0; b < sonar_.beams; ++b) {
     const double azimuth = beamAzimuth(b);
@@ -186,6 +194,7 @@ void SensorSuite::sample(TimeUs now, const SensedWorld& w, const Environment& en
     publish(*s, channel::kGps, m, now, emit);
   }
   if (Sensor* s = due(Id::Fls)) sampleFls(*s, now, w, env, emit);
+  if (Sensor* s = due(Id::SideScan)) sampleSideScan(*s, now, w, env, emit);
   if (Sensor* s = due(Id::Leak)) {
     for (const std::string& section : kSections) {
       leak_t m{};
@@ -254,6 +263,42 @@ void SensorSuite::sampleFls(Sensor& s, TimeUs now, const SensedWorld& w, const E
     m.range_m.push_back(static_cast<float>(range));
   }
   publish(s, channel::kSonar, m, now, emit);
+}
+
+// A target passed abeam (its along-track offset changed sign since the last ping) inside a
+// side's swath is a contact with the probability of detectionProbability().
+void SensorSuite::sampleSideScan(Sensor& s, TimeUs now, const SensedWorld& w, const Environment& env, const Emit& emit) {
+  const SideScanGeometry& g = *payloads_.side_scan;
+  const HullState& h = w.hull;
+  const Eigen::Vector3d forward_ned = h.body_to_world.col(0);
+  const Eigen::Vector2d forward = Eigen::Vector2d(forward_ned.x(), forward_ned.y()).normalized();
+  const Eigen::Vector2d starboard(-forward.y(), forward.x());
+  const double depth = -h.position.z();
+  const double altitude = env.seabedDepth(h.position.x(), h.position.y()) - depth;
+  side_scan_t m{};
+  m.valid = w.powered;
+  m.range_m = g.range_m;
+  m.altitude_m = w.powered ? std::max(0.0, altitude + g.altitude_noise_m * s.noise_factor * side_scan_normal_(s.rng)) : 0.0;
+  const auto& targets = env.targets();
+  target_along_.resize(targets.size(), -1);
+  for (std::size_t i = 0; i < targets.size(); ++i) {
+    const Eigen::Vector2d offset(targets[i].x - h.position.x(), targets[i].y - h.position.y());
+    const double along = offset.dot(forward), previous = target_along_[i];
+    target_along_[i] = along;
+    if (!(w.powered && previous > 0 && along <= 0)) continue;
+    const double across = offset.dot(starboard);
+    const double height = env.seabedDepth(targets[i].x, targets[i].y) - depth;
+    const auto swath = swathAt(g, height);
+    const double p = swath ? detectionProbability(g, *swath, std::abs(across)) : 0.0;
+    if (p <= 0 || uniform_(s.rng) >= p) continue;
+    side_scan_contact_t c{};
+    c.side = across >= 0 ? side_scan_contact_t::STARBOARD : side_scan_contact_t::PORT;
+    c.slant_range_m = std::hypot(across, height) + g.range_noise_m * s.noise_factor * side_scan_normal_(s.rng);
+    c.strength = p;
+    m.contacts.push_back(c);
+  }
+  m.contact_count = static_cast<std::int16_t>(m.contacts.size());
+  publish(s, channel::kSideScan, m, now, emit);
 }
 
 std::optional<double> SensorSuite::clutterRange() {

@@ -14,6 +14,7 @@
 #include "common/message.hpp"
 #include "common/time.hpp"
 #include "environment.hpp"
+#include "side_scan.hpp"
 #include "vehicle_body.hpp"
 
 namespace starfish::sim {
@@ -62,11 +63,18 @@ struct SonarGeometry {
   SonarClutter clutter;
 };
 
+// The sensors that come with payload sections (docs/payloads.md): the DVL is the Advanced
+// Navigation payload's; the side scan is its own payload's.
+struct PayloadSensors {
+  bool dvl = true;
+  std::optional<SideScanGeometry> side_scan;
+};
+
 // Every sensor of the STARFISH suite, each at its own rate with its own noise and seeded
 // generator, with per-sensor faults: stuck (repeats its last reading), dropout (silent), noisy.
 class SensorSuite {
  public:
-  SensorSuite(std::uint64_t seed, const LocalFrame& frame, SonarGeometry sonar = {});
+  SensorSuite(std::uint64_t seed, const LocalFrame& frame, SonarGeometry sonar = {}, PayloadSensors payloads = {});
   // Publishes every sensor whose scheduled time has come, stamped `now`. Each sensor samples on a
   // fixed schedule, k / rate from time zero; the caller (SimWorld) calls at exactly nextDue(), so
   // `now` is the scheduled time. A late caller gets one sample and the missed slots are skipped.
@@ -82,7 +90,7 @@ class SensorSuite {
 
  private:
   // The sensors in the order of names(): each sample reaches its sensor by index, not by name.
-  enum class Id { Depth, Altimeter, Compass, Imu, Dvl, Gps, Fls, Leak, Temperature, Battery, Actuators, Count };
+  enum class Id { Depth, Altimeter, Compass, Imu, Dvl, Gps, Fls, Leak, Temperature, Battery, Actuators, SideScan, Count };
   struct Sensor {
     double rate_hz = 0;
     std::int64_t next_index = 0;  // the schedule slot of the next sample
@@ -99,6 +107,7 @@ class SensorSuite {
   template <class M>
   void publish(Sensor& sensor, const Channel<M>& channel, M message, TimeUs now, const Emit& emit);
   void sampleFls(Sensor& s, TimeUs now, const SensedWorld& world, const Environment& environment, const Emit& emit);
+  void sampleSideScan(Sensor& s, TimeUs now, const SensedWorld& world, const Environment& environment, const Emit& emit);
   double beamAzimuth(int beam) const;  // radians, starboard positive
   // A false echo's range for one beam of one scan, or nullopt when the beam has none.
   std::optional<double> clutterRange();
@@ -111,6 +120,11 @@ class SensorSuite {
   std::uniform_real_distribution<double> uniform_{0.0, 1.0};
   // Its own generator, so the clutter settings leave every sensor's noise as it was.
   std::mt19937_64 clutter_rng_;
+  PayloadSensors payloads_;
+  // The side scan's own normal distribution: sharing normal_ (which keeps the second value of
+  // each pair it draws) would shift every other sensor's noise whenever the side scan pinged.
+  std::normal_distribution<double> side_scan_normal_{0.0, 1.0};
+  std::vector<double> target_along_;  // each target's along-track offset at the last ping, metres
 };
 
 }  // namespace starfish::sim

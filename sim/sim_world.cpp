@@ -23,17 +23,31 @@ double approach(double value, double target, double max_change) {
 
 SimWorld::SimWorld(SimSettings settings)
     : settings_(std::move(settings)),
-      environment_(settings_.chart, settings_.obstacles),
+      environment_(settings_.chart, settings_.obstacles, settings_.targets),
       frame_(environment_.chart().datumLatitude(), environment_.chart().datumLongitude()),
       body_(HullCoefficients::starfish(), environment_, {settings_.start.x, settings_.start.y, settings_.start.z},
             settings_.start.heading_deg * kDeg),
       current_(settings_.current, settings_.seed ^ 0x5eaULL),
-      sensors_(settings_.seed, frame_, settings_.sonar),
+      sensors_(settings_.seed, frame_, settings_.sonar, settings_.payloads),
       battery_wh_(settings_.battery_capacity_wh) {
   if (!(settings_.physics_hz > 0 && std::isfinite(settings_.physics_hz)))
     throw std::invalid_argument("physics_hz must be positive");
   std::stable_sort(settings_.faults.begin(), settings_.faults.end(),
                    [](const Fault& a, const Fault& b) { return a.at < b.at; });
+}
+
+PayloadSensors payloadSensorsOf(const VehicleConfig& config) {
+  PayloadSensors sensors;
+  sensors.dvl = config.carriesDvl();
+  for (const PayloadConfig& p : config.payloads)
+    if (p.type == PayloadConfig::Type::SideScan) {
+      SideScanGeometry g;
+      g.range_m = p.range_m;
+      g.minimum_altitude_m = p.minimum_altitude_m;
+      g.maximum_altitude_m = p.maximum_altitude_m;
+      sensors.side_scan = g;
+    }
+  return sensors;
 }
 
 void SimWorld::commandThruster(double percent) { thruster_command_ = std::clamp(percent, -100.0, 100.0); }

@@ -6,6 +6,7 @@
 #include <starfish/ground_truth_t.hpp>
 
 #include "common/geodesy.hpp"
+#include "common/vehicle_config.hpp"
 #include "scenario.hpp"
 #include "sensors.hpp"
 #include "vehicle_body.hpp"
@@ -24,6 +25,7 @@ struct HotelLoad {
 struct SimSettings {
   Chart chart = Chart::flat(50);
   std::vector<Obstacle> obstacles;
+  std::vector<SeabedTarget> targets;
   CurrentSettings current;
   StartPose start;
   std::vector<Fault> faults;
@@ -36,7 +38,11 @@ struct SimSettings {
   HotelLoad hotel;
   double propulsive_efficiency = 0.4;  // thrust power / electrical power: motor x propeller x hull
   SonarGeometry sonar;
+  PayloadSensors payloads;             // from the vehicle config's payload sections
 };
+
+// The sensors the vehicle config's payload sections bring (docs/payloads.md).
+PayloadSensors payloadSensorsOf(const VehicleConfig& config);
 
 // The STARFISH AUV and its sea, without any bus: actuator commands in, sensor messages out
 // through `emit`, deterministic for a seed.

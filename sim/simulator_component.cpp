@@ -72,7 +72,7 @@ class SimulatorComponent final : public C2Component {
     for (const ChannelInfo& sensor :
          {channel::kDepth.info(), channel::kAltimeter.info(), channel::kAttitude.info(), channel::kImu.info(),
           channel::kDvl.info(), channel::kGps.info(), channel::kSonar.info(), channel::kLeak.info(),
-          channel::kTemperature.info(), channel::kBattery.info(), channel::kActuators.info()})
+          channel::kTemperature.info(), channel::kBattery.info(), channel::kActuators.info(), channel::kSideScan.info()})
       declarations().publish({sensor, ""});
   }
 
@@ -163,6 +163,10 @@ SimSettings settingsFrom(const ComponentSettings& s, const VehicleConfig& config
     if (auto o = parseObstacle(text, error)) settings.obstacles.push_back(*o);
     else s.invalid(error);
   }
+  for (const std::string& text : splitList(s.text({"targets", "", "seabed targets for the side scan, X,Y;..."}), ';')) {
+    if (auto t = parseTarget(text, error)) settings.targets.push_back(*t);
+    else s.invalid(error);
+  }
   for (const std::string& text : splitList(s.text({"faults", "", "KIND[:ARG]@T;... (docs/simulator.md)"}), ';')) {
     if (auto f = parseFault(text, error)) settings.faults.push_back(*f);
     else s.invalid(error);
@@ -179,6 +183,7 @@ SimSettings settingsFrom(const ComponentSettings& s, const VehicleConfig& config
                                            "thrust power / propulsion electrical power"});
   settings.max_fin_deg = config.limits.maximum_fin_deg;
   settings.sonar.clutter = clutterFrom(s, settings.sonar);
+  settings.payloads = payloadSensorsOf(config);
   return settings;
 }
 

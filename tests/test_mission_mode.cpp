@@ -19,6 +19,7 @@ TEST_SUITE("test_mission_mode") {
       allowed.insert({idle, E::Start, M::RUNNING});
       allowed.insert({idle, E::StartRefused, M::FAULT});
     }
+    allowed.insert({M::RUNNING, E::StartRefused, M::FAULT});  // a payload not attached, found in the plan
     allowed.insert({M::RUNNING, E::PlanFailed, M::SURFACED});
     allowed.insert({M::RUNNING, E::KeepingBegan, M::STATION_KEEPING});
     allowed.insert({M::STATION_KEEPING, E::KeepingEnded, M::RUNNING});

@@ -392,6 +392,10 @@ TEST_SUITE("test_scenarios") {
         {" --mission 9", "default.xml:0: no mission number 9 in the script"},
         {" --chart /nonexistent.grid", "/nonexistent.grid:0: cannot open file"},
         {" --nav sideways", "starfish: --nav: sideways not in {path,waypoint}"},
+        {" --target 1,nan", "starfish sim: target '1,nan': 'nan' is not a finite number (expected X,Y)"},
+        {" --target 1", "starfish sim: target '1': expected X,Y"},
+        {" --target 1e6,0", "starfish sim: target '1e6,0': X and Y must be within 100000 m of the origin"},
+        {" --target 5000,0", "--target:0: target 5000,0 is off the chart (x -3000..3000, y -3000..3000)"},
     };
     for (const auto& [args, expected] : cases) {
       CAPTURE(args);
@@ -400,5 +404,63 @@ TEST_SUITE("test_scenarios") {
       CHECK(r.output.find(expected) != std::string::npos);
       CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
     }
+  }
+
+  TEST_CASE("a side-scan leg over two targets finds both within 5 m; a target outside the swath is not found") {
+    const Scenario s = run("side-scan-targets");
+    CHECK(s.exit_code == 0);
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    std::map<int, int> found;  // true target index -> detections
+    for (const auto& d : s.summary["targets_detected"]) {
+      REQUIRE(d["target"].is_number());
+      const int target = d["target"];
+      MESSAGE("target " << target << ": error " << d["error_m"].get<double>() << " m, ground range "
+                        << d["ground_range_m"].get<double>() << " m, confidence " << d["confidence"].get<double>());
+      CHECK(target != 2);  // 70 m across the track: beyond the 49 m swath at 10 m altitude
+      CHECK(d["error_m"].get<double>() < 5);
+      ++found[target];
+    }
+    CHECK(found[0] == 1);  // 12 m to starboard, passed abeam once
+    CHECK(found[1] == 1);  // 20 m to port
+    CHECK_FALSE(found.contains(2));
+    bool switched_on = false, switched_off = false;
+    for (const auto& e : s.summary["events"]) {
+      switched_on |= e["event"] == "SIDESONARSCAN on: leg 1 (the whole leg)";
+      switched_off |= e["event"] == "SIDESONARSCAN off: leg 1 ended";
+    }
+    CHECK(switched_on);
+    CHECK(switched_off);
+  }
+
+  TEST_CASE("a payload mission on a vehicle without that payload is refused before the start") {
+    const Scenario s = run("payload-not-attached");
+    CHECK(s.exit_code == 1);
+    CHECK(s.summary["outcome"] == "FAILED");
+    CHECK(s.summary["abort_reason"] ==
+          "START refused: leg 1 needs payload SIDESONARSCAN, which this vehicle does not carry");
+    CHECK(s.summary["distance_m"].get<double>() < 1);  // it never moved
+    CHECK(s.summary["targets_detected"].empty());
+    const auto check = test::runCommand("cd " + test::sourcePath("") + " && " + test::starfishBinary() +
+                                        " mission check missions/scenarios/side-scan.xml --config "
+                                        "tests/data/vehicle-without-side-scan.xml");
+    CHECK(check.exit_code == 2);
+    CHECK(check.output ==
+          "missions/scenarios/side-scan.xml:9: mission 1 leg 1: payload 'SIDESONARSCAN' is not attached to the vehicle "
+          "of tests/data/vehicle-without-side-scan.xml (it carries ADVANCED_NAVIGATION)\n");
+    const auto fits = test::runCommand("cd " + test::sourcePath("") + " && " + test::starfishBinary() +
+                                       " mission check missions/scenarios/side-scan.xml --config vehicle/config/starfish.xml");
+    CHECK(fits.exit_code == 0);
+  }
+
+  TEST_CASE("a vehicle without the Advanced Navigation payload has no DVL, and its Navigator says so") {
+    const auto r = test::runCommand("cd " + test::sourcePath("") + " && " + test::starfishBinary() +
+                                    " sim missions/default.xml --config tests/data/vehicle-without-dvl.xml --max-time 20 --json");
+    const auto summary = nlohmann::json::parse(r.output, nullptr, false);
+    REQUIRE_FALSE(summary.is_discarded());
+    bool said = false;
+    for (const auto& e : summary["events"])
+      said |= e["source"] == "Navigator" &&
+              e["event"] == "no DVL on this vehicle (no advanced_navigation payload): no velocity over ground for dead reckoning";
+    CHECK(said);
   }
 }

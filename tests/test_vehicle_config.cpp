@@ -93,6 +93,54 @@ TEST_SUITE("test_vehicle_config") {
     CHECK(error_of("<vehicle>") .find("not well-formed") != std::string::npos);
   }
 
+  TEST_CASE("payload sections: the shipped vehicle carries the DVL's payload and the side scan") {
+    Diagnostics d;
+    auto config = loadVehicleConfig(test::sourcePath("vehicle/config/starfish.xml"), d);
+    REQUIRE(config);
+    CHECK(config->carriesDvl());
+    const PayloadConfig* side_scan = config->findPayload("SIDESONARSCAN");
+    REQUIRE(side_scan);
+    CHECK(side_scan->type == PayloadConfig::Type::SideScan);
+    CHECK(side_scan->scientist == "Side_Scan_Scientist");
+    CHECK(side_scan->range_m == 50);
+    CHECK(side_scan->minimum_altitude_m == 3);
+    CHECK(side_scan->maximum_altitude_m == 25);
+    CHECK(config->findPayload("ADVANCED_NAVIGATION"));
+    const auto none = parseVehicleConfig("<vehicle><container name=\"a\" rate_hz=\"1\"/></vehicle>", "v.xml", d);
+    REQUIRE(none);
+    CHECK_FALSE(none->carriesDvl());
+  }
+
+  TEST_CASE("bad payload sections are FILE:LINE errors") {
+    const std::string text = R"(<vehicle>
+  <payload name="ADVANCED_NAVIGATION" type="advanced_navigation" range_m="50"/>
+  <payload name="ADVANCED_NAVIGATION" type="advanced_navigation"/>
+  <payload name="SONAR" type="multibeam"/>
+  <payload type="side_scan" scientist="Side_Scan_Scientist"/>
+  <payload name="SSS" type="side_scan"/>
+  <payload name="SSS2" type="side_scan" scientist="Nobody" range_m="-5"/>
+  <payload name="SSS3" type="side_scan" scientist="Nobody" minimum_altitude_m="20" maximum_altitude_m="10"/>
+  <payload name="SSS4" type="side_scan" scientist="Nobody" range_m="NaN"/>
+  <payload name="SSS5" type="side_scan" scientist="Nobody"/>
+  <container name="a" rate_hz="1"/>
+</vehicle>)";
+    Diagnostics d;
+    CHECK_FALSE(parseVehicleConfig(text, "v.xml", d));
+    const auto lines = test::linesOf(d);
+    const std::vector<std::string> expected{
+        "v.xml:2: warning: <payload>: unknown attribute 'range_m' ignored",
+        "v.xml:3: <payload>: duplicate payload name 'ADVANCED_NAVIGATION'",
+        "v.xml:4: <payload>: attribute 'type' must be advanced_navigation or side_scan, not 'multibeam'",
+        "v.xml:5: <payload>: missing attribute 'name'",
+        "v.xml:6: <payload>: missing attribute 'scientist'",
+        "v.xml:7: <payload>: attribute 'range_m' must be in (0, 500] metres",
+        "v.xml:8: <payload>: the altitude band must rise from minimum_altitude_m to maximum_altitude_m below range_m",
+        "v.xml:9: <payload>: attribute 'range_m' is not a finite number: 'NaN'",
+        "v.xml:10: <payload>: scientist 'Nobody' is not a component of this vehicle",
+    };
+    CHECK(lines == expected);
+  }
+
   TEST_CASE("an unknown component type is an error naming the line and the known types") {
     const std::string text = "<vehicle>\n<container name=\"a\" rate_hz=\"1\">\n<component type=\"Navigatorr\"/>\n</container></vehicle>";
     Diagnostics d;

@@ -3,6 +3,8 @@
 # another component's header fails to build (cmake/starfish_boundaries.cmake, tests/boundary/).
 starfish_add_component(starfish_captain vehicle/captain
   captain/captain.cpp captain/captain_component.cpp captain/mission_mode.cpp)
+starfish_add_component(starfish_chief_scientist vehicle/chief_scientist
+  chief_scientist/chief_scientist.cpp chief_scientist/chief_scientist_component.cpp chief_scientist/payload_switch.cpp)
 starfish_add_component(starfish_chart_checker vehicle/chart_checker
   chart_checker/chart_checker.cpp chart_checker/chart_checker_component.cpp chart_checker/chart_room.cpp
   chart_checker/collision_check.cpp
@@ -21,17 +23,21 @@ starfish_add_component(starfish_path_executor vehicle/path_executor
   LINKS Eigen3::Eigen)
 starfish_add_component(starfish_safety_officer vehicle/safety_officer
   safety_officer/safety_officer.cpp safety_officer/safety_officer_component.cpp)
+starfish_add_component(starfish_side_scan_scientist vehicle/side_scan_scientist
+  side_scan_scientist/side_scan_scientist.cpp side_scan_scientist/side_scan_scientist_component.cpp
+  side_scan_scientist/target_locator.cpp)
 starfish_add_component(starfish_task_planner vehicle/task_planner
   task_planner/a_star.cpp task_planner/charted_obstacles.cpp task_planner/grid_search.cpp
   task_planner/particle_planner.cpp task_planner/planning_grid.cpp task_planner/task_planner.cpp
   task_planner/task_planner_component.cpp task_planner/theta_star.cpp)
 
 set(STARFISH_VEHICLE_COMPONENTS
-  starfish_captain starfish_chart_checker starfish_health_monitor starfish_navigator starfish_obstacle_detector
-  starfish_path_executor starfish_safety_officer starfish_task_planner PARENT_SCOPE)
+  starfish_captain starfish_chart_checker starfish_chief_scientist starfish_health_monitor starfish_navigator
+  starfish_obstacle_detector starfish_path_executor starfish_safety_officer starfish_side_scan_scientist
+  starfish_task_planner PARENT_SCOPE)
 
 # The registry of factories: the one place in vehicle/ that sees every component.
 add_library(starfish_vehicle STATIC components.cpp)
 target_link_libraries(starfish_vehicle PUBLIC starfish_source_root starfish_captain starfish_chart_checker
-  starfish_health_monitor starfish_navigator starfish_obstacle_detector starfish_path_executor starfish_safety_officer
-  starfish_task_planner starfish_common)
+  starfish_chief_scientist starfish_health_monitor starfish_navigator starfish_obstacle_detector starfish_path_executor
+  starfish_safety_officer starfish_side_scan_scientist starfish_task_planner starfish_common)

@@ -2,11 +2,13 @@
 
 #include "vehicle/captain/captain_component.hpp"
 #include "vehicle/chart_checker/chart_checker_component.hpp"
+#include "vehicle/chief_scientist/chief_scientist_component.hpp"
 #include "vehicle/health_monitor/health_monitor_component.hpp"
 #include "vehicle/navigator/navigator_component.hpp"
 #include "vehicle/obstacle_detector/obstacle_detector_component.hpp"
 #include "vehicle/path_executor/path_executor_component.hpp"
 #include "vehicle/safety_officer/safety_officer_component.hpp"
+#include "vehicle/side_scan_scientist/side_scan_scientist_component.hpp"
 #include "vehicle/task_planner/task_planner_component.hpp"
 
 namespace starfish {
@@ -20,6 +22,10 @@ void registerVehicleComponents(ComponentRegistry& registry) {
                "vehicle level (thesis 3.5.2): the Chart Room (chart plus newly found obstacles) and the collision "
                "check of the path against them (Algorithm 2)",
                makeChartCheckerComponent);
+  registry.add("Chief_Scientist",
+               "supervisory level (thesis 3.3.2): switches each payload's Scientist on for the legs that name it "
+               "and off after; tells the Captain when a payload fails",
+               makeChiefScientistComponent);
   registry.add("Health_Monitor",
                "vehicle level (thesis 3.5.5): one health record per device, published and served as GET health",
                makeHealthMonitorComponent);
@@ -35,6 +41,10 @@ void registerVehicleComponents(ComponentRegistry& registry) {
                "supervisory level (thesis 3.3.3, Algorithm 1): health records and limits every tick; drops the "
                "ballast and cuts the power itself in an emergency, demands an abort of the Captain otherwise",
                makeSafetyOfficerComponent);
+  registry.add("Side_Scan_Scientist",
+               "vehicle level (thesis 3.5.4): the side-scan payload's Scientist; locates each contact from the "
+               "navigation estimate and the sonar's geometry",
+               makeSideScanScientistComponent);
   registry.add("Task_Planner",
                "mission level (thesis 3.4.1): mission script to tasks, and the path over the chart",
                makeTaskPlannerComponent);

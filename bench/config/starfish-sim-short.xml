@@ -8,6 +8,8 @@
   <limits maximum_depth_m="50" minimum_altitude_m="1" maximum_pitch_deg="40" maximum_roll_deg="35"
           maximum_speed_m_s="2" maximum_turn_rate_deg_s="12" maximum_fin_deg="25"
           maximum_temperature_c="60" minimum_battery_fraction="0.1"/>
+  <!-- The Advanced Navigation payload carries the DVL (docs/payloads.md). -->
+  <payload name="ADVANCED_NAVIGATION" type="advanced_navigation"/>
   <container name="sim" rate_hz="50" drives_clock="true">
     <!-- Hotel loads per section at the 48 V bus, W (docs/simulator.md, Power: the estimates and
          their sources); propulsion draws thrust x speed through the water / propulsive_efficiency. -->

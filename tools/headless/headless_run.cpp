@@ -71,6 +71,7 @@ class EvaluatorTap final : public Tickable {
     inbox_.on(ch, channel::kEvents, [&e](const sim_event_t& m) { e.onEvent(m); });
     inbox_.on(ch, channel::kChartRoom, [&e](const chart_room_t& m) { e.onChartRoom(m); });
     inbox_.on(ch, channel::kSafetyAction, [&e](const safety_action_t& m) { e.onSafety(m); });
+    inbox_.on(ch, channel::kSeabedTargets, [&e](const seabed_targets_t& m) { e.onSeabedTargets(m); });
   }
   void tick(TimeUs) override { inbox_.drain(); }
   TimeUs period() const override { return 20'000; }
@@ -172,6 +173,16 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   } else {
     settings.chart = Chart::flat(options.seabed_depth_m);
   }
+  // A target off the chart would lie on no seabed the simulator knows.
+  for (const sim::SeabedTarget& t : options.targets)
+    if (t.x < settings.chart.originX() || t.x > settings.chart.maxX() || t.y < settings.chart.originY() ||
+        t.y > settings.chart.maxY()) {
+      errors.error(world.empty() ? "--target" : world, 0,
+                   "target " + formatNumber(t.x) + "," + formatNumber(t.y) + " is off the chart (x " +
+                       formatNumber(settings.chart.originX()) + ".." + formatNumber(settings.chart.maxX()) + ", y " +
+                       formatNumber(settings.chart.originY()) + ".." + formatNumber(settings.chart.maxY()) + ")");
+      return std::nullopt;
+    }
   if (!options.world_chart_file.empty() && !options.chart_file.empty()) {
     if (!Chart::load(options.chart_file, errors)) return std::nullopt;
   }
@@ -198,6 +209,8 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   }
   settings.current = options.current;
   settings.obstacles = options.obstacles;
+  settings.targets = options.targets;
+  settings.payloads = sim::payloadSensorsOf(*config);
   settings.start = options.start;
   settings.faults = options.faults;
   settings.seed = options.seed;
@@ -238,6 +251,7 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   for (auto& c : commands) c.command.message_id = static_cast<std::int16_t>(id++ % 255 + 1);  // CCL ids are 1..255
 
   HeadlessResult result;
+  result.evaluation.targets().setTargets(options.targets);
   OperatorScript operator_script(bus, channels(channel::kOperatorCommand), commands);
   EvaluatorTap evaluator(bus, channels, result.evaluation);
   LockstepScheduler scheduler;

@@ -31,6 +31,7 @@ struct HeadlessOptions {
   std::string navigation = "path";  // or waypoint
   std::string planner = "theta";    // or particle
   std::vector<sim::Obstacle> obstacles;
+  std::vector<sim::SeabedTarget> targets;  // on the seabed, for the side scan (`--target X,Y`)
   sim::StartPose start;
   std::vector<sim::Fault> faults;
   std::vector<TimedCommand> commands;  // START is added at 2 s unless one is given

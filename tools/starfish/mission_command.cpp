@@ -5,12 +5,14 @@
 
 #include "commands.hpp"
 #include "common/mission_script.hpp"
+#include "common/vehicle_config.hpp"
 
 namespace starfish::cli {
 namespace {
 
 struct MissionCheckOptions {
   std::string file;
+  std::string config;  // vehicle configuration whose payload sections the legs' payloads must name
   int mission = 0;
   bool json = false;
 };
@@ -80,6 +82,19 @@ void printHuman(const MissionScript& script, const std::vector<const Mission*>& 
   }
 }
 
+// Every leg's <payload device="..."/> must be a payload section of the vehicle (thesis 3.3.2).
+void checkPayloads(const Mission& mission, const VehicleConfig& vehicle, const std::string& file, Diagnostics& out) {
+  std::string carried;
+  for (const PayloadConfig& p : vehicle.payloads) carried += (carried.empty() ? "" : ", ") + p.name;
+  for (std::size_t leg = 0; leg < mission.legs.size(); ++leg)
+    for (const Payload& payload : mission.legs[leg].payloads)
+      if (!vehicle.findPayload(payload.device))
+        out.error(file, payload.line,
+                  "mission " + std::to_string(mission.number) + " leg " + std::to_string(leg) + ": payload '" +
+                      payload.device + "' is not attached to the vehicle of " + vehicle.file + " (it carries " +
+                      (carried.empty() ? "no payload" : carried) + ")");
+}
+
 int runMissionCheck(const MissionCheckOptions& options) {
   Diagnostics diagnostics;
   auto script = loadMissionScript(options.file, diagnostics);
@@ -92,6 +107,9 @@ int runMissionCheck(const MissionCheckOptions& options) {
       for (const Mission& m : script->missions) selected.push_back(&m);
     }
   }
+  if (!options.config.empty() && !diagnostics.hasErrors())
+    if (auto vehicle = loadVehicleConfig(options.config, diagnostics))
+      for (const Mission* m : selected) checkPayloads(*m, *vehicle, options.file, diagnostics);
   for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
   if (diagnostics.hasErrors()) return kExitBadInput;
   if (options.json) {
@@ -113,6 +131,7 @@ void addMissionCommand(CLI::App& app, Runner& run) {
   CLI::App* check = mission->add_subcommand("check", "validate a mission script and print its task sequences");
   check->add_option("FILE", options->file, "mission script (XML)")->required();
   check->add_option("--mission", options->mission, "only this mission number")->check(CLI::Range(1, 255));
+  check->add_option("--config", options->config, "vehicle configuration: every leg's payload must be attached to it");
   check->add_flag("--json", options->json, "print the task sequences as JSON");
   check->callback([&run, options] { run = [options] { return runMissionCheck(*options); }; });
 }

@@ -14,7 +14,7 @@ struct SimOptions {
   HeadlessOptions run;
   std::string current, start;
   double current_variation = 0;
-  std::vector<std::string> obstacles, commands, faults;
+  std::vector<std::string> obstacles, targets, commands, faults;
   bool realtime = false, json = false;
 };
 
@@ -42,6 +42,11 @@ bool translate(SimOptions& o) {
     auto obstacle = sim::parseObstacle(text, error);
     if (!obstacle) return fail(error);
     o.run.obstacles.push_back(*obstacle);
+  }
+  for (const auto& text : o.targets) {
+    auto target = sim::parseTarget(text, error);
+    if (!target) return fail(error);
+    o.run.targets.push_back(*target);
   }
   for (const auto& text : o.faults) {
     auto fault = sim::parseFault(text, error);
@@ -85,6 +90,17 @@ nlohmann::json safetyActions(const sim::MissionEvaluator& e) {
   return list;
 }
 
+// Each detection with the true target nearest it and the distance between them.
+nlohmann::json targetsDetected(const sim::TargetScorer& scorer) {
+  nlohmann::json list = nlohmann::json::array();
+  for (const auto& d : scorer.detections())
+    list.push_back({{"t", d.t}, {"sequence", d.sequence}, {"x", d.x}, {"y", d.y}, {"confidence", d.confidence},
+                    {"ground_range_m", d.ground_range_m},
+                    {"target", d.target < 0 ? nlohmann::json(nullptr) : nlohmann::json(d.target)},
+                    {"error_m", d.target < 0 ? nlohmann::json(nullptr) : nlohmann::json(d.error_m)}});
+  return list;
+}
+
 nlohmann::json toJson(const HeadlessResult& r) {
   const auto& e = r.evaluation;
   nlohmann::json keeping = nlohmann::json::array();
@@ -123,6 +139,7 @@ nlohmann::json toJson(const HeadlessResult& r) {
                                                       {"altitude", e.avoidanceManoeuvres().altitude}}},
                             {"replans", e.replans()},
                             {"safety_actions", safetyActions(e)},
+                            {"targets_detected", targetsDetected(e.targets())},
                             {"max_depth_m", e.maxDepth()},
                             {"min_altitude_m", finite(e.minAltitude())},
                             {"final_position", final_position},
@@ -173,6 +190,12 @@ void printSummary(const HeadlessResult& r) {
             << " in altitude mode, replans " << e.replans() << "\n"
             << "collisions " << e.collisions() << ", min clearance " << e.minClearance() << " m, max depth " << e.maxDepth()
             << " m, min altitude " << e.minAltitude() << " m\n";
+  for (const auto& d : e.targets().detections()) {
+    std::cout << "target detected at x=" << d.x << " y=" << d.y << " (t=" << d.t << " s, confidence "
+              << std::setprecision(0) << d.confidence * 100 << " %" << std::setprecision(1);
+    if (d.target >= 0) std::cout << "): " << d.error_m << " m from target " << d.target << "\n";
+    else std::cout << "): no target in the world\n";
+  }
   for (const auto& k : e.stationKeeping())
     std::cout << "station keeping " << k.duration_s << " s: " << std::setprecision(0) << k.within_radius_fraction * 100
               << "% inside the radius, depth error max " << std::setprecision(2) << k.depth_error_max_m << " m\n"
@@ -226,6 +249,7 @@ void addSimCommand(CLI::App& app, Runner& run) {
       ->check(CLI::IsMember({"path", "waypoint"}));
   sim->add_option("--planner", o->run.planner, "path planner")->check(CLI::IsMember({"theta", "particle"}));
   sim->add_option("--obstacle", o->obstacles, "unknown obstacle X,Y,RADIUS,HEIGHT (repeatable)");
+  sim->add_option("--target", o->targets, "seabed target X,Y for the side scan (repeatable)");
   sim->add_option("--start", o->start, "start pose X,Y,Z,HEADING (default 0,0,0,0: surface, heading north)");
   sim->add_option("--command", o->commands, "operator command NAME@SECONDS, e.g. continue@400 (repeatable)");
   sim->add_option("--fault", o->faults, "fault KIND[:ARG[,FACTOR]]@SECONDS[+DURATION] (repeatable)");

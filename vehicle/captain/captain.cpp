@@ -120,6 +120,7 @@ void Captain::onPlan(const plan_status_t& plan, TimeUs now) {
     orders_.events.push_back("mission aborted: no feasible path: " + plan.reason);
     return;
   }
+  if (refuseUnattachedPayload()) return;
   mission_started_ = now;
   order(settings_.path_executor, Event::Start, "mission " + std::to_string(plan.mission), plan.mission);
   state_.reason = "following the path (" + plan.reason + ")";
@@ -140,6 +141,35 @@ void Captain::onSafety(const safety_action_t& action) {
     return;
   }
   if (missionActive()) abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_SAFETY, "safety: " + action.reason);
+}
+
+// IF a PAYLOAD_ON task names a device that is not among the vehicle's payload sections THEN
+// refuse the mission before the vehicle moves (the Task_Planner, which sent the tasks before
+// the plan's status, is aborted): mode FAULT, naming the payload.
+bool Captain::refuseUnattachedPayload() {
+  if (!tasks_ || tasks_->mission != state_.mission) return false;
+  for (const mission_task_t& task : tasks_->tasks) {
+    if (task.type != mission_task_t::PAYLOAD_ON || settings_.payloads.contains(task.device)) continue;
+    const std::string reason = "START refused: leg " + std::to_string(task.leg) + " needs payload " + task.device +
+                               ", which this vehicle does not carry";
+    order(settings_.task_planner, Event::Abort, reason);
+    transition(MissionEvent::StartRefused, mission_state_t::CAUSE_START_REFUSED, reason);
+    orders_.events.push_back(reason);
+    return true;
+  }
+  return false;
+}
+
+// IF a payload the mission still needs fails THEN abort (immediate), cause component failure:
+// its legs would fly without the data they are for (thesis 3.3.2); IF the mission no longer
+// needs it THEN go on without it.
+void Captain::onPayloadFault(const payload_fault_t& fault) {
+  if (fault.needed && missionActive()) {
+    abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_COMPONENT_FAILURE,
+          "payload " + fault.device + " failed: " + fault.reason);
+    return;
+  }
+  orders_.events.push_back("payload " + fault.device + " failed (" + fault.reason + "); the mission goes on without it");
 }
 
 std::optional<std::pair<double, double>> Captain::abortTarget(std::int8_t mode) const {

@@ -12,6 +12,7 @@
 #include <starfish/mission_state_t.hpp>
 #include <starfish/mission_tasks_t.hpp>
 #include <starfish/operator_command_t.hpp>
+#include <starfish/payload_fault_t.hpp>
 #include <starfish/plan_status_t.hpp>
 #include <starfish/safety_action_t.hpp>
 
@@ -31,6 +32,7 @@ class Captain {
     std::string path_executor = "Path_Executor";
     double start_wait_s = 10;        // how long START waits for every component to reach STANDBY
     double failure_window_s = 60;    // a second failure within this window escalates RESET to RESTART
+    std::set<std::string> payloads;  // the payload sections attached (the vehicle config's)
   };
   struct Orders {
     std::vector<component_command_t> commands;
@@ -47,6 +49,8 @@ class Captain {
   void onPosition(double x, double y) { position_ = {x, y}; }
   // The Safety_Officer's SAFETY_ACTION: an emergency it has taken, or an abort it demands.
   void onSafety(const safety_action_t& action);
+  // The Chief_Scientist's PAYLOAD_FAULT: a payload failed (rule 14).
+  void onPayloadFault(const payload_fault_t& fault);
   // Applies the time-driven rules; returns everything ordered since the last call.
   Orders tick(TimeUs now);
   const mission_state_t& missionState() const { return state_; }
@@ -64,6 +68,8 @@ class Captain {
   void restartStopped();
   std::optional<std::pair<double, double>> abortTarget(std::int8_t mode) const;
   void superviseFailures(TimeUs now);
+  // Rule 3a: the planned mission names a payload the vehicle does not carry; true when refused.
+  bool refuseUnattachedPayload();
 
   Settings settings_;
   std::vector<std::string> supervised_;

@@ -29,6 +29,7 @@ class CaptainComponent final : public C2Component {
     subscribe(channel::kLegProgress, [this](const leg_progress_t& m) { captain_.onProgress(m); });
     subscribe(channel::kNavState, [this](const nav_state_t& m) { captain_.onPosition(m.position_m[0], m.position_m[1]); });
     subscribe(channel::kSafetyAction, [this](const safety_action_t& m) { captain_.onSafety(m); });
+    subscribe(channel::kPayloadFault, [this](const payload_fault_t& m) { captain_.onPayloadFault(m); });
   }
 
  protected:
@@ -75,6 +76,7 @@ std::unique_ptr<C2Component> makeCaptainComponent(const std::string& name, Compo
                                   "how long START waits for every component to reach STANDBY"});
   s.failure_window_s = settings.real({"failure_window_s", "s", s.failure_window_s, 1, 3600,
                                       "a second failure within this window escalates RESET to RESTART"});
+  for (const PayloadConfig& payload : config.payloads) s.payloads.insert(payload.name);
   std::vector<std::string> supervised;
   for (const auto& container : config.containers)
     for (const auto& component : container.components)

@@ -22,6 +22,7 @@ constexpr std::array kRows{
     Row{M::COMPLETED, E::Start, M::RUNNING},      Row{M::FAULT, E::Start, M::RUNNING},
     Row{M::IDLE, E::StartRefused, M::FAULT},      Row{M::SURFACED, E::StartRefused, M::FAULT},
     Row{M::COMPLETED, E::StartRefused, M::FAULT}, Row{M::FAULT, E::StartRefused, M::FAULT},
+    Row{M::RUNNING, E::StartRefused, M::FAULT},   // the plan names a payload not attached
     Row{M::RUNNING, E::PlanFailed, M::SURFACED},
     Row{M::RUNNING, E::KeepingBegan, M::STATION_KEEPING},
     Row{M::STATION_KEEPING, E::KeepingEnded, M::RUNNING},

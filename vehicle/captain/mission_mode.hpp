@@ -8,7 +8,7 @@ namespace starfish {
 // What moves the Captain's mission mode (mission_state_t's modes; docs/captain.md).
 enum class MissionEvent : std::int8_t {
   Start,          // every component in STANDBY: the Task_Planner is asked for a path
-  StartRefused,   // not every component reached STANDBY in time
+  StartRefused,   // not every component reached STANDBY in time, or the plan needs a payload not attached
   PlanFailed,     // no feasible path: the vehicle never moved
   KeepingBegan,   // the Path_Executor began keeping station
   KeepingEnded,   // it left the station for the next leg

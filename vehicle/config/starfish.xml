@@ -6,6 +6,12 @@
   <limits maximum_depth_m="50" minimum_altitude_m="1" maximum_pitch_deg="40" maximum_roll_deg="35"
           maximum_speed_m_s="2" maximum_turn_rate_deg_s="12" maximum_fin_deg="25"
           maximum_temperature_c="60" minimum_battery_fraction="0.1"/>
+  <!-- Payload sections (thesis 3.3.2, 3.5.4; docs/payloads.md). The Advanced Navigation payload
+       carries the DVL: without it the vehicle has none. The side scan's swath reaches range_m of
+       slant range each side and sees the seabed between the two altitudes. -->
+  <payload name="ADVANCED_NAVIGATION" type="advanced_navigation"/>
+  <payload name="SIDESONARSCAN" type="side_scan" scientist="Side_Scan_Scientist" range_m="50"
+           minimum_altitude_m="3" maximum_altitude_m="25"/>
   <container name="supervisory" rate_hz="5">
     <component type="Captain"/>
   </container>
@@ -30,5 +36,11 @@
   </container>
   <container name="health" rate_hz="2">
     <component type="Health_Monitor" publish_period_s="1" device_timeout_s="3"/>
+  </container>
+  <!-- Thesis 3.3.2 and 3.5.4: the Chief_Scientist switches each payload's Scientist on for the
+       legs that name it; at 5 Hz, as the side scan's 10 Hz pings queue in between. -->
+  <container name="payloads" rate_hz="5">
+    <component type="Chief_Scientist"/>
+    <component type="Side_Scan_Scientist"/>
   </container>
 </vehicle>

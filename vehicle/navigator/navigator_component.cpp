@@ -8,8 +8,8 @@ namespace {
 // Wiring only: sensor messages into the Navigator, NAV_STATE out at the container's rate.
 class NavigatorComponent final : public C2Component {
  public:
-  NavigatorComponent(const std::string& name, ComponentContext& context, const ComponentSettings& settings)
-      : C2Component(name, context), launch_(launchFrom(settings)) {
+  NavigatorComponent(const std::string& name, ComponentContext& context, const ComponentSettings& settings, bool has_dvl)
+      : C2Component(name, context), launch_(launchFrom(settings)), has_dvl_(has_dvl) {
     clear();
     subscribe(channel::kAttitude, [this](const attitude_t& m) {
       if (m.valid) navigator_.onAttitude(m.utime, m.heading_rad, m.pitch_rad, m.roll_rad);
@@ -34,7 +34,14 @@ class NavigatorComponent final : public C2Component {
   }
 
  protected:
-  void initialise(TimeUs) override { apply(Event::Initialised, "waiting for a first fix"); }
+  void initialise(TimeUs) override {
+    // The DVL is the Advanced Navigation payload's (docs/payloads.md): without it there is no
+    // velocity over ground. Dead reckoning is to rest on a speed model, which is the robustness
+    // issue's; until then the position only moves with GPS fixes.
+    if (!has_dvl_)
+      event("no DVL on this vehicle (no advanced_navigation payload): no velocity over ground for dead reckoning");
+    apply(Event::Initialised, "waiting for a first fix");
+  }
   void standby(TimeUs now) override { publish(now); }
   void run(TimeUs now) override { publish(now); }
   void suspended(TimeUs now) override { publish(now); }
@@ -61,6 +68,7 @@ class NavigatorComponent final : public C2Component {
   }
 
   std::optional<Launch> launch_;
+  bool has_dvl_;
   Navigator navigator_;
   Output<nav_state_t> nav_out_ = publishes(channel::kNavState);
 };
@@ -68,8 +76,8 @@ class NavigatorComponent final : public C2Component {
 }  // namespace
 
 std::unique_ptr<C2Component> makeNavigatorComponent(const std::string& name, ComponentContext& context,
-                                                    const ComponentSettings& settings, const VehicleConfig&) {
-  return std::make_unique<NavigatorComponent>(name, context, settings);
+                                                    const ComponentSettings& settings, const VehicleConfig& config) {
+  return std::make_unique<NavigatorComponent>(name, context, settings, config.carriesDvl());
 }
 
 }  // namespace starfish
