@@ -31,6 +31,7 @@ struct HeadlessOptions {
   std::string navigation = "path";  // or waypoint
   std::string planner = "theta";    // or particle
   std::vector<sim::Obstacle> obstacles;
+  std::vector<sim::SeabedTarget> targets;  // on the seabed, for the side scan (`--target X,Y`)
   sim::StartPose start;
   std::vector<sim::Fault> faults;
   std::vector<std::pair<std::string, double>> limits;  // <limits> attributes replaced for this run

@@ -12,6 +12,7 @@
 #include <starfish/mission_state_t.hpp>
 #include <starfish/mission_tasks_t.hpp>
 #include <starfish/operator_command_t.hpp>
+#include <starfish/payload_fault_t.hpp>
 #include <starfish/plan_status_t.hpp>
 #include <starfish/safety_action_t.hpp>
 
@@ -33,6 +34,7 @@ class Captain {
     double failure_window_s = 60;    // a second failure within this window escalates RESET to RESTART
     double heartbeat_timeout_s = 2;  // a component's 1 Hz status missing this long: it is silent
     double restart_wait_s = 10;      // a restarted component still silent this long fails again
+    std::set<std::string> payloads;  // the payload sections attached (the vehicle config's)
   };
   struct Orders {
     std::vector<component_command_t> commands;
@@ -52,6 +54,8 @@ class Captain {
   void onDepth(double depth_m) { depth_ = depth_m; }
   // The Safety_Officer's SAFETY_ACTION: an emergency it has taken, or an abort it demands.
   void onSafety(const safety_action_t& action);
+  // The Chief_Scientist's PAYLOAD_FAULT: a payload failed (rule 14).
+  void onPayloadFault(const payload_fault_t& fault);
   // Applies the time-driven rules; returns everything ordered since the last call.
   Orders tick(TimeUs now);
   const mission_state_t& missionState() const { return state_; }
@@ -73,6 +77,8 @@ class Captain {
   // One failure of `name` counted in the window: the first is answered with RESET where it can
   // be heard, else RESTART; the second with RESTART; the third aborts the mission.
   void failed(const std::string& name, const std::string& why, bool resettable, TimeUs now);
+  // Rule 3a: the planned mission names a payload the vehicle does not carry; true when refused.
+  bool refuseUnattachedPayload();
 
   Settings settings_;
   std::vector<std::string> supervised_;

@@ -32,6 +32,7 @@ class CaptainComponent final : public C2Component {
       captain_.onDepth(m.depth_m);
     });
     subscribe(channel::kSafetyAction, [this](const safety_action_t& m) { captain_.onSafety(m); });
+    subscribe(channel::kPayloadFault, [this](const payload_fault_t& m) { captain_.onPayloadFault(m); });
   }
 
  protected:
@@ -82,6 +83,7 @@ std::unique_ptr<C2Component> makeCaptainComponent(const std::string& name, Compo
                                          "a component's 1 Hz status missing this long: restart it"});
   s.restart_wait_s = settings.real({"restart_wait_s", "s", s.restart_wait_s, 1, 600,
                                     "a restarted component still silent this long: its next failure"});
+  for (const PayloadConfig& payload : config.payloads) s.payloads.insert(payload.name);
   std::vector<std::string> supervised;
   for (const auto& container : config.containers)
     for (const auto& component : container.components)
