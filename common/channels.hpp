@@ -135,6 +135,8 @@ inline constexpr Channel<obstacle_threat_t> kPathObstacles{
     "PATH_OBSTACLES", D::Periodic, "Chart Room obstacles the path enters, inflated by SafetyDistance (Algorithm 2), with their geometry"};
 inline constexpr Channel<chart_room_t> kChartRoom{
     "CHART_ROOM", D::Latched, "the Chart Room's obstacle layer: every obstacle marked this mission, sent whole on each change"};
+inline constexpr Channel<operator_command_t> kPathModification{
+    "PATH_MODIFICATION", D::Latched, "the operator's MODIFY_PATH, passed on by the Captain while a mission runs"};
 inline constexpr Channel<replan_request_t> kReplanRequest{
     "REPLAN_REQUEST", D::Latched, "the Path_Executor asks for a path from where it is round the Chart Room's obstacles"};
 inline constexpr Channel<health_report_t> kHealth{"HEALTH", D::Periodic, "one health record per device"};

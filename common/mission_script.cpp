@@ -6,12 +6,6 @@
 #include "common/xml_input.hpp"
 
 namespace starfish {
-namespace {
-// How far a leg must keep from MaximumDepth and MinimumAltitude: the depth loop overshoots a dive
-// by up to 0.7 m (docs/navigation.md), and the altimeter reads 0.05 m noise over relief.
-constexpr double kDepthKeepingMarginM = 1.0;
-}  // namespace
-
 const char* nameOf(AvoidanceMode mode) { return mode == AvoidanceMode::Altitude ? "altitude" : "depth"; }
 
 std::optional<AvoidanceMode> parseAvoidanceMode(const std::string& name) {

@@ -15,6 +15,10 @@ enum class AvoidanceMode { Depth, Altitude };
 const char* nameOf(AvoidanceMode mode);  // "depth", "altitude"
 std::optional<AvoidanceMode> parseAvoidanceMode(const std::string& name);
 
+// How far a leg must keep from MaximumDepth and MinimumAltitude: the depth loop overshoots a dive
+// by up to 0.7 m (docs/navigation.md), and the altimeter reads 0.05 m noise over relief.
+inline constexpr double kDepthKeepingMarginM = 1.0;
+
 struct MissionParameters {
   double cruising_speed_m_s = 0;
   double safety_distance_m = 0;

@@ -358,6 +358,26 @@ TEST_SUITE("test_scenarios") {
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
   }
 
+  TEST_CASE("MODIFY_PATH mid-mission: a point on land, one in a forbidden zone and one too deep are refused, the path flown stays; two new points are flown") {
+    const Scenario s = run("modify-path");
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    std::vector<std::pair<double, std::string>> answers;
+    for (const auto& e : s.summary["events"])
+      if (e["source"] == "Captain" && e["event"].get<std::string>().starts_with("MODIFY_PATH ") &&
+          !e["event"].get<std::string>().ends_with("passed to Task_Planner"))
+        answers.emplace_back(e["t"].get<double>(), e["event"].get<std::string>());
+    REQUIRE(answers.size() == 4);
+    CHECK(answers[0].second.starts_with("MODIFY_PATH refused: leg 0 (x=300 y=1800): target is too shallow"));
+    CHECK(answers[1].second == "MODIFY_PATH refused: leg 1 (x=650 y=0): target is in the forbidden zone 'marine_reserve'");
+    CHECK(answers[2].second.starts_with("MODIFY_PATH flown: 3 waypoints"));
+    CHECK(answers[3].second.starts_with("MODIFY_PATH refused: MODIFY_PATH point 1: depth 60 m is outside 0 to 49 m"));
+    const double sent[] = {60, 90, 120, 130};
+    for (std::size_t k = 0; k < answers.size(); ++k) CHECK(answers[k].first - sent[k] <= 0.5);  // answered within 0.5 s
+    // The two new points were flown: the run ends at the second, on the surface.
+    CHECK(s.summary["waypoints_reached"] == s.summary["waypoints_total"]);
+    CHECK(std::hypot(s.summary["final_position"]["x"].get<double>() - 200, s.summary["final_position"]["y"].get<double>() - 100) < 15);
+  }
+
   TEST_CASE("a battery draining fast: the Safety_Officer has the mission aborted before it is empty") {
     const Scenario s = run("low-battery-abort");
     CHECK(s.summary["outcome"] == "ABORTED");
@@ -437,6 +457,9 @@ TEST_SUITE("test_scenarios") {
         {" --mission 9", "default.xml:0: no mission number 9 in the script"},
         {" --chart /nonexistent.grid", "/nonexistent.grid:0: cannot open file"},
         {" --nav sideways", "starfish: --nav: sideways not in {path,waypoint}"},
+        {" --command modify_path:2@5", "starfish sim: command 'modify_path:2@5': expected modify_path:INDEX:X,Y,DEPTH[;X,Y,DEPTH]...@SECONDS"},
+        {" --command modify_path:1:5,5@5", "starfish sim: command 'modify_path:1:5,5@5': point '5,5' is not X,Y,DEPTH"},
+        {" --command 'modify_path:1:1,1,1;2,2,2;3,3,3;4,4,4;5,5,5@5'", "MODIFY_PATH carries at most 4 points"},
         {" --limit maximum_pitch=10", "starfish sim: limit 'maximum_pitch=10': expected NAME=VALUE with NAME one of maximum_depth_m, "},
         {" --limit maximum_depth_m=nan", "starfish sim: limit 'maximum_depth_m=nan': the value must be a non-negative number"},
         {" --target 1,nan", "starfish sim: target '1,nan': 'nan' is not a finite number (expected X,Y)"},

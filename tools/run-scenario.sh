@@ -7,5 +7,7 @@ name=${1:?usage: tools/run-scenario.sh NAME [options]  (names: $(ls tests/scenar
 shift
 args_file="tests/scenarios/$name.args"
 [ -f "$args_file" ] || { echo "run-scenario: no scenario '$name' (no $args_file)" >&2; exit 2; }
-# shellcheck disable=SC2046
-exec build/starfish sim $(cat "$args_file") "$@"
+# An .args file holds shell words: a ';' inside a --command is quoted there.
+extra=("$@")
+eval "set -- $(cat "$args_file")"
+exec build/starfish sim "$@" "${extra[@]}"

@@ -28,7 +28,7 @@ starfish_add_component(starfish_side_scan_scientist vehicle/side_scan_scientist
   side_scan_scientist/target_locator.cpp)
 starfish_add_component(starfish_task_planner vehicle/task_planner
   task_planner/a_star.cpp task_planner/charted_obstacles.cpp task_planner/grid_search.cpp
-  task_planner/particle_planner.cpp task_planner/planning_grid.cpp task_planner/task_planner.cpp
+  task_planner/particle_planner.cpp task_planner/path_modification.cpp task_planner/planning_grid.cpp task_planner/task_planner.cpp
   task_planner/task_planner_component.cpp task_planner/theta_star.cpp)
 
 set(STARFISH_VEHICLE_COMPONENTS

@@ -33,6 +33,7 @@ constexpr CommandName kCommands[] = {
     {"abort_to_start", operator_command_t::ABORT_TO_START},
     {"abort_to_destination", operator_command_t::ABORT_TO_DESTINATION},
     {"emergency", operator_command_t::EMERGENCY},
+    {"modify_path", operator_command_t::MODIFY_PATH},
 };
 
 // Publishes the operator's commands at their times (until the acoustic link carries them).
@@ -99,6 +100,45 @@ const char* abortModeName(std::int8_t mode) {
   }
 }
 
+
+// modify_path:INDEX:X,Y,DEPTH[;X,Y,DEPTH]... (CCL MODIFY_PATH: at most four points).
+bool parseModifyPath(const std::string& text, const std::string& spec, operator_command_t& command, std::string& error) {
+  const auto colon = spec.find(':');
+  const auto index = parseInteger(spec.substr(0, colon));
+  if (colon == std::string::npos || !index || *index < 0 || *index > 255) {
+    error = "command '" + text + "': expected modify_path:INDEX:X,Y,DEPTH[;X,Y,DEPTH]...@SECONDS with INDEX a leg 0..255";
+    return false;
+  }
+  command.first_index = static_cast<std::int16_t>(*index);
+  std::string points = spec.substr(colon + 1);
+  for (std::size_t start = 0; start <= points.size();) {
+    const auto end = std::min(points.find(';', start), points.size());
+    const std::string point = points.substr(start, end - start);
+    double v[3];
+    std::size_t field = 0, from = 0;
+    for (; field < 3 && from <= point.size(); ++field) {
+      const auto comma = std::min(point.find(',', from), point.size());
+      const auto value = parseReal(point.substr(from, comma - from));
+      if (!value) break;
+      v[field] = *value;
+      from = comma + 1;
+    }
+    if (field != 3 || from <= point.size() || v[2] < 0) {
+      error = "command '" + text + "': point '" + point + "' is not X,Y,DEPTH (finite numbers, DEPTH not negative)";
+      return false;
+    }
+    if (command.waypoint_count == 4) {
+      error = "command '" + text + "': MODIFY_PATH carries at most 4 points";
+      return false;
+    }
+    command.x_m.push_back(v[0]);
+    command.y_m.push_back(v[1]);
+    command.z_m.push_back(-v[2]);
+    ++command.waypoint_count;
+    start = end + 1;
+  }
+  return true;
+}
 }  // namespace
 
 std::optional<TimedCommand> parseTimedCommand(const std::string& text, int default_mission, std::string& error) {
@@ -111,7 +151,11 @@ std::optional<TimedCommand> parseTimedCommand(const std::string& text, int defau
   }
   std::string name = text.substr(0, at);
   int mission = default_mission;
-  if (auto colon = name.find(':'); colon != std::string::npos) {
+  TimedCommand modify;
+  if (name.starts_with("modify_path:")) {
+    if (!parseModifyPath(text, name.substr(12), modify.command, error)) return std::nullopt;
+    name = "modify_path";
+  } else if (auto colon = name.find(':'); colon != std::string::npos) {
     const auto number = parseInteger(name.substr(colon + 1));
     if (!number || *number < 1 || *number > 255) {
       error = "command '" + text + "': the mission number must be 1..255";
@@ -128,7 +172,7 @@ std::optional<TimedCommand> parseTimedCommand(const std::string& text, int defau
   }
   for (const auto& c : kCommands) {
     if (name != c.name) continue;
-    TimedCommand timed;
+    TimedCommand timed = modify;
     timed.at = fromSeconds(seconds);
     timed.command.command = c.code;
     timed.command.mission = static_cast<std::int16_t>(c.code == operator_command_t::START ? mission : 0);

@@ -101,6 +101,19 @@ void Captain::onOperator(const operator_command_t& command, TimeUs now) {
       break;
     case operator_command_t::EMERGENCY:
       break;  // the Safety_Officer's to act on, at once and without the Captain (docs/safety.md)
+    case operator_command_t::MODIFY_PATH:
+      // IF a mission runs THEN the Task_Planner replaces its points and replans (rule 9a).
+      if (!missionActive()) {
+        orders_.events.push_back("MODIFY_PATH refused: mission " + std::to_string(state_.mission) + " is " +
+                                 std::string(missionModeName(state_.mode)));
+      } else {
+        operator_command_t modification = command;
+        modification.mission = state_.mission;
+        orders_.path_modifications.push_back(modification);
+        orders_.events.push_back("MODIFY_PATH from leg " + std::to_string(command.first_index) + " (" +
+                                 std::to_string(command.waypoint_count) + " points) passed to " + settings_.task_planner);
+      }
+      break;
     default:
       orders_.events.push_back("operator command " + std::to_string(command.command) + " is not the Captain's");
   }
@@ -122,7 +135,13 @@ void Captain::startMission(int mission, TimeUs now) {
 }
 
 void Captain::onPlan(const plan_status_t& plan, TimeUs now) {
-  if (plan.mission != state_.mission || state_.mode != mission_state_t::RUNNING) return;
+  if (plan.mission != state_.mission || !missionActive()) return;
+  if (plan.command_id != 0) {
+    // The answer to a MODIFY_PATH: a refusal leaves the path flown as it was.
+    orders_.events.push_back(plan.ok ? "MODIFY_PATH flown: " + plan.reason : "MODIFY_PATH refused: " + plan.reason);
+    return;
+  }
+  if (state_.mode != mission_state_t::RUNNING) return;
   if (plan.replan) {
     // IF the Path_Executor's replan round an obstacle fails THEN abort, naming it; a new path
     // goes to the Path_Executor without a new START (it is flying).

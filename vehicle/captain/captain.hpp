@@ -39,6 +39,7 @@ class Captain {
   struct Orders {
     std::vector<component_command_t> commands;
     std::vector<mission_command_t> mission;
+    std::vector<operator_command_t> path_modifications;  // for the Task_Planner
     std::vector<std::string> events;
   };
 

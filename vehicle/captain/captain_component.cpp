@@ -51,6 +51,7 @@ class CaptainComponent final : public C2Component {
     const std::int8_t mode_before = captain_.missionState().mode;
     Captain::Orders orders = captain_.tick(now);
     for (const mission_command_t& m : orders.mission) mission_out_.send(m);
+    for (const operator_command_t& m : orders.path_modifications) modification_out_.send(m);
     for (const component_command_t& c : orders.commands) command_out_.send(c.target, c);
     for (const std::string& text : orders.events) event(text);
     if (captain_.missionState().mode != mode_before || now >= next_state_) {
@@ -64,6 +65,7 @@ class CaptainComponent final : public C2Component {
   Captain captain_;
   TimeUs next_state_ = 0;
   Output<mission_command_t> mission_out_ = publishes(channel::kMissionCommand);
+  Output<operator_command_t> modification_out_ = publishes(channel::kPathModification);
   FamilyOutput<component_command_t> command_out_ = publishes(channel::kCommand, "each supervised component");
   Output<mission_state_t> state_out_ = publishes(channel::kMissionState);
 };
