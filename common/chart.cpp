@@ -30,35 +30,20 @@ std::optional<ForbiddenZone> parseZone(const std::string& line, const std::strin
   std::string keyword;
   ForbiddenZone zone;
   in >> keyword >> zone.name;
-  std::string vertex;
-  while (in >> vertex) {
-    const auto comma = vertex.find(',');
-    double x = 0, y = 0;
-    if (comma == std::string::npos || !parseReal(vertex.substr(0, comma), x) ||
-        !parseReal(vertex.substr(comma + 1), y) || !std::isfinite(x) || !std::isfinite(y)) {
-      out.error(file, line_no, "forbidden zone '" + zone.name + "': bad vertex '" + vertex + "' (expected X,Y)");
-      return std::nullopt;
-    }
-    zone.polygon.push_back({x, y});
-  }
-  if (zone.polygon.size() < 3) {
-    out.error(file, line_no, "forbidden zone '" + zone.name + "' needs at least 3 vertices");
+  std::string vertices, error;
+  std::getline(in, vertices);
+  auto polygon = parsePolygon(vertices, error);
+  if (!polygon) {
+    out.error(file, line_no, "forbidden zone '" + zone.name + "': " + error);
     return std::nullopt;
   }
+  zone.polygon = std::move(*polygon);
   return zone;
 }
 
 }  // namespace
 
-bool ForbiddenZone::contains(double x, double y) const {
-  bool inside = false;
-  for (std::size_t i = 0, j = polygon.size() - 1; i < polygon.size(); j = i++) {
-    const Point2& a = polygon[i];
-    const Point2& b = polygon[j];
-    if ((a.y > y) != (b.y > y) && x < (b.x - a.x) * (y - a.y) / (b.y - a.y) + a.x) inside = !inside;
-  }
-  return inside;
-}
+bool ForbiddenZone::contains(double x, double y) const { return polygonContains(polygon, x, y); }
 
 Chart::Chart(int rows, int cols, double cell, double origin_x, double origin_y, std::vector<float> depths)
     : rows_(rows), cols_(cols), cell_(cell), origin_x_(origin_x), origin_y_(origin_y), depths_(std::move(depths)) {

@@ -4,13 +4,9 @@
 #include <vector>
 
 #include "common/diagnostics.hpp"
+#include "common/polygon.hpp"
 
 namespace starfish {
-
-struct Point2 {
-  double x = 0;  // north, metres
-  double y = 0;  // east, metres
-};
 
 struct ForbiddenZone {
   std::string name;

@@ -33,7 +33,8 @@ void warnUnknownChildren(const XMLElement& parent, std::initializer_list<std::st
 // Reads the parameters; `base` given means overrides (all optional), else the five of Table 3.2 are
 // required (AvoidanceMode never is).
 std::optional<MissionParameters> readParameters(const XMLElement& element, const MissionParameters* base,
-                                                const std::string& file, Diagnostics& out) {
+                                                const std::string& file, Diagnostics& out,
+                                                std::vector<Point2>* operating_area = nullptr) {
   XmlElementReader reader(element, file, out);
   MissionParameters p = base ? *base : MissionParameters{};
   bool ok = true;
@@ -62,6 +63,19 @@ std::optional<MissionParameters> readParameters(const XMLElement& element, const
     } else {
       reader.error("attribute 'AvoidanceMode' must be depth or altitude, got " + *mode);
       ok = false;
+    }
+  }
+  if (auto area = reader.text("OperatingArea", false)) {
+    std::string error;
+    auto polygon = parsePolygon(*area, error);
+    if (!operating_area) {
+      reader.error("attribute 'OperatingArea' is the mission's, not a leg's");
+      ok = false;
+    } else if (!polygon) {
+      reader.error("attribute 'OperatingArea' " + error);
+      ok = false;
+    } else {
+      *operating_area = std::move(*polygon);
     }
   }
   reader.warnUnknownAttributes();
@@ -214,11 +228,16 @@ std::optional<Mission> readMission(const XMLElement& element, const std::string&
   }
   if (parameters->NextSiblingElement("parameters") != nullptr)
     out.error(file, parameters->NextSiblingElement("parameters")->GetLineNum(), "<mission>: more than one <parameters>");
-  auto defaults = readParameters(*parameters, nullptr, file, out);
+  auto defaults = readParameters(*parameters, nullptr, file, out, &mission.operating_area);
   if (!defaults) return std::nullopt;
   mission.defaults = *defaults;
   for (const XMLElement* leg = element.FirstChildElement("leg"); leg; leg = leg->NextSiblingElement("leg")) {
     auto parsed = readLeg(*leg, mission.defaults, file, out);
+    if (parsed && !mission.operating_area.empty() && !polygonContains(mission.operating_area, parsed->x, parsed->y)) {
+      out.error(file, leg->GetLineNum(), "leg at x=" + formatNumber(parsed->x) + " y=" + formatNumber(parsed->y) +
+                                             " is outside the mission's OperatingArea");
+      parsed.reset();
+    }
     if (parsed) mission.legs.push_back(*parsed);
     ok = ok && parsed;
   }

@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "common/diagnostics.hpp"
+#include "common/polygon.hpp"
 
 namespace starfish {
 
@@ -50,6 +51,7 @@ struct Mission {
   int number = 0;
   double timeout_min = 0;
   MissionParameters defaults;
+  std::vector<Point2> operating_area;  // OperatingArea, a mission parameter; empty: the chart's extent
   std::vector<Leg> legs;
   int line = 0;
 };

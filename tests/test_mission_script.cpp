@@ -228,6 +228,25 @@ TEST_SUITE("test_mission_script") {
               .str() == "m.xml:3: <parameters>: attribute 'AvoidanceMode' must be depth or altitude, got sideways");
   }
 
+  TEST_CASE("OperatingArea: a mission parameter polygon every leg lies in; its errors word for word") {
+    const std::string params = R"(<parameters CruisingSpeed="1" SafetyDistance="2" WaypointRadius="10" MaximumDepth="50" )"
+                               R"(MinimumAltitude="1" OperatingArea=")";
+    const std::string leg = R"(<leg type="STEER" x="10" y="20" z="-3"/>)";
+    Diagnostics d;
+    auto script = parseMissionScript(wrap(leg, params + R"(0,0 100,0 100,100 0,100"/>)"), "m.xml", d);
+    REQUIRE(script);
+    CHECK(script->missions[0].operating_area.size() == 4);
+    CHECK(script->missions[0].operating_area[1].x == 100);
+    CHECK(firstError(wrap(leg, params + R"(0,0 100,0 100,5"/>)")).str() ==
+          "m.xml:4: leg at x=10 y=20 is outside the mission's OperatingArea");
+    CHECK(firstError(wrap(leg, params + R"(0,0 100,0"/>)")).str() ==
+          "m.xml:3: <parameters>: attribute 'OperatingArea' needs at least 3 vertices");
+    CHECK(firstError(wrap(leg, params + R"(0,0 100,x 5,5"/>)")).str() ==
+          "m.xml:3: <parameters>: attribute 'OperatingArea' bad vertex '100,x' (expected X,Y)");
+    CHECK(firstError(wrap(R"(<leg type="STEER" x="1" y="2" z="-3"><parameter OperatingArea="0,0 1,0 1,1"/></leg>)")).str() ==
+          "m.xml:4: <parameter>: attribute 'OperatingArea' is the mission's, not a leg's");
+  }
+
   TEST_CASE("unknown elements and attributes warn with their line but do not fail") {
     Diagnostics d;
     auto script = parseMissionScript(wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\" colour=\"red\"/>\n<waypoint/>"), "m.xml", d);

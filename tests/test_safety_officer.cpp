@@ -117,6 +117,38 @@ TEST_SUITE("test_safety_officer") {
     CHECK(quiet.take().empty());
   }
 
+  TEST_CASE("outside the operating area for 5 s aborts: the chart's extent, or the mission's OperatingArea while one runs") {
+    SafetyLimits limits;
+    limits.operating_area = {{0, 0}, {100, 0}, {100, 100}, {0, 100}};
+    SafetyOfficer o(limits, SafetyDebounce{});
+    const auto where = [](double x, double y) {
+      nav_state_t n = at(5);
+      n.position_m[0] = x, n.position_m[1] = y;
+      return n;
+    };
+    o.onNav(where(50, 50), 0);
+    o.onNav(where(120, 50), kSecond);
+    o.onNav(where(120, 50), 5 * kSecond + kSecond - 1);
+    CHECK(o.take().empty());  // not yet 5 s
+    o.onNav(where(121, 50), 6 * kSecond);
+    auto actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].action == +safety_action_t::ABORT);
+    CHECK(actions[0].reason == "position x=121 y=50 outside the chart's extent");
+
+    mission_tasks_t tasks{};
+    tasks.area_x_m = {0, 40, 40, 0};
+    tasks.area_y_m = {0, 0, 40, 40};
+    tasks.area_count = 4;
+    SafetyOfficer m(limits, SafetyDebounce{});
+    m.onMission(tasks);
+    m.onNav(where(50, 50), 0);  // inside the chart, outside the mission's area
+    m.onNav(where(50, 50), 5 * kSecond);
+    actions = m.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].reason == "position x=50 y=50 outside the mission's OperatingArea");
+  }
+
   TEST_CASE("the Health_Monitor watched: silent 2 s, restart it; still silent 10 s later, abort; records reset it") {
     SafetyOfficer o = officer();
     o.watchHealthMonitor("Health_Monitor", 0);

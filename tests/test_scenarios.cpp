@@ -378,6 +378,16 @@ TEST_SUITE("test_scenarios") {
     CHECK(std::hypot(s.summary["final_position"]["x"].get<double>() - 200, s.summary["final_position"]["y"].get<double>() - 100) < 15);
   }
 
+  TEST_CASE("going round an obstacle takes the vehicle out of the mission's 20 m corridor: aborted, the area named, surfaced") {
+    const Scenario s = run("operating-area");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    const std::string reason = s.summary["abort_reason"];
+    CHECK(reason.starts_with("safety: position x="));
+    CHECK(reason.ends_with(" outside the mission's OperatingArea"));
+    CHECK(s.summary["collisions"] == 0);
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
+  }
+
   TEST_CASE("a battery draining fast: the Safety_Officer has the mission aborted before it is empty") {
     const Scenario s = run("low-battery-abort");
     CHECK(s.summary["outcome"] == "ABORTED");

@@ -219,7 +219,7 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     if (!Chart::load(options.chart_file, errors)) return std::nullopt;
   }
   // What the vehicle knows: the Task_Planner plans on it and the Chart_Checker marks what it lacks.
-  for (const char* type : {"Task_Planner", "Chart_Checker"})
+  for (const char* type : {"Task_Planner", "Chart_Checker", "Safety_Officer"})
     if (ComponentConfig* component = config->findComponentOfType(type)) {
       component->settings.set("chart", options.chart_file.empty() ? "" : std::filesystem::absolute(options.chart_file).string());
       component->settings.set("seabed_depth", std::to_string(options.seabed_depth_m));

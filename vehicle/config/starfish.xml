@@ -32,7 +32,8 @@
   <!-- Thesis 3.3.3: the Safety_Officer in a container of its own, so that the vehicle stays safe
        when the Captain's has died; at 10 Hz, so a wet leak detector is acted on within 0.1 s. -->
   <container name="safety" rate_hz="10">
-    <component type="Safety_Officer"/>
+    <!-- It keeps the vehicle inside the chart it knows (or the mission's OperatingArea). -->
+    <component type="Safety_Officer" chart="../../missions/charts/terrain-15m.grid"/>
   </container>
   <container name="health" rate_hz="2">
     <component type="Health_Monitor" publish_period_s="1" device_timeout_s="3"/>

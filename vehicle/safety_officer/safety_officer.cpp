@@ -15,6 +15,11 @@ void SafetyOfficer::onMission(const mission_tasks_t& tasks) {
     if (t.maximum_depth_m > 0) limits_.maximum_depth_m = std::min(limits_.maximum_depth_m, t.maximum_depth_m);
     limits_.minimum_altitude_m = std::max(limits_.minimum_altitude_m, t.minimum_altitude_m);
   }
+  if (tasks.area_count >= 3) {
+    limits_.operating_area.clear();
+    for (int k = 0; k < tasks.area_count; ++k) limits_.operating_area.push_back({tasks.area_x_m[k], tasks.area_y_m[k]});
+    limits_.operating_area_name = "the mission's OperatingArea";
+  }
 }
 
 void SafetyOfficer::onHealth(const health_report_t& report, TimeUs now) {
@@ -64,6 +69,10 @@ void SafetyOfficer::onNav(const nav_state_t& nav, TimeUs now) {
     breach("MinimumAltitude", nav.altitude_m < limits_.minimum_altitude_m, now, debounce_.altitude, safety_action_t::ABORT,
            "altitude " + formatRounded(nav.altitude_m, 1) + " m below MinimumAltitude " +
                formatNumber(limits_.minimum_altitude_m) + " m");
+  const double x = nav.position_m[0], y = nav.position_m[1];
+  if (!limits_.operating_area.empty() && std::isfinite(x) && std::isfinite(y))
+    breach("operating area", !polygonContains(limits_.operating_area, x, y), now, debounce_.area, safety_action_t::ABORT,
+           "position x=" + formatRounded(x, 0) + " y=" + formatRounded(y, 0) + " outside " + limits_.operating_area_name);
   const auto degrees = [](double rad) { return formatRounded(rad * 180 / std::numbers::pi, 0); };
   breach("maximum pitch", std::abs(nav.pitch_rad) > limits_.maximum_pitch_rad, now, debounce_.attitude,
          safety_action_t::ABORT, "pitch " + degrees(nav.pitch_rad) + " deg beyond " + degrees(limits_.maximum_pitch_rad) + " deg");

@@ -9,6 +9,7 @@
 #include <starfish/nav_state_t.hpp>
 #include <starfish/safety_action_t.hpp>
 
+#include "common/polygon.hpp"
 #include "common/time.hpp"
 
 namespace starfish {
@@ -21,6 +22,10 @@ struct SafetyLimits {
   double minimum_altitude_m = 1;
   double maximum_pitch_rad = 0.7;
   double maximum_roll_rad = 0.61;
+  // The operating area: the mission's OperatingArea while one runs, else the known chart's extent;
+  // empty: anywhere.
+  std::vector<Point2> operating_area;
+  std::string operating_area_name = "the chart's extent";
 };
 
 // How long each breach must last before it counts (docs/safety.md gives the reasons).
@@ -29,6 +34,7 @@ struct SafetyDebounce {
   TimeUs runaway = kMicrosPerSecond / 2;
   TimeUs altitude = 2 * kMicrosPerSecond;
   TimeUs attitude = 3 * kMicrosPerSecond;
+  TimeUs area = 5 * kMicrosPerSecond;
   TimeUs health_silence = 2 * kMicrosPerSecond;   // no health records this long: restart the Health_Monitor
   TimeUs health_restart = 10 * kMicrosPerSecond;  // still none this long after: ABORT
 };
@@ -50,7 +56,8 @@ class SafetyOfficer {
   void onLeak(const leak_t& leak, TimeUs now);
   // The operator's EMERGENCY: the same action as for a leak.
   void onOperatorEmergency(TimeUs now) { act("operator", safety_action_t::EMERGENCY, "operator EMERGENCY", now); }
-  // Algorithm 1, lines 11-15: depth, altitude, pitch and roll against the limits.
+  // Algorithm 1, lines 11-15: depth, altitude, pitch and roll against the limits, and the
+  // position against the operating area.
   void onNav(const nav_state_t& nav, TimeUs now);
   // What to do since the last call, in order.
   std::vector<safety_action_t> take();

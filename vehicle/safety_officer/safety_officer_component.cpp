@@ -2,6 +2,7 @@
 
 #include <numbers>
 
+#include "common/chart_setting.hpp"
 #include "common/request_reply.hpp"
 #include "safety_officer.hpp"
 
@@ -101,6 +102,10 @@ std::unique_ptr<C2Component> makeSafetyOfficerComponent(const std::string& name,
   limits.minimum_altitude_m = config.limits.minimum_altitude_m;
   limits.maximum_pitch_rad = config.limits.maximum_pitch_deg * kDegree;
   limits.maximum_roll_rad = config.limits.maximum_roll_deg * kDegree;
+  // The chart the vehicle knows bounds where it may go (a flat seabed: its square).
+  const std::shared_ptr<const Chart> chart = knownChart(settings);
+  limits.operating_area = {{chart->originX(), chart->originY()}, {chart->maxX(), chart->originY()},
+                           {chart->maxX(), chart->maxY()}, {chart->originX(), chart->maxY()}};
   limits.runaway_margin_m = settings.real({"runaway_margin_m", "m", limits.runaway_margin_m, 0.5, 50,
                                            "this much deeper than MaximumDepth is a runaway dive: EMERGENCY"});
   SafetyDebounce debounce;
@@ -111,6 +116,7 @@ std::unique_ptr<C2Component> makeSafetyOfficerComponent(const std::string& name,
   debounce.runaway = seconds("runaway_debounce_s", debounce.runaway, "the runaway depth crossed this long: EMERGENCY");
   debounce.altitude = seconds("altitude_debounce_s", debounce.altitude, "below MinimumAltitude this long: ABORT");
   debounce.attitude = seconds("attitude_debounce_s", debounce.attitude, "pitch or roll beyond its limit this long: ABORT");
+  debounce.area = seconds("area_debounce_s", debounce.area, "outside the operating area this long: ABORT");
   const std::string health_monitor =
       settings.text({"health_monitor", "Health_Monitor", "the component asked for health records (GET health)"});
   return std::make_unique<SafetyOfficerComponent>(name, context, limits, debounce, health_monitor);

@@ -5,10 +5,34 @@
 
 namespace starfish {
 
-Chart withObstacles(const Chart& chart, const std::vector<ChartedObstacle>& obstacles) {
+namespace {
+std::vector<float> depthsOf(const Chart& chart) {
   std::vector<float> depths(static_cast<std::size_t>(chart.rows()) * chart.cols());
   for (int r = 0; r < chart.rows(); ++r)
     for (int c = 0; c < chart.cols(); ++c) depths[static_cast<std::size_t>(r) * chart.cols() + c] = chart.cellDepth(r, c);
+  return depths;
+}
+
+// The same chart (forbidden zones, datum) over other depths.
+Chart withDepths(const Chart& chart, std::vector<float> depths) {
+  Chart changed(chart.rows(), chart.cols(), chart.cell(), chart.originX(), chart.originY(), std::move(depths));
+  for (const ForbiddenZone& zone : chart.forbiddenZones()) changed.addForbiddenZone(zone);
+  changed.setDatum(chart.datumLatitude(), chart.datumLongitude());
+  return changed;
+}
+}  // namespace
+
+Chart withinArea(const Chart& chart, const std::vector<Point2>& area) {
+  std::vector<float> depths = depthsOf(chart);
+  for (int r = 0; r < chart.rows(); ++r)
+    for (int c = 0; c < chart.cols(); ++c)
+      if (!polygonContains(area, chart.originX() + r * chart.cell(), chart.originY() + c * chart.cell()))
+        depths[static_cast<std::size_t>(r) * chart.cols() + c] = std::nanf("");
+  return withDepths(chart, std::move(depths));
+}
+
+Chart withObstacles(const Chart& chart, const std::vector<ChartedObstacle>& obstacles) {
+  std::vector<float> depths = depthsOf(chart);
   const double cell = chart.cell();
   for (const ChartedObstacle& o : obstacles) {
     // A cell is touched when the disc reaches within its square (half a diagonal of its centre).
@@ -25,10 +49,7 @@ Chart withObstacles(const Chart& chart, const std::vector<ChartedObstacle>& obst
         if (!std::isnan(depth)) depth = std::min(depth, static_cast<float>(std::max(o.top_depth_m, 0.0)));
       }
   }
-  Chart charted(chart.rows(), chart.cols(), cell, chart.originX(), chart.originY(), std::move(depths));
-  for (const ForbiddenZone& zone : chart.forbiddenZones()) charted.addForbiddenZone(zone);
-  charted.setDatum(chart.datumLatitude(), chart.datumLongitude());
-  return charted;
+  return withDepths(chart, std::move(depths));
 }
 
 }  // namespace starfish

@@ -15,4 +15,8 @@ struct ChartedObstacle {
 // the planning grid blocks them (and their SafetyDistance) on every leg they rise into.
 Chart withObstacles(const Chart& chart, const std::vector<ChartedObstacle>& obstacles);
 
+// `chart` with every cell outside the mission's OperatingArea made unknown water, which no path
+// crosses.
+Chart withinArea(const Chart& chart, const std::vector<Point2>& area);
+
 }  // namespace starfish

@@ -53,7 +53,15 @@ std::optional<TaskPlanner::Algorithm> parsePlannerAlgorithm(const std::string& n
 
 TaskPlanner::TaskPlanner(std::shared_ptr<const Chart> chart, Algorithm algorithm, ParticlePlannerSettings particle,
                          VehicleLimits limits)
-    : mission_chart_(chart), chart_(std::move(chart)), algorithm_(algorithm), particle_(particle), limits_(limits) {}
+    : known_chart_(chart), mission_chart_(chart), chart_(std::move(chart)), algorithm_(algorithm), particle_(particle), limits_(limits) {}
+
+void TaskPlanner::restrictTo(const std::vector<Point2>& area) {
+  const auto same = [](const Point2& a, const Point2& b) { return a.x == b.x && a.y == b.y; };
+  if (std::ranges::equal(area, area_, same)) return;
+  area_ = area;
+  mission_chart_ = area.empty() ? known_chart_ : std::make_shared<Chart>(withinArea(*known_chart_, area));
+  charted_raise_m_.reset();
+}
 
 // Kept until the next plan: the layer changes at the sonar's rate while the vehicle closes in,
 // and charting it copies the whole grid.
@@ -77,6 +85,7 @@ void TaskPlanner::chartObstacles(double raise_m) {
 }
 
 std::string TaskPlanner::whyBlocked(Point2 p, const PlanningGrid::Constraints& k) const {
+  if (!area_.empty() && !polygonContains(area_, p.x, p.y)) return "target is outside the mission's OperatingArea";
   for (const ForbiddenZone& zone : chart_->forbiddenZones())
     if (zone.contains(p.x, p.y)) return "target is in the forbidden zone '" + zone.name + "'";
   const double depth = chart_->depthAt(p.x, p.y);
@@ -110,12 +119,18 @@ TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, 
     const MissionParameters& p = mission.legs[i].parameters;
     raise = std::max(raise, p.safety_distance_m - std::max(p.minimum_altitude_m, limits_.minimum_altitude_m));
   }
+  restrictTo(mission.operating_area);
   chartObstacles(raise);
   Plan result;
   result.tasks.mission = static_cast<std::int16_t>(mission.number);
   result.tasks.timeout_s = mission.timeout_min * 60;
   for (const MissionTask& t : toTaskSequence(mission)) result.tasks.tasks.push_back(toMessage(t));
   result.tasks.task_count = static_cast<std::int16_t>(result.tasks.tasks.size());
+  for (const Point2& p : mission.operating_area) {  // for the Safety_Officer's operating-area limit
+    result.tasks.area_x_m.push_back(p.x);
+    result.tasks.area_y_m.push_back(p.y);
+  }
+  result.tasks.area_count = static_cast<std::int16_t>(mission.operating_area.size());
   result.path.mission = static_cast<std::int16_t>(mission.number);
   result.path.revision = revision;
 

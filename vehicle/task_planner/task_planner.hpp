@@ -40,10 +40,14 @@ class TaskPlanner {
  private:
   const PlanningGrid& gridFor(const PlanningGrid::Constraints& constraints);
   void chartObstacles(double raise_m);
+  // The chart planned on is the known one within the mission's OperatingArea (all of it if none).
+  void restrictTo(const std::vector<Point2>& area);
   double chartZ(Point2 p, double altitude_m, double maximum_depth_m) const;
   std::string whyBlocked(Point2 target, const PlanningGrid::Constraints& constraints) const;
 
-  std::shared_ptr<const Chart> mission_chart_;  // as loaded
+  std::shared_ptr<const Chart> known_chart_;    // as loaded
+  std::vector<Point2> area_;                    // the OperatingArea mission_chart_ is cut to
+  std::shared_ptr<const Chart> mission_chart_;  // within the OperatingArea
   std::shared_ptr<const Chart> chart_;          // with the Chart Room's obstacles
   std::vector<ChartedObstacle> obstacles_;      // the Chart Room's, as last heard
   std::optional<double> charted_raise_m_ = 0.0; // chart_ has them, raised by this
