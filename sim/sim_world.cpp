@@ -29,7 +29,8 @@ SimWorld::SimWorld(SimSettings settings)
             settings_.start.heading_deg * kDeg),
       current_(settings_.current, settings_.seed ^ 0x5eaULL),
       sensors_(settings_.seed, frame_, settings_.sonar, settings_.payloads),
-      battery_wh_(settings_.battery_capacity_wh) {
+      battery_wh_(settings_.battery_capacity_wh),
+      beacon_(EmergencyBeacon::Settings(), settings_.seed ^ 0xbeaULL) {
   if (!(settings_.physics_hz > 0 && std::isfinite(settings_.physics_hz)))
     throw std::invalid_argument("physics_hz must be positive");
   std::stable_sort(settings_.faults.begin(), settings_.faults.end(),
@@ -67,11 +68,12 @@ void SimWorld::releaseBallast(const std::string& reason) {
 void SimWorld::cutPower(const std::string& reason) {
   if (!powered_) return;
   powered_ = false;
+  beacon_.arm(now_);
   pending_events_.push_back("power cut (" + reason + ")");
 }
 
-void SimWorld::event(const Emit& emit, const std::string& text) {
-  emit(channel::kEvents.name, AnyMessage::of(eventNote("sim", text, now_)));
+void SimWorld::event(const Emit& emit, const std::string& text, const std::string& source) {
+  emit(channel::kEvents.name, AnyMessage::of(eventNote(source, text, now_)));
 }
 
 void SimWorld::injectFaults(const Emit& emit) {
@@ -166,6 +168,9 @@ void SimWorld::advanceTo(TimeUs now, const Emit& emit) {
     if (dt > 0) integrate(dt);  // zero only for the samples at time zero, before the first step
     for (const std::string& text : pending_events_) event(emit, text);
     pending_events_.clear();
+    const HullState hull = body_.state();
+    if (auto report = beacon_.report(now_, hull.position.x(), hull.position.y(), -hull.position.z(), frame_))
+      event(emit, *report, "Emergency_Beacon");
     if (next == next_sample) sensors_.sample(now_, sensedWorld(), environment_, emit);
   }
 }

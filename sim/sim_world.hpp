@@ -7,6 +7,7 @@
 
 #include "common/geodesy.hpp"
 #include "common/vehicle_config.hpp"
+#include "emergency_beacon.hpp"
 #include "scenario.hpp"
 #include "sensors.hpp"
 #include "vehicle_body.hpp"
@@ -69,7 +70,7 @@ class SimWorld {
   SensedWorld sensedWorld() const;
   void stepActuators(double dt);
   void stepPower(double dt);
-  void event(const Emit& emit, const std::string& text);
+  void event(const Emit& emit, const std::string& text, const std::string& source = "sim");
 
   SimSettings settings_;
   Environment environment_;
@@ -91,6 +92,7 @@ class SimWorld {
   double power_w_ = 0, propulsion_w_ = 0;
   double temperature_c_ = 28;
   std::set<std::string> leaks_;
+  EmergencyBeacon beacon_;
 };
 
 }  // namespace starfish::sim

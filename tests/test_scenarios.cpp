@@ -307,6 +307,11 @@ TEST_SUITE("test_scenarios") {
     CHECK(ballast);
     CHECK(power);
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);  // afloat
+    // The dark vehicle's beacon gives its GPS position once it has surfaced.
+    bool beacon = false;
+    for (const auto& e : s.summary["events"])
+      beacon = beacon || (e["source"] == "Emergency_Beacon" && e["event"].get<std::string>().starts_with("emergency beacon: GPS lat "));
+    CHECK(beacon);
   }
 
   TEST_CASE("the Captain killed mid-mission, then a leak: the Safety_Officer still drops the ballast and cuts the power") {

@@ -317,7 +317,7 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
 
   const double limit_s = options.max_time_s > 0 ? options.max_time_s : mission->timeout_min * 60 + 900;
   const auto wall_start = std::chrono::steady_clock::now();
-  TimeUs finished_at = -1;
+  TimeUs finished_at = -1, afloat_since = -1;
   bool hit_limit = false;
   scheduler.runUntil(fromSeconds(limit_s), [&] {
     const TimeUs now = scheduler.now();
@@ -326,9 +326,16 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
       std::this_thread::sleep_until(due);
     }
     const auto mode = result.evaluation.state().mode;
-    // After an emergency the dark vehicle rises on its dropped ballast: the run ends at the surface.
+    // After an emergency the dark vehicle rises on its dropped ballast: the run ends at the surface,
+    // once the emergency beacon has sent its first position (or a minute afloat without one).
     const auto& truth = result.evaluation.lastTruth();
-    const bool afloat = !truth || -truth->position_m[2] < kAfloatDepthM;
+    const bool at_surface = !truth || -truth->position_m[2] < kAfloatDepthM;
+    if (!at_surface) afloat_since = -1;
+    else if (afloat_since < 0) afloat_since = now;
+    const auto beaconed = [&] {
+      return std::ranges::any_of(result.evaluation.events(), [](const auto& e) { return e.source == "Emergency_Beacon"; });
+    };
+    const bool afloat = at_surface && (now - afloat_since >= 60 * kMicrosPerSecond || beaconed());
     // The Safety_Officer's emergency ends the mission even when the Captain is dead to say so.
     const bool emergency = mode == mission_state_t::EMERGENCY || emergencyTaken(result.evaluation);
     const bool ended = mode == mission_state_t::COMPLETED || mode == mission_state_t::SURFACED ||
