@@ -17,5 +17,8 @@ constexpr int kExitBadInput = 2;
 // `starfish container` exits with this when one of its components was ordered to RESTART;
 // `starfish launch` then starts the container again (EX_TEMPFAIL).
 constexpr int kExitRestart = 75;
+// `starfish container` stopped by SIGINT/SIGTERM rather than at its --duration: launch tells an
+// exit it did not ask for from the end of a run by it (128 + SIGTERM, the shell's convention).
+constexpr int kExitStoppedBySignal = 143;
 
 }  // namespace starfish::cli

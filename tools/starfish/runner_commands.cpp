@@ -1,4 +1,5 @@
 #include <spdlog/spdlog.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -13,6 +14,7 @@
 #include "commands.hpp"
 #include "common/channels.hpp"
 #include "common/lcm_bus.hpp"
+#include "common/numbers.hpp"
 #include "common/threaded_runner.hpp"
 #include "signals.hpp"
 #include "sim/simulator_component.hpp"
@@ -28,6 +30,8 @@ struct RunnerOptions {
   double warp = 1.0;
   double duration_s = 0;   // 0 = until SIGINT/SIGTERM
   std::string lcm_url;     // overrides the configuration's
+  int respawn_limit = 3;          // launch: respawns of one container allowed within the window
+  double respawn_window_s = 60;   // wall seconds
 };
 
 std::optional<VehicleConfig> loadConfigOrReport(const RunnerOptions& options) {
@@ -80,13 +84,13 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   }
   Clock& run_clock = sim_clock ? static_cast<Clock&>(*sim_clock) : wall;
   std::atomic<bool>& stop = stopRequested();
-  bool restart = false;
+  bool restart = false, ran_its_duration = false;
   {
     auto threads = startThreaded(members, stop);
     const TimeUs end = options.duration_s > 0 ? fromSeconds(options.duration_s) : 0;
     while (!stop.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (end > 0 && run_clock.now() >= end) stop.store(true);
+      if (end > 0 && run_clock.now() >= end) ran_its_duration = true, stop.store(true);
       for (const auto& c : containers) restart |= c->processRestartRequested();
       if (restart) stop.store(true);
     }
@@ -101,7 +105,7 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
     return kExitRestart;
   }
   spdlog::info("{}: stopped cleanly", only.empty() ? config->name : only);
-  return 0;
+  return !only.empty() && !ran_its_duration ? kExitStoppedBySignal : 0;
 }
 
 std::vector<std::string> childArguments(const RunnerOptions& options, const std::string& container) {
@@ -113,8 +117,24 @@ std::vector<std::string> childArguments(const RunnerOptions& options, const std:
 }
 
 pid_t spawn(const std::vector<std::string>& args) {
+  const pid_t parent = getpid();
+  // SIGINT/SIGTERM wait, blocked, until the child has launch's handlers replaced by the defaults:
+  // a handler run in the child before exec would swallow the signal.
+  sigset_t stops, before;
+  sigemptyset(&stops);
+  sigaddset(&stops, SIGINT);
+  sigaddset(&stops, SIGTERM);
+  sigprocmask(SIG_BLOCK, &stops, &before);
   const pid_t pid = fork();
-  if (pid != 0) return pid;
+  if (pid != 0) {
+    sigprocmask(SIG_SETMASK, &before, nullptr);
+    return pid;
+  }
+  std::signal(SIGINT, SIG_DFL);
+  std::signal(SIGTERM, SIG_DFL);
+  sigprocmask(SIG_SETMASK, &before, nullptr);
+  // A container outlives no launch: killed with it, even by SIGKILL (the kernel's death signal).
+  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(1);
   std::vector<char*> argv;
   for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
   argv.push_back(nullptr);
@@ -123,22 +143,36 @@ pid_t spawn(const std::vector<std::string>& args) {
   _exit(127);
 }
 
-// Starts every container as its own process, forwards SIGINT/SIGTERM, and stops them all when
-// one dies unexpectedly.
+std::string howEnded(int status) {
+  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
+  return "exited with status " + std::to_string(WEXITSTATUS(status));
+}
+
+// The process supervisor (thesis 3.3.1 leaves a dead Captain to no one): every container is a
+// process of its own. One that exits for a RESTART of one of its components starts again; one
+// that dies, or exits when it was not asked to, is respawned, at most respawn_limit times in
+// respawn_window_s, and launch stops everything and exits 1 when one needs more. SIGINT/SIGTERM
+// stop them all; exit 0 then. docs/component-model.md.
 int runLaunch(const RunnerOptions& options) {
   auto config = loadConfigOrReport(options);
   if (!config) return kExitBadInput;
   installStopSignalHandlers();
   std::map<pid_t, std::string> children;
+  std::map<std::string, std::vector<std::chrono::steady_clock::time_point>> respawns;
+  const auto start = [&](const std::string& name) {
+    const pid_t pid = spawn(childArguments(options, name));
+    if (pid > 0) children[pid] = name;
+    return pid;
+  };
   for (const ContainerConfig& c : config->containers) {
-    const pid_t pid = spawn(childArguments(options, c.name));
-    if (pid < 0) {
+    if (start(c.name) < 0) {
       std::cerr << "starfish launch: cannot fork for container " << c.name << "\n";
       stopRequested().store(true);
       break;
     }
-    children[pid] = c.name;
   }
+  for (const auto& [pid, name] : children) std::cerr << "starfish launch: container " << name << " started, pid " << pid << "\n";
+  std::cerr << "starfish launch: " << children.size() << " containers on " << config->lcm_url << "\n";
   bool forwarded = false;
   int exit_code = 0;
   while (!children.empty()) {
@@ -154,18 +188,30 @@ int runLaunch(const RunnerOptions& options) {
     }
     const std::string name = children[pid];
     children.erase(pid);
-    if (WIFEXITED(status) && WEXITSTATUS(status) == kExitRestart && !stopRequested().load()) {
-      std::cerr << "starfish launch: container " << name << " restarts (RESTART of one of its components)\n";
-      const pid_t again = spawn(childArguments(options, name));
-      if (again > 0) {
-        children[again] = name;
+    if (stopRequested().load()) continue;  // stopping: every exit is expected
+    const bool restart = WIFEXITED(status) && WEXITSTATUS(status) == kExitRestart;
+    // Exit 0: the container ran its --duration, the end of the run; anything else launch did not ask for.
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) continue;
+    std::string why = "restarts (RESTART of one of its components)";
+    if (!restart) {
+      auto& times = respawns[name];
+      const auto now = std::chrono::steady_clock::now();
+      std::erase_if(times, [&](auto t) { return std::chrono::duration<double>(now - t).count() > options.respawn_window_s; });
+      if (static_cast<int>(times.size()) >= options.respawn_limit) {
+        std::cerr << "starfish launch: container " << name << " " << howEnded(status) << ", its respawn budget ("
+                  << options.respawn_limit << " in " << options.respawn_window_s << " s) spent: stopping every container\n";
+        exit_code = 1;
+        stopRequested().store(true);
         continue;
       }
+      times.push_back(now);
+      why = "(pid " + std::to_string(pid) + ") " + howEnded(status) + ": respawned (" + std::to_string(times.size()) + " of " +
+            std::to_string(options.respawn_limit) + " in " + formatNumber(options.respawn_window_s) + " s)";
     }
-    const bool clean = WIFEXITED(status) && WEXITSTATUS(status) == 0;
-    if (!clean) {
-      if (WIFSIGNALED(status)) std::cerr << "starfish launch: container " << name << " killed by signal " << WTERMSIG(status) << "\n";
-      else std::cerr << "starfish launch: container " << name << " exited with status " << WEXITSTATUS(status) << "\n";
+    if (const pid_t again = start(name); again > 0) {
+      std::cerr << "starfish launch: container " << name << " " << why << ", pid " << again << "\n";
+    } else {
+      std::cerr << "starfish launch: cannot fork for container " << name << ": stopping every container\n";
       exit_code = 1;
       stopRequested().store(true);
     }
@@ -197,8 +243,12 @@ void addRunnerCommands(CLI::App& app, Runner& run) {
   container->add_option("--name", options->container, "container name")->required();
   container->callback([&run, options] { run = [options] { return runContainers(*options, options->container); }; });
 
-  CLI::App* launch = app.add_subcommand("launch", "start every configured container as its own process");
+  CLI::App* launch = app.add_subcommand("launch", "start every configured container as its own process, and respawn any that dies");
   addCommonOptions(launch, *options);
+  launch->add_option("--respawn-limit", options->respawn_limit, "respawns of one container allowed within the window (default 3)")
+      ->check(CLI::Range(0, 1000));
+  launch->add_option("--respawn-window", options->respawn_window_s, "the respawn window, wall seconds (default 60)")
+      ->check(CLI::Range(1.0, 86400.0));
   launch->callback([&run, options] { run = [options] { return runLaunch(*options); }; });
 }
 
