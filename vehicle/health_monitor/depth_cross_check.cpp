@@ -12,36 +12,24 @@ void DepthCrossCheck::onAttitude(double pitch_rad, double roll_rad) {
 }
 
 void DepthCrossCheck::onDvl(TimeUs t, const double v[3]) {
-  if (last_dvl_ >= 0 && t > last_dvl_) travel_ += down_speed_ * toSeconds(t - last_dvl_);
-  last_dvl_ = t;
   // The body velocity's downward part: the last row of the body-to-NED rotation (pitch nose up).
-  down_speed_ = -std::sin(pitch_) * v[0] + std::cos(pitch_) * std::sin(roll_) * v[1] +
-                std::cos(pitch_) * std::cos(roll_) * v[2];
-  if (!std::isfinite(down_speed_)) down_speed_ = 0;
+  vertical_travel_.add(t, -std::sin(pitch_) * v[0] + std::cos(pitch_) * std::sin(roll_) * v[1] +
+                              std::cos(pitch_) * std::cos(roll_) * v[2]);
 }
 
 void DepthCrossCheck::onDepth(TimeUs t, double depth_m) {
   if (!std::isfinite(depth_m)) return;
-  if (depth_m != last_depth_) same_since_ = t;
-  last_depth_ = depth_m;
-  if (depth_m > settings_.flat_below_m && t - same_since_ >= settings_.flat_line) {
-    disagreement_ = "stuck: the same reading of " + formatRounded(depth_m, 2) + " m for " +
-                    formatRounded(toSeconds(t - same_since_), 0) + " s";
-    samples_.clear();  // the travel test starts afresh once the reading moves again
+  const TimeUs flat = flat_line_.repeatedFor(t, depth_m);
+  if (depth_m > settings_.flat_below_m && flat >= settings_.flat_line) {
+    disagreement_ = "stuck: the same reading of " + formatRounded(depth_m, 2) + " m for " + formatRounded(toSeconds(flat), 0) + " s";
+    travel_check_.clear();  // the travel test starts afresh once the reading moves again
     return;
   }
-  samples_.push_back({t, depth_m, travel_});
-  while (samples_.size() > 1 && t - samples_.front().t > settings_.window) samples_.pop_front();
-  const Sample& first = samples_.front();
-  const double travel = travel_ - first.travel, moved = depth_m - first.depth;
-  if (t - first.t < settings_.window * 9 / 10 || std::abs(travel) < settings_.least_travel_m) {
-    if (std::abs(moved) >= settings_.agreement * std::abs(travel)) disagreement_.clear();
-    return;
-  }
-  disagreement_ = std::abs(moved) < settings_.agreement * std::abs(travel)
-                      ? "stuck: moved " + formatRounded(moved, 2) + " m in " + formatRounded(toSeconds(t - first.t), 0) +
-                            " s while the DVL measured " + formatRounded(travel, 1) + " m"
-                      : "";
+  const TravelAgreement::Verdict v = travel_check_.add(t, depth_m, vertical_travel_.total());
+  if (v.agrees) disagreement_.clear();
+  else if (v.judged)
+    disagreement_ = "stuck: moved " + formatRounded(v.moved, 2) + " m in " + formatRounded(toSeconds(v.span), 0) +
+                    " s while the DVL measured " + formatRounded(v.travel, 1) + " m";
 }
 
 }  // namespace starfish

@@ -1,9 +1,8 @@
 #pragma once
-#include <cmath>
-#include <deque>
 #include <string>
 
 #include "common/time.hpp"
+#include "travel_agreement.hpp"
 
 namespace starfish {
 
@@ -24,7 +23,8 @@ class DepthCrossCheck {
     double flat_below_m = 0.5;  // at the surface a clamped reading of 0 repeats itself honestly
   };
   DepthCrossCheck() : DepthCrossCheck(Settings()) {}
-  explicit DepthCrossCheck(Settings settings) : settings_(settings) {}
+  explicit DepthCrossCheck(Settings settings)
+      : settings_(settings), travel_check_({settings.window, settings.least_travel_m, settings.agreement}) {}
   void onAttitude(double pitch_rad, double roll_rad);
   // A DVL sample: body-frame velocity (x forward, y starboard, z down) over ground or through the water.
   void onDvl(TimeUs t, const double velocity_body[3]);
@@ -33,17 +33,11 @@ class DepthCrossCheck {
   std::string disagreement() const { return disagreement_; }
 
  private:
-  struct Sample {
-    TimeUs t;
-    double depth, travel;  // travel: the DVL's vertical travel so far, down positive
-  };
   Settings settings_;
   double pitch_ = 0, roll_ = 0;
-  TimeUs last_dvl_ = -1;
-  double travel_ = 0, down_speed_ = 0;
-  std::deque<Sample> samples_;
-  double last_depth_ = std::nan("");
-  TimeUs same_since_ = -1;  // when the reading last changed
+  RateIntegral vertical_travel_;  // the DVL's, down positive
+  TravelAgreement travel_check_;
+  FlatLine flat_line_;
   std::string disagreement_;
 };
 
