@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <cmath>
+#include <random>
 
 #include <starfish/health_report_t.hpp>
 #include <starfish/leak_t.hpp>
@@ -10,6 +11,7 @@
 #include "common/request_reply.hpp"
 #include "test_support.hpp"
 #include "vehicle/components.hpp"
+#include "vehicle/health_monitor/compass_cross_check.hpp"
 #include "vehicle/health_monitor/depth_cross_check.hpp"
 #include "vehicle/health_monitor/health_monitor.hpp"
 
@@ -218,5 +220,111 @@ TEST_SUITE("test_health_monitor") {
       if (depth > 0) CHECK(check.disagreement() == "stuck: the same reading of 5.01 m for 5 s");
       else CHECK(check.disagreement().empty());
     }
+  }
+
+  // A turn at a steady rate, the IMU at 20 Hz and the compass at 10 Hz, level, the compass with
+  // `noise_deg` of noise (a fixed seed). From `stuck_at_s` its heading stays where it was, keeping a
+  // jitter (stuck in its card, not in its electronics, so the flat-line test does not see it and
+  // the turn test must). Returns the verdict after `seconds`, and the first there was.
+  struct Flight {
+    std::string verdict, first_verdict;
+  };
+  Flight fly(double start_deg, double rate_deg_s, double stuck_at_s, double seconds, double noise_deg = 0) {
+    constexpr double kDegree = 3.14159265358979323846 / 180;
+    CompassCrossCheck check;
+    std::mt19937 generator(7);
+    std::normal_distribution<double> noise(0, noise_deg * kDegree + 1e-12);
+    double stuck_heading = 0;
+    Flight flight;
+    for (int k = 0; k <= static_cast<int>(seconds * 20); ++k) {
+      const TimeUs t = k * kMicrosPerSecond / 20;
+      check.onGyro(t, 0, rate_deg_s * kDegree);
+      if (k % 2 != 0) continue;
+      const double heading = (start_deg + rate_deg_s * toSeconds(t)) * kDegree + noise(generator);
+      if (toSeconds(t) < stuck_at_s) stuck_heading = heading;
+      const double jitter = 0.1 * kDegree * (k / 2 % 3 - 1);
+      const double reading = toSeconds(t) < stuck_at_s ? heading : stuck_heading + jitter;
+      check.onCompass(t, std::fmod(reading + 720 * kDegree, 360 * kDegree), 0, 0);
+      if (flight.first_verdict.empty()) flight.first_verdict = check.disagreement();
+    }
+    flight.verdict = check.disagreement();
+    return flight;
+  }
+
+  TEST_CASE("the compass against the IMU's turn, row by row") {
+    struct Row {
+      const char* what;
+      double start_deg, rate_deg_s, stuck_at_s;
+      const char* verdict;
+    };
+    constexpr double kNever = 1e9;
+    const Row rows[] = {
+        {"straight flight, compass stuck: no turn, no verdict", 90, 0, 0, ""},
+        {"a turn too slow to judge (2 deg/s, 10 deg in 5 s), compass stuck", 90, 2, 0, ""},
+        {"a 5 deg/s turn, compass following", 90, 5, kNever, ""},
+        {"a 5 deg/s turn, compass stuck", 90, 5, 0, "stuck: heading moved 0 deg in 5 s while the IMU turned 25 deg"},
+        {"a turn to starboard through north (350 to 20 deg), compass following", 350, 5, kNever, ""},
+        {"a turn to port through north (10 to 340 deg), compass following", 10, -5, kNever, ""},
+        {"a turn to port through north, compass stuck at 0 deg", 10, -5, 2, "stuck: heading moved 0 deg in 5 s while the IMU turned 25 deg"},
+    };
+    for (const Row& row : rows) {
+      CAPTURE(row.what);
+      CHECK(fly(row.start_deg, row.rate_deg_s, row.stuck_at_s, 8).verdict == row.verdict);
+    }
+  }
+
+  TEST_CASE("a compass ten times as noisy as it should be is not taken for a stuck one") {
+    // 5 deg of noise through a 210 deg turn: single samples fall short of a quarter of the turn,
+    // never a second's worth of them in a row.
+    CHECK(fly(90, 3.5, 1e9, 60, 5).first_verdict == "");
+  }
+
+  TEST_CASE("a compass stuck as a turn begins is found within 5 s, before a flat line could be") {
+    // Straight on 45 deg until 10 s, then a 10 deg/s turn; the compass sticks at 10 s, keeping its jitter.
+    constexpr double kDegree = 3.14159265358979323846 / 180;
+    CompassCrossCheck check;
+    double first = -1;
+    for (int k = 0; k <= 20 * 20; ++k) {
+      const double t = k / 20.0;
+      check.onGyro(fromSeconds(t), 0, t >= 10 ? 10 * kDegree : 0);
+      if (k % 2 != 0) continue;
+      check.onCompass(fromSeconds(t), (45 + 0.1 * (k / 2 % 3 - 1)) * kDegree, 0, 0);
+      if (first < 0 && !check.disagreement().empty()) first = t;
+    }
+    CHECK(first >= 12.45);  // 15 deg of turn, the least that is judged, then falling short for 1 s
+    CHECK(first <= 12.5);
+  }
+
+  TEST_CASE("a heading repeated exactly for 5 s is stuck, whatever the IMU says; a noisy one is not") {
+    constexpr double kDegree = 3.14159265358979323846 / 180;
+    for (const bool stuck : {false, true}) {
+      CAPTURE(stuck);
+      CompassCrossCheck check;
+      for (int k = 0; k <= 50; ++k) {  // 10 Hz for 5 s, on a straight leg
+        const TimeUs t = k * kMicrosPerSecond / 10;
+        check.onGyro(t, 0, 0);
+        check.onCompass(t, (123 + (stuck ? 0 : 0.3 * (k % 3 - 1))) * kDegree, 0, 0);
+        if (k == 49) CHECK(check.disagreement().empty());
+      }
+      if (stuck) CHECK(check.disagreement() == "stuck: the same heading of 123 deg for 5 s");
+      else CHECK(check.disagreement().empty());
+    }
+  }
+
+  TEST_CASE("a stuck compass fails the attitude record with severity ABORT, naming the disagreement") {
+    HealthMonitor monitor({});
+    const double turning[3] = {0, 0, 5 * 3.14159265358979323846 / 180};
+    for (int k = 0; k <= 120; ++k) {  // 20 Hz for 6 s: the compass stuck at 1 rad, the IMU turning
+      const TimeUs t = k * kMicrosPerSecond / 20;
+      monitor.onImu(t, true, turning);
+      if (k % 2 == 0) monitor.onAttitude(t, true, 1 + 0.001 * (k / 2 % 3 - 1), 0, 0);
+    }
+    const auto records = monitor.records(6 * kMicrosPerSecond);
+    const auto* r = find(records, "attitude");
+    REQUIRE(r != nullptr);
+    CHECK(r->health == +health_record_t::FAILED);
+    CHECK(r->severity == +health_record_t::ABORT);
+    CHECK(r->detail == "stuck: heading moved 0 deg in 5 s while the IMU turned 25 deg");
+    CHECK(find(records, "imu")->health == +health_record_t::HEALTHY);
   }
 }

@@ -377,6 +377,18 @@ TEST_SUITE("test_scenarios") {
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);  // surfaced on the DVL's depth, not the stuck one
   }
 
+  TEST_CASE("the compass stuck as the vehicle turns: aborted within 5 s on the IMU's disagreement, and surfaced") {
+    // Default mission: the compass sticks at 2014 s, as the turn after waypoint 3 begins.
+    const Scenario s = run("stuck-compass-turn");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    const std::string reason = s.summary["abort_reason"];
+    CHECK(reason.starts_with("safety: attitude: stuck: heading moved "));
+    CHECK(reason.find(" while the IMU turned ") != std::string::npos);
+    REQUIRE(s.summary["safety_actions"].size() >= 1);
+    CHECK(s.summary["safety_actions"][0]["t"].get<double>() <= 2014 + 5.0);  // before the 5 s flat line
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
+  }
+
   TEST_CASE("pitch beyond a 10 deg limit for 3 s: aborted, the limit named") {
     const Scenario s = run("pitch-limit-abort");
     CHECK(s.summary["outcome"] == "ABORTED");

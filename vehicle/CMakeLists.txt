@@ -10,7 +10,7 @@ starfish_add_component(starfish_chart_checker vehicle/chart_checker
   chart_checker/collision_check.cpp
   LINKS Eigen3::Eigen)
 starfish_add_component(starfish_health_monitor vehicle/health_monitor
-  health_monitor/depth_cross_check.cpp health_monitor/travel_agreement.cpp
+  health_monitor/compass_cross_check.cpp health_monitor/depth_cross_check.cpp health_monitor/travel_agreement.cpp
   health_monitor/health_monitor.cpp health_monitor/health_monitor_component.cpp)
 starfish_add_component(starfish_navigator vehicle/navigator
   navigator/depth_fallback.cpp navigator/navigator.cpp navigator/navigator_component.cpp

@@ -56,9 +56,18 @@ void HealthMonitor::onDepth(TimeUs t, bool valid, double depth_m) {
   recordUsual("depth", t, valid && why.empty(), valid ? why : "no reading");
 }
 
-void HealthMonitor::onAttitude(TimeUs t, bool valid, double pitch_rad, double roll_rad) {
-  if (valid) depth_check_.onAttitude(pitch_rad, roll_rad);
-  onSensor("attitude", t, valid);
+void HealthMonitor::onAttitude(TimeUs t, bool valid, double heading_rad, double pitch_rad, double roll_rad) {
+  if (valid) {
+    depth_check_.onAttitude(pitch_rad, roll_rad);
+    compass_check_.onCompass(t, heading_rad, pitch_rad, roll_rad);
+  }
+  const std::string why = compass_check_.disagreement();
+  recordUsual("attitude", t, valid && why.empty(), valid ? why : "no reading");
+}
+
+void HealthMonitor::onImu(TimeUs t, bool valid, const double rate_rad_s[3]) {
+  if (valid) compass_check_.onGyro(t, rate_rad_s[1], rate_rad_s[2]);
+  onSensor("imu", t, valid);
 }
 
 void HealthMonitor::onDvl(TimeUs t, bool valid, const double velocity_body[3], bool velocity_valid) {

@@ -6,6 +6,7 @@
 #include <starfish/health_record_t.hpp>
 
 #include "common/time.hpp"
+#include "compass_cross_check.hpp"
 #include "depth_cross_check.hpp"
 
 namespace starfish {
@@ -34,7 +35,10 @@ class HealthMonitor {
   // The depth sensor: FAILED when not valid, and when it disagrees with the DVL's vertical travel
   // (stuck, docs/safety.md); the attitude and the DVL feed that cross-check.
   void onDepth(TimeUs t, bool valid, double depth_m);
-  void onAttitude(TimeUs t, bool valid, double pitch_rad, double roll_rad);
+  // The compass: FAILED when not valid, and when its heading disagrees with the IMU's turn
+  // (stuck, docs/safety.md); the IMU's body rates feed that cross-check.
+  void onAttitude(TimeUs t, bool valid, double heading_rad, double pitch_rad, double roll_rad);
+  void onImu(TimeUs t, bool valid, const double rate_rad_s[3]);
   void onDvl(TimeUs t, bool valid, const double velocity_body[3], bool velocity_valid);
   // Water in a section is an EMERGENCY; a dead detector demands an ABORT.
   void onLeak(const std::string& section, TimeUs t, bool valid, bool leak);
@@ -70,6 +74,7 @@ class HealthMonitor {
   Thresholds thresholds_;
   std::map<std::string, Device> devices_;
   DepthCrossCheck depth_check_;
+  CompassCrossCheck compass_check_;
   TimeUs watching_since_ = 0;
 };
 

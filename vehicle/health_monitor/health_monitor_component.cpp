@@ -40,8 +40,8 @@ class HealthMonitorComponent final : public C2Component {
     subscribe(channel::kDepth, [this](const depth_t& m) { monitor_.onDepth(m.utime, m.valid, m.depth_m); });
     subscribe(channel::kAltimeter, [this](const altimeter_t& m) { monitor_.onSensor("altimeter", m.utime, m.valid); });
     subscribe(channel::kAttitude,
-              [this](const attitude_t& m) { monitor_.onAttitude(m.utime, m.valid, m.pitch_rad, m.roll_rad); });
-    subscribe(channel::kImu, [this](const imu_t& m) { monitor_.onSensor("imu", m.utime, m.valid); });
+              [this](const attitude_t& m) { monitor_.onAttitude(m.utime, m.valid, m.heading_rad, m.pitch_rad, m.roll_rad); });
+    subscribe(channel::kImu, [this](const imu_t& m) { monitor_.onImu(m.utime, m.valid, m.rate_rad_s); });
     subscribe(channel::kDvl, [this](const dvl_t& m) {
       // Over ground when bottom-locked, else through the water: no current moves the hull vertically.
       monitor_.onDvl(m.utime, m.valid, m.bottom_lock ? m.velocity_m_s : m.water_velocity_m_s, m.bottom_lock || m.water_track);
