@@ -6,6 +6,7 @@
 #include <starfish/health_report_t.hpp>
 #include <starfish/leak_t.hpp>
 #include <starfish/depth_t.hpp>
+#include <starfish/payload_state_t.hpp>
 
 #include "common/component_registry.hpp"
 #include "common/request_reply.hpp"
@@ -326,5 +327,33 @@ TEST_SUITE("test_health_monitor") {
     CHECK(r->severity == +health_record_t::ABORT);
     CHECK(r->detail == "stuck: heading moved 0 deg in 5 s while the IMU turned 25 deg");
     CHECK(find(records, "imu")->health == +health_record_t::HEALTHY);
+  }
+
+  TEST_CASE("a payload's record is its Scientist's report, INFO whatever it says, NO_DATA once silent") {
+    HealthMonitor monitor({}, {"SIDESONARSCAN"});
+    monitor.watchFrom(0);
+    const auto before = monitor.records(4 * kMicrosPerSecond);
+    const auto* expected = find(before, "payload.SIDESONARSCAN");
+    REQUIRE(expected != nullptr);
+    CHECK(expected->health == +health_record_t::NO_DATA);
+    CHECK(expected->severity == +health_record_t::INFO);
+    monitor.onPayload("SIDESONARSCAN", 5 * kMicrosPerSecond, payload_state_t::HEALTHY, "");
+    CHECK(find(monitor.records(5 * kMicrosPerSecond), "payload.SIDESONARSCAN")->health == +health_record_t::HEALTHY);
+    monitor.onPayload("SIDESONARSCAN", 6 * kMicrosPerSecond, payload_state_t::DEGRADED, "at 2 m altitude");
+    CHECK(find(monitor.records(6 * kMicrosPerSecond), "payload.SIDESONARSCAN")->health == +health_record_t::DEGRADED);
+    monitor.onPayload("SIDESONARSCAN", 7 * kMicrosPerSecond, payload_state_t::FAILED, "no ping for 2 s");
+    const auto after_failure = monitor.records(7 * kMicrosPerSecond);
+    const auto* failed = find(after_failure, "payload.SIDESONARSCAN");
+    CHECK(failed->health == +health_record_t::FAILED);
+    CHECK(failed->severity == +health_record_t::INFO);  // never a reason for the Safety_Officer to abort
+    CHECK(failed->detail == "no ping for 2 s");
+    const auto later = monitor.records(11 * kMicrosPerSecond);
+    const auto* silent = find(later, "payload.SIDESONARSCAN");
+    CHECK(silent->health == +health_record_t::NO_DATA);
+    CHECK(silent->severity == +health_record_t::INFO);
+    monitor.onPayload("SIDESONARSCAN", 12 * kMicrosPerSecond, 7, "");  // not a payload_state_t health
+    const auto garbled = monitor.records(12 * kMicrosPerSecond);
+    CHECK(find(garbled, "payload.SIDESONARSCAN")->health == +health_record_t::FAILED);
+    CHECK(find(garbled, "payload.SIDESONARSCAN")->detail == "unknown health 7");
   }
 }

@@ -7,6 +7,7 @@
 #include <cstdio>
 #include <lcm/lcm-cpp.hpp>
 #include <map>
+#include <set>
 #include <nlohmann/json.hpp>
 #include <starfish/ground_truth_t.hpp>
 
@@ -489,6 +490,24 @@ TEST_SUITE("test_scenarios") {
     }
     CHECK(switched_on);
     CHECK(switched_off);
+  }
+
+  TEST_CASE("the side scan failing mid-leg: the Captain's rule 14 aborts, the mission still needing it; no safety action") {
+    // The SIDESONARSCAN's pings stop at 150 s, between the two targets.
+    const Scenario s = run("side-scan-dropout");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    CHECK(s.summary["abort_reason"] == "payload SIDESONARSCAN failed: Side_Scan_Scientist reports FAILED: no ping for 2 s");
+    CHECK(s.summary["abort_mode"] == "immediate");
+    CHECK(s.summary["safety_actions"].empty());  // the Health_Monitor's payload record is INFO
+    double aborted_at = -1;
+    for (const auto& e : s.summary["events"])
+      if (e["event"].get<std::string>().starts_with("mission aborted (immediate): payload SIDESONARSCAN failed")) aborted_at = e["t"];
+    CHECK(aborted_at > 150);
+    CHECK(aborted_at <= 150 + 3.0);  // the Scientist's 2 s ping timeout, then the Chief_Scientist and the Captain
+    std::set<int> found;
+    for (const auto& d : s.summary["targets_detected"]) found.insert(d["target"].get<int>());
+    CHECK(found == std::set<int>{0});  // the one passed before the dropout
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
   }
 
   TEST_CASE("a payload mission on a vehicle without that payload is refused before the start") {

@@ -9,10 +9,12 @@ namespace {
 constexpr double kSilentPeriods = 2.5;
 }  // namespace
 
-HealthMonitor::HealthMonitor(Thresholds thresholds) : thresholds_(thresholds) {
+HealthMonitor::HealthMonitor(Thresholds thresholds, const std::vector<std::string>& payloads) : thresholds_(thresholds) {
   for (const char* device : {"depth", "attitude", "imu", "battery", "fls", "thruster", "rudder", "elevator"})
     expect(device, health_record_t::ABORT);
   for (const char* device : {"altimeter", "dvl", "gps"}) expect(device, health_record_t::INFO);
+  // Thesis 3.5.5: "all the devices in the AUV including the optional payload section".
+  for (const std::string& payload : payloads) expect("payload." + payload, health_record_t::INFO);
 }
 
 void HealthMonitor::expect(const std::string& device, std::int8_t severity) {
@@ -68,6 +70,14 @@ void HealthMonitor::onAttitude(TimeUs t, bool valid, double heading_rad, double 
 void HealthMonitor::onImu(TimeUs t, bool valid, const double rate_rad_s[3]) {
   if (valid) compass_check_.onGyro(t, rate_rad_s[1], rate_rad_s[2]);
   onSensor("imu", t, valid);
+}
+
+void HealthMonitor::onPayload(const std::string& device, TimeUs t, std::int8_t health, const std::string& detail) {
+  const std::string name = "payload." + device;
+  if (health == health_record_t::HEALTHY) record(name, t, health, health_record_t::INFO, "ok");
+  else if (health == health_record_t::DEGRADED || health == health_record_t::FAILED)
+    record(name, t, health, health_record_t::INFO, detail);
+  else record(name, t, health_record_t::FAILED, health_record_t::INFO, "unknown health " + std::to_string(health));
 }
 
 void HealthMonitor::onDvl(TimeUs t, bool valid, const double velocity_body[3], bool velocity_valid) {

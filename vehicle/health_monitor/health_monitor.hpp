@@ -28,7 +28,9 @@ class HealthMonitor {
 
   // Expects the STARFISH devices: navigation and safety sensors and the actuators demand an
   // ABORT when unhealthy; the altimeter, DVL and GPS are INFO (navigation copes without them).
-  explicit HealthMonitor(Thresholds thresholds);
+  // And each payload that has a Scientist, as "payload.NAME", INFO: the Chief_Scientist and the
+  // Captain decide what a payload's failure means for the mission (docs/payloads.md).
+  explicit HealthMonitor(Thresholds thresholds, const std::vector<std::string>& payloads = {});
 
   // A sensor's own validity flag: healthy when valid, FAILED with "no reading" when not.
   void onSensor(const std::string& device, TimeUs t, bool valid);
@@ -46,6 +48,8 @@ class HealthMonitor {
   void onTemperature(const std::string& section, TimeUs t, bool valid, double celsius);
   // Below the minimum charge is DEGRADED (ABORT); an unreadable gauge is FAILED.
   void onBattery(TimeUs t, bool valid, double remaining_fraction);
+  // A payload's health as its Scientist reports it (payload_state_t's HEALTHY, DEGRADED, FAILED).
+  void onPayload(const std::string& device, TimeUs t, std::int8_t health, const std::string& detail);
   // An actuator fails once its feedback has disagreed with its command for the grace time.
   void onActuator(const std::string& device, TimeUs t, bool valid, double commanded, double measured);
 

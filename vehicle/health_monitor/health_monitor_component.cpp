@@ -10,10 +10,11 @@ namespace {
 class HealthMonitorComponent final : public C2Component {
  public:
   HealthMonitorComponent(const std::string& name, ComponentContext& context, HealthMonitor::Thresholds thresholds,
-                         TimeUs publish_period)
+                         std::vector<std::string> payloads, TimeUs publish_period)
       : C2Component(name, context),
         thresholds_(thresholds),
-        monitor_(thresholds),
+        payloads_(std::move(payloads)),
+        monitor_(thresholds, payloads_),
         responder_(name, context, &declarations()),
         publish_period_(publish_period) {
     subscribeSensors();
@@ -31,7 +32,7 @@ class HealthMonitorComponent final : public C2Component {
   void suspended(TimeUs now) override { publishIfDue(now); }
   // RESET forgets every device's history: each is NO_DATA until it reports again.
   void clear() override {
-    monitor_ = HealthMonitor(thresholds_);
+    monitor_ = HealthMonitor(thresholds_, payloads_);
     next_publish_ = 0;
   }
 
@@ -54,6 +55,9 @@ class HealthMonitorComponent final : public C2Component {
     subscribe(channel::kActuators, [this](const actuator_status_t& m) {
       monitor_.onActuator(m.device, m.utime, m.valid, m.commanded, m.measured);
     });
+    // A payload's health is its Scientist's report (the Chief_Scientist reads the same, docs/payloads.md).
+    subscribe(channel::kPayloadState,
+              [this](const payload_state_t& m) { monitor_.onPayload(m.device, m.utime, m.health, m.detail); });
     subscribe(channel::kBattery, [this](const battery_t& m) { monitor_.onBattery(m.utime, m.valid, m.remaining_fraction); });
   }
 
@@ -72,6 +76,7 @@ class HealthMonitorComponent final : public C2Component {
   }
 
   HealthMonitor::Thresholds thresholds_;
+  std::vector<std::string> payloads_;  // those with a Scientist to report on them
   HealthMonitor monitor_;
   Responder responder_;
   TimeUs publish_period_;
@@ -90,7 +95,11 @@ std::unique_ptr<C2Component> makeHealthMonitorComponent(const std::string& name,
   t.maximum_temperature_c = config.limits.maximum_temperature_c;
   t.minimum_battery_fraction = config.limits.minimum_battery_fraction;
   const double period_s = settings.real({"publish_period_s", "s", 1, 0.05, 60, "how often HEALTH is published"});
-  return std::make_unique<HealthMonitorComponent>(name, context, t, fromSeconds(period_s));
+  // The Advanced Navigation payload has no Scientist: its DVL is the "dvl" record.
+  std::vector<std::string> payloads;
+  for (const PayloadConfig& p : config.payloads)
+    if (!p.scientist.empty()) payloads.push_back(p.name);
+  return std::make_unique<HealthMonitorComponent>(name, context, t, std::move(payloads), fromSeconds(period_s));
 }
 
 }  // namespace starfish
