@@ -6,6 +6,7 @@
 #include <starfish/health_record_t.hpp>
 
 #include "common/time.hpp"
+#include "compass_cross_check.hpp"
 #include "depth_cross_check.hpp"
 
 namespace starfish {
@@ -27,14 +28,19 @@ class HealthMonitor {
 
   // Expects the STARFISH devices: navigation and safety sensors and the actuators demand an
   // ABORT when unhealthy; the altimeter, DVL and GPS are INFO (navigation copes without them).
-  explicit HealthMonitor(Thresholds thresholds);
+  // And each payload that has a Scientist, as "payload.NAME", INFO: the Chief_Scientist and the
+  // Captain decide what a payload's failure means for the mission (docs/payloads.md).
+  explicit HealthMonitor(Thresholds thresholds, const std::vector<std::string>& payloads = {});
 
   // A sensor's own validity flag: healthy when valid, FAILED with "no reading" when not.
   void onSensor(const std::string& device, TimeUs t, bool valid);
   // The depth sensor: FAILED when not valid, and when it disagrees with the DVL's vertical travel
   // (stuck, docs/safety.md); the attitude and the DVL feed that cross-check.
   void onDepth(TimeUs t, bool valid, double depth_m);
-  void onAttitude(TimeUs t, bool valid, double pitch_rad, double roll_rad);
+  // The compass: FAILED when not valid, and when its heading disagrees with the IMU's turn
+  // (stuck, docs/safety.md); the IMU's body rates feed that cross-check.
+  void onAttitude(TimeUs t, bool valid, double heading_rad, double pitch_rad, double roll_rad);
+  void onImu(TimeUs t, bool valid, const double rate_rad_s[3]);
   void onDvl(TimeUs t, bool valid, const double velocity_body[3], bool velocity_valid);
   // Water in a section is an EMERGENCY; a dead detector demands an ABORT.
   void onLeak(const std::string& section, TimeUs t, bool valid, bool leak);
@@ -42,6 +48,8 @@ class HealthMonitor {
   void onTemperature(const std::string& section, TimeUs t, bool valid, double celsius);
   // Below the minimum charge is DEGRADED (ABORT); an unreadable gauge is FAILED.
   void onBattery(TimeUs t, bool valid, double remaining_fraction);
+  // A payload's health as its Scientist reports it (payload_state_t's HEALTHY, DEGRADED, FAILED).
+  void onPayload(const std::string& device, TimeUs t, std::int8_t health, const std::string& detail);
   // An actuator fails once its feedback has disagreed with its command for the grace time.
   void onActuator(const std::string& device, TimeUs t, bool valid, double commanded, double measured);
 
@@ -70,6 +78,7 @@ class HealthMonitor {
   Thresholds thresholds_;
   std::map<std::string, Device> devices_;
   DepthCrossCheck depth_check_;
+  CompassCrossCheck compass_check_;
   TimeUs watching_since_ = 0;
 };
 
