@@ -189,23 +189,31 @@ TEST_SUITE("test_chief_scientist") {
   }
 }
 
+namespace {
+// A Captain on a vehicle carrying `payloads`, with the survey mission STARTed and its plan in.
+Captain surveyPlanned(std::set<std::string> payloads) {
+  Captain::Settings settings;
+  settings.payloads = std::move(payloads);
+  Captain captain(settings, {"Task_Planner", "Path_Executor"});
+  for (const char* n : {"Task_Planner", "Path_Executor"}) captain.onStatus(n, State::Standby);
+  operator_command_t start{};
+  start.command = operator_command_t::START;
+  start.message_id = 1;
+  start.mission = 1;
+  captain.onOperator(start, 0);
+  captain.tick(0);
+  captain.onTasks(surveyTasks());
+  plan_status_t ok{};
+  ok.mission = 1;
+  ok.ok = true;
+  captain.onPlan(ok, 0);
+  return captain;
+}
+}  // namespace
+
 TEST_SUITE("test_captain") {
   TEST_CASE("rule 3a: a plan whose leg needs a payload the vehicle does not carry is refused before the start") {
-    Captain::Settings settings;
-    settings.payloads = {"ADVANCED_NAVIGATION"};
-    Captain captain(settings, {"Task_Planner", "Path_Executor"});
-    for (const char* n : {"Task_Planner", "Path_Executor"}) captain.onStatus(n, State::Standby);
-    operator_command_t start{};
-    start.command = operator_command_t::START;
-    start.message_id = 1;
-    start.mission = 1;
-    captain.onOperator(start, 0);
-    captain.tick(0);
-    captain.onTasks(surveyTasks());
-    plan_status_t ok{};
-    ok.mission = 1;
-    ok.ok = true;
-    captain.onPlan(ok, 0);
+    Captain captain = surveyPlanned({"ADVANCED_NAVIGATION"});
     const auto orders = captain.tick(0);
     const std::string reason = "START refused: leg 1 needs payload SIDESONARSCAN, which this vehicle does not carry";
     CHECK(captain.missionState().mode == +mission_state_t::FAULT);
@@ -224,21 +232,7 @@ TEST_SUITE("test_captain") {
 
   TEST_CASE("rule 14: a payload the mission still needs fails: abort; one it no longer needs: go on") {
     auto running = [] {
-      Captain::Settings settings;
-      settings.payloads = {"SIDESONARSCAN"};
-      Captain captain(settings, {"Task_Planner", "Path_Executor"});
-      for (const char* n : {"Task_Planner", "Path_Executor"}) captain.onStatus(n, State::Standby);
-      operator_command_t start{};
-      start.command = operator_command_t::START;
-      start.message_id = 1;
-      start.mission = 1;
-      captain.onOperator(start, 0);
-      captain.tick(0);
-      captain.onTasks(surveyTasks());
-      plan_status_t ok{};
-      ok.mission = 1;
-      ok.ok = true;
-      captain.onPlan(ok, 0);
+      Captain captain = surveyPlanned({"SIDESONARSCAN"});
       captain.tick(0);
       return captain;
     };

@@ -2,17 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <sstream>
+#include "common/numbers.hpp"
 
 namespace starfish {
 namespace {
-
-std::string seconds(double s) {
-  std::ostringstream text;
-  text << std::round(s * 10) / 10 << " s";
-  return text.str();
-}
-
+std::string seconds(double s) { return formatRounded(s, 1) + " s"; }
 }  // namespace
 
 ChiefScientist::ChiefScientist(Settings settings, std::vector<Payload> payloads) : settings_(settings) {

@@ -1,18 +1,14 @@
 #include "side_scan_scientist.hpp"
 
 #include <cmath>
-#include <sstream>
 
+#include "common/numbers.hpp"
 #include "target_locator.hpp"
 
 namespace starfish {
 namespace {
 
-std::string metres(double m) {
-  std::ostringstream text;
-  text << std::round(m * 10) / 10 << " m";
-  return text.str();
-}
+std::string metres(double m) { return formatRounded(m, 1) + " m"; }
 
 }  // namespace
 
