@@ -239,6 +239,40 @@ TEST_SUITE("test_captain") {
     CHECK(f.captain.missionState().reason == "Path_Executor restarted mid-mission");
   }
 
+  TEST_CASE("rule 9a: MODIFY_PATH goes to the Task_Planner only while a mission runs; its answer is an event, a refusal changes nothing") {
+    Fixture idle;
+    operator_command_t modify = command(operator_command_t::MODIFY_PATH, 7);
+    modify.first_index = 1;
+    modify.waypoint_count = 1;
+    modify.x_m = {10};
+    modify.y_m = {20};
+    modify.z_m = {-5};
+    idle.captain.onOperator(modify, 0);
+    auto orders = idle.captain.tick(0);
+    CHECK(orders.path_modifications.empty());
+    REQUIRE(orders.events.size() == 1);
+    CHECK(orders.events[0] == "MODIFY_PATH refused: mission 0 is IDLE");
+
+    Fixture f;
+    f.startAndPlan();
+    f.captain.onOperator(modify, kMicrosPerSecond);
+    orders = f.captain.tick(kMicrosPerSecond);
+    REQUIRE(orders.path_modifications.size() == 1);
+    CHECK(orders.path_modifications[0].mission == 1);  // the running mission's, whatever the frame said
+    CHECK(orders.path_modifications[0].first_index == 1);
+    plan_status_t refused{};
+    refused.mission = 1;
+    refused.replan = true;
+    refused.command_id = 7;
+    refused.reason = "target is in the forbidden zone 'reserve'";
+    f.captain.onPlan(refused, 2 * kMicrosPerSecond);
+    orders = f.captain.tick(2 * kMicrosPerSecond);
+    CHECK(f.captain.missionState().mode == +mission_state_t::RUNNING);  // a refused MODIFY_PATH aborts nothing
+    CHECK(orders.mission.empty());
+    REQUIRE(orders.events.size() == 1);
+    CHECK(orders.events[0] == "MODIFY_PATH refused: target is in the forbidden zone 'reserve'");
+  }
+
   TEST_CASE("after an operator STOP, a new START restarts the stopped components and then starts") {
     Fixture f;
     f.startAndPlan();
