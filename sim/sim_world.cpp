@@ -113,6 +113,7 @@ void SimWorld::stepPower(double dt) {
   propulsion_w_ = alive ? body_.thrustPowerW() / settings_.propulsive_efficiency : 0.0;
   power_w_ = alive ? settings_.hotel.total() + propulsion_w_ : 0.0;
   battery_wh_ = std::max(0.0, battery_wh_ - power_w_ * drain_factor_ * dt / 3600.0);
+  if (battery_wh_ <= 0) beacon_.arm(now_);  // a flat battery leaves the vehicle as dark as a power cut
   const double target = kWaterTemperatureC + kHeatingCPerW * power_w_;
   temperature_c_ += (target - temperature_c_) * dt / kThermalTimeConstantS;
 }

@@ -273,6 +273,27 @@ TEST_SUITE("test_captain") {
     CHECK(orders.events[0] == "MODIFY_PATH refused: target is in the forbidden zone 'reserve'");
   }
 
+  TEST_CASE("rule 8b: a safety ABORT while an abort transits to the start makes it immediate") {
+    Fixture f;
+    f.captain.onPosition(0, 0);  // the start position, for the abort to go back to
+    f.startAndPlan();
+    f.captain.onOperator(command(operator_command_t::ABORT_TO_START, 5), kMicrosPerSecond);
+    f.captain.tick(kMicrosPerSecond);
+    REQUIRE(f.captain.missionState().abort_mode == +mission_state_t::ABORT_START);
+    safety_action_t battery{};
+    battery.action = safety_action_t::ABORT;
+    battery.reason = "battery: 9% left";
+    f.captain.onSafety(battery);
+    const auto orders = f.captain.tick(2 * kMicrosPerSecond);
+    REQUIRE(orders.mission.size() == 1);
+    CHECK(orders.mission[0].command == +mission_command_t::ABORT);
+    CHECK(orders.mission[0].abort_mode == +mission_state_t::ABORT_IMMEDIATE);
+    CHECK(f.captain.missionState().abort_mode == +mission_state_t::ABORT_IMMEDIATE);
+    CHECK(f.captain.missionState().reason == "safety: battery: 9% left");
+    f.captain.onSafety(battery);  // already immediate: nothing more
+    CHECK(f.captain.tick(3 * kMicrosPerSecond).mission.empty());
+  }
+
   TEST_CASE("after an operator STOP, a new START restarts the stopped components and then starts") {
     Fixture f;
     f.startAndPlan();

@@ -293,8 +293,8 @@ TEST_SUITE("test_navigation") {
     CHECK(fly(20) == doctest::Approx(12).epsilon(1e-3));
     v.altitude = std::nan("");  // no echo: the last seabed holds
     CHECK(fly(5) == doctest::Approx(12).epsilon(1e-3));
-    v.altitude = 74;  // 80 m of water: the leg's MaximumDepth
-    CHECK(fly(30) == 30);
+    v.altitude = 74;  // 80 m of water: the leg's MaximumDepth less the 1 m depth-keeping margin
+    CHECK(fly(30) == 29);
     CHECK(executor.takeNotes().empty());
 
     v.altitude = 10;  // 16 m of water under a depth leg at 15 m: MinimumAltitude 1 m plus the 0.8 m margin

@@ -4,6 +4,8 @@
 
 #include <cmath>
 
+#include <starfish/mission_state_t.hpp>
+
 #include "vehicle/safety_officer/safety_officer.hpp"
 
 using namespace starfish;
@@ -147,6 +149,44 @@ TEST_SUITE("test_safety_officer") {
     actions = m.take();
     REQUIRE(actions.size() == 1);
     CHECK(actions[0].reason == "position x=50 y=50 outside the mission's OperatingArea");
+  }
+
+  TEST_CASE("an ABORT cause still standing when a mission starts is demanded again; an emergency is not") {
+    SafetyOfficer o = officer();
+    o.onMissionMode(mission_state_t::IDLE);
+    o.onHealth(oneRecord("battery", health_record_t::FAILED, health_record_t::ABORT), 0);
+    REQUIRE(o.take().size() == 1);  // before any mission: the Captain lets it pass
+    o.onHealth(oneRecord("battery", health_record_t::FAILED, health_record_t::ABORT), kSecond);
+    CHECK(o.take().empty());  // once per cause
+    o.onMissionMode(mission_state_t::RUNNING);
+    o.onMissionMode(mission_state_t::STATION_KEEPING);
+    o.onMissionMode(mission_state_t::RUNNING);  // not a new mission: nothing re-armed twice
+    o.onHealth(oneRecord("battery", health_record_t::FAILED, health_record_t::ABORT), 2 * kSecond);
+    auto again = o.take();
+    REQUIRE(again.size() == 1);
+    CHECK(again[0].action == +safety_action_t::ABORT);
+    o.onHealth(oneRecord("battery", health_record_t::FAILED, health_record_t::ABORT), 3 * kSecond);
+    CHECK(o.take().empty());
+  }
+
+  TEST_CASE("a battery about to go flat is an emergency: below 3 % the ballast goes while there is power") {
+    SafetyOfficer o = officer();
+    battery_t battery{};
+    battery.valid = true;
+    battery.remaining_fraction = 0.031;
+    o.onBattery(battery, 0);
+    CHECK(o.take().empty());
+    battery.remaining_fraction = 0.029;
+    o.onBattery(battery, kSecond);
+    const auto actions = o.take();
+    REQUIRE(actions.size() == 1);
+    CHECK(actions[0].action == +safety_action_t::EMERGENCY);
+    CHECK(actions[0].reason == "battery 2.9% left, below the critical 3%: the ballast goes while there is power to release it");
+    battery.valid = false;
+    battery.remaining_fraction = 0;
+    SafetyOfficer unread = officer();
+    unread.onBattery(battery, 0);
+    CHECK(unread.take().empty());  // an unreadable gauge is the Health_Monitor's record, not a flat battery
   }
 
   TEST_CASE("the Health_Monitor watched: silent 2 s, restart it; still silent 10 s later, abort; records reset it") {

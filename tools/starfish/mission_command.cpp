@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "common/numbers.hpp"
 #include "common/mission_script.hpp"
 #include "common/vehicle_config.hpp"
 
@@ -95,6 +96,19 @@ void checkPayloads(const Mission& mission, const VehicleConfig& vehicle, const s
                       (carried.empty() ? "no payload" : carried) + ")");
 }
 
+// Every depth leg must keep the depth-keeping margin from the vehicle's own maximum depth too (a
+// leg's MaximumDepth may be looser than the vehicle's <limits>).
+void checkVehicleDepth(const Mission& mission, const VehicleConfig& vehicle, const std::string& file, Diagnostics& out) {
+  const double deepest = vehicle.limits.maximum_depth_m - kDepthKeepingMarginM;
+  for (std::size_t leg = 0; leg < mission.legs.size(); ++leg)
+    if (!mission.legs[leg].altitude_m && -mission.legs[leg].z > deepest)
+      out.error(file, mission.legs[leg].line,
+                "mission " + std::to_string(mission.number) + " leg " + std::to_string(leg) + ": depth " +
+                    formatNumber(-mission.legs[leg].z) + " m is within the " + formatNumber(kDepthKeepingMarginM) +
+                    " m depth-keeping margin of the maximum depth " + formatNumber(vehicle.limits.maximum_depth_m) +
+                    " m of the vehicle of " + vehicle.file);
+}
+
 int runMissionCheck(const MissionCheckOptions& options) {
   Diagnostics diagnostics;
   auto script = loadMissionScript(options.file, diagnostics);
@@ -109,7 +123,10 @@ int runMissionCheck(const MissionCheckOptions& options) {
   }
   if (!options.config.empty() && !diagnostics.hasErrors())
     if (auto vehicle = loadVehicleConfig(options.config, diagnostics))
-      for (const Mission* m : selected) checkPayloads(*m, *vehicle, options.file, diagnostics);
+      for (const Mission* m : selected) {
+        checkPayloads(*m, *vehicle, options.file, diagnostics);
+        checkVehicleDepth(*m, *vehicle, options.file, diagnostics);
+      }
   for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
   if (diagnostics.hasErrors()) return kExitBadInput;
   if (options.json) {

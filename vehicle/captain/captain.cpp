@@ -183,7 +183,20 @@ void Captain::onSafety(const safety_action_t& action) {
       orders_.events.push_back("EMERGENCY (Safety_Officer): " + action.reason);
     return;
   }
-  if (missionActive()) abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_SAFETY, "safety: " + action.reason);
+  if (missionActive()) {
+    abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_SAFETY, "safety: " + action.reason);
+  } else if (state_.mode == mission_state_t::ABORTING && state_.abort_mode != mission_state_t::ABORT_IMMEDIATE) {
+    // IF a safety ABORT comes while an abort transits THEN surface where the vehicle is (rule 8b).
+    mission_command_t m{};
+    m.command = mission_command_t::ABORT;
+    m.abort_mode = mission_state_t::ABORT_IMMEDIATE;
+    m.reason = "safety: " + action.reason;
+    orders_.mission.push_back(m);
+    state_.abort_mode = mission_state_t::ABORT_IMMEDIATE;
+    state_.cause = mission_state_t::CAUSE_SAFETY;
+    state_.reason = m.reason;
+    orders_.events.push_back("abort changed to immediate: " + m.reason);
+  }
 }
 
 // IF a PAYLOAD_ON task names a device that is not among the vehicle's payload sections THEN

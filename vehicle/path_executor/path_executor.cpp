@@ -7,6 +7,7 @@
 #include <numbers>
 #include <utility>
 
+#include "common/mission_script.hpp"
 #include "common/numbers.hpp"
 
 namespace starfish {
@@ -111,13 +112,15 @@ std::optional<int> PathExecutor::takeReachedWaypoint() {
 
 // The depth to hold now. An altitude leg holds its altitude over the measured seabed (the path's
 // chart-derived depth until the altimeter has had an echo); every leg is then kept MinimumAltitude
-// plus the dive margin above it, and within the surface and MaximumDepth.
+// plus the dive margin above it, and within the surface and MaximumDepth less the depth-keeping
+// margin (an altitude leg over deep water would otherwise sit on the Safety_Officer's limit).
 double PathExecutor::depthSetpoint(const LegTask& leg) {
   const std::optional<double> seabed = seabed_.depth();
   double depth = depthOf(path_, waypoint_);
   if (seabed && leg.altitude > 0) depth = *seabed - leg.altitude;
   if (seabed) depth = floored(depth, *seabed, leg);
-  return std::clamp(depth, 0.0, std::min(leg.maximum_depth, settings_.maximum_depth_m));
+  const double deepest = std::min(leg.maximum_depth, settings_.maximum_depth_m) - kDepthKeepingMarginM;
+  return std::clamp(depth, 0.0, std::max(deepest, 0.0));
 }
 
 // The altitude floor: the chart the planner used is coarser than the relief, and the depth

@@ -105,7 +105,12 @@ class PathExecutorComponent final : public C2Component {
     std::optional<Eigen::Vector2d> target;
     if (m.abort_mode != mission_state_t::ABORT_IMMEDIATE && m.abort_mode != mission_state_t::ABORT_NONE)
       target = Eigen::Vector2d(m.target_x_m, m.target_y_m);
-    if (apply(Event::Abort, m.reason)) executor_.beginAbort(target);
+    if (state() == State::Abort) {  // an abort in progress changed (e.g. to immediate by the Safety_Officer)
+      executor_.beginAbort(target);
+      event("abort changed: " + m.reason);
+    } else if (apply(Event::Abort, m.reason)) {
+      executor_.beginAbort(target);
+    }
   }
   // A replan of the mission being flown replaces the path in flight; anything else waits for START.
   void onPath(const mission_path_t& m) {

@@ -5,6 +5,8 @@
 #include <numbers>
 #include <utility>
 
+#include <starfish/mission_state_t.hpp>
+
 #include "common/numbers.hpp"
 
 namespace starfish {
@@ -49,6 +51,23 @@ void SafetyOfficer::watchHealthMonitor(const std::string& health_monitor, TimeUs
     act("no health records", safety_action_t::ABORT,
         "no health records from " + health_monitor + " for " + formatRounded(toSeconds(silent), 0) + " s, restart included",
         now);
+}
+
+void SafetyOfficer::onBattery(const battery_t& battery, TimeUs now) {
+  if (battery.valid && std::isfinite(battery.remaining_fraction) && battery.remaining_fraction < limits_.critical_battery_fraction)
+    act("battery flat", safety_action_t::EMERGENCY,
+        "battery " + formatRounded(battery.remaining_fraction * 100, 1) + "% left, below the critical " +
+            formatNumber(limits_.critical_battery_fraction * 100) + "%: the ballast goes while there is power to release it",
+        now);
+}
+
+void SafetyOfficer::onMissionMode(std::int8_t mode) {
+  const bool started = mode == mission_state_t::RUNNING && mission_mode_ != mission_state_t::RUNNING &&
+                       mission_mode_ != mission_state_t::STATION_KEEPING;
+  mission_mode_ = mode;
+  if (!started) return;
+  for (const std::string& cause : aborts_) acted_.erase(cause);
+  aborts_.clear();
 }
 
 void SafetyOfficer::onLeak(const leak_t& leak, TimeUs now) {
@@ -97,6 +116,7 @@ void SafetyOfficer::act(const std::string& cause, std::int8_t action, const std:
                         const std::string& component) {
   if (emergency_ || acted_[cause]) return;
   acted_[cause] = true;
+  if (action == safety_action_t::ABORT) aborts_.insert(cause);
   emergency_ = action == safety_action_t::EMERGENCY;
   safety_action_t a{};
   a.utime = now;

@@ -1,9 +1,11 @@
 #pragma once
 #include <map>
+#include <set>
 #include <string>
 #include <vector>
 
 #include <starfish/health_report_t.hpp>
+#include <starfish/battery_t.hpp>
 #include <starfish/leak_t.hpp>
 #include <starfish/mission_tasks_t.hpp>
 #include <starfish/nav_state_t.hpp>
@@ -22,6 +24,8 @@ struct SafetyLimits {
   double minimum_altitude_m = 1;
   double maximum_pitch_rad = 0.7;
   double maximum_roll_rad = 0.61;
+  // Below this the battery is about to leave the vehicle dark: drop the ballast while it can.
+  double critical_battery_fraction = 0.03;
   // The operating area: the mission's OperatingArea while one runs, else the known chart's extent;
   // empty: anywhere.
   std::vector<Point2> operating_area;
@@ -54,6 +58,11 @@ class SafetyOfficer {
   void watchHealthMonitor(const std::string& health_monitor, TimeUs now);
   // A wet leak detector is an emergency the moment it is read (it does not wait for the Health_Monitor).
   void onLeak(const leak_t& leak, TimeUs now);
+  // The battery about to go flat is an emergency: without power nothing brings the vehicle up.
+  void onBattery(const battery_t& battery, TimeUs now);
+  // The Captain's mission mode: when a mission starts, every ABORT cause that still stands is
+  // demanded again (the Captain acts on an ABORT only while a mission runs).
+  void onMissionMode(std::int8_t mode);
   // The operator's EMERGENCY: the same action as for a leak.
   void onOperatorEmergency(TimeUs now) { act("operator", safety_action_t::EMERGENCY, "operator EMERGENCY", now); }
   // Algorithm 1, lines 11-15: depth, altitude, pitch and roll against the limits, and the
@@ -74,6 +83,8 @@ class SafetyOfficer {
   SafetyDebounce debounce_;
   std::map<std::string, TimeUs> over_since_;  // per cause: when its threshold was first crossed
   std::map<std::string, bool> acted_;         // per cause: already reported
+  std::set<std::string> aborts_;              // the causes reported as ABORT
+  std::int8_t mission_mode_ = -1;
   bool emergency_ = false;
   TimeUs last_records_ = -1;  // the last GET health answered; -1 = none yet
   std::vector<safety_action_t> actions_;

@@ -28,6 +28,8 @@ class SafetyOfficerComponent final : public C2Component {
     subscribe(channel::kLeak, [this](const leak_t& m) { officer_.onLeak(m, now()); });
     subscribe(channel::kNavState, [this](const nav_state_t& m) { officer_.onNav(m, now()); });
     subscribe(channel::kMissionTasks, [this](const mission_tasks_t& m) { officer_.onMission(m); });
+    subscribe(channel::kMissionState, [this](const mission_state_t& m) { officer_.onMissionMode(m.mode); });
+    subscribe(channel::kBattery, [this](const battery_t& m) { officer_.onBattery(m, now()); });
     subscribe(channel::kOperatorCommand, [this](const operator_command_t& m) {
       if (m.command == operator_command_t::EMERGENCY) officer_.onOperatorEmergency(now());
     });
@@ -106,6 +108,8 @@ std::unique_ptr<C2Component> makeSafetyOfficerComponent(const std::string& name,
   const std::shared_ptr<const Chart> chart = knownChart(settings);
   limits.operating_area = {{chart->originX(), chart->originY()}, {chart->maxX(), chart->originY()},
                            {chart->maxX(), chart->maxY()}, {chart->originX(), chart->maxY()}};
+  limits.critical_battery_fraction = settings.real({"critical_battery_fraction", "", limits.critical_battery_fraction, 0, 0.5,
+                                                    "below this battery fraction: EMERGENCY, while the ballast can still be released"});
   limits.runaway_margin_m = settings.real({"runaway_margin_m", "m", limits.runaway_margin_m, 0.5, 50,
                                            "this much deeper than MaximumDepth is a runaway dive: EMERGENCY"});
   SafetyDebounce debounce;

@@ -4,6 +4,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/numbers.hpp"
 #include "theta_star.hpp"
 
 namespace starfish {
@@ -103,7 +104,7 @@ std::string TaskPlanner::whyBlocked(Point2 p, const PlanningGrid::Constraints& k
 double TaskPlanner::chartZ(Point2 p, double altitude_m, double maximum_depth_m) const {
   const double depth = chart_->depthAt(p.x, p.y) - altitude_m;
   if (!std::isfinite(depth)) return 0;
-  return -std::clamp(depth, 0.0, std::min(maximum_depth_m, limits_.maximum_depth_m));
+  return -std::clamp(depth, 0.0, std::max(std::min(maximum_depth_m, limits_.maximum_depth_m) - kDepthKeepingMarginM, 0.0));
 }
 
 const PlanningGrid& TaskPlanner::gridFor(const PlanningGrid::Constraints& k) {
@@ -142,8 +143,9 @@ TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, 
                               " y=" + std::to_string(static_cast<long>(leg.y)) + ")";
     // An altitude leg may run anywhere from the surface down: only its MinimumAltitude limits it.
     const double depth = leg.altitude_m ? 0.0 : std::max(-leg.z, -from_z);
-    if (depth > limits_.maximum_depth_m) {
-      result.reason = where + ": depth " + std::to_string(depth) + " m exceeds the vehicle's maximum depth";
+    if (depth > limits_.maximum_depth_m - kDepthKeepingMarginM) {
+      result.reason = where + ": depth " + formatNumber(depth) + " m is within the " + formatNumber(kDepthKeepingMarginM) +
+                      " m depth-keeping margin of the vehicle's maximum depth " + formatNumber(limits_.maximum_depth_m) + " m";
       return result;
     }
     PlanningGrid::Constraints constraints{depth, std::max(leg.parameters.minimum_altitude_m, limits_.minimum_altitude_m),
