@@ -15,13 +15,13 @@ using tinyxml2::XMLElement;
 
 void readLimits(const XMLElement& element, VehicleLimits& limits, const std::string& file, Diagnostics& out) {
   XmlElementReader reader(element, file, out);
-  auto read = [&](const char* name, double& field) {
-    if (auto v = reader.number(name, false)) {
-      if (*v < 0) reader.error(std::string("attribute '") + name + "' must be non-negative");
-      else field = *v;
+  for (const LimitField& f : limitFields())
+    if (auto v = reader.number(f.name, false)) {
+      if (*v < f.minimum || *v > f.maximum)
+        reader.error(std::string("attribute '") + f.name + "' must be from " + formatNumber(f.minimum) + " to " +
+                     formatNumber(f.maximum));
+      else limits.*f.field = *v;
     }
-  };
-  for (const LimitField& f : limitFields()) read(f.name, limits.*f.field);
   reader.warnUnknownAttributes();
 }
 
@@ -126,15 +126,15 @@ void checkScientists(const VehicleConfig& config, Diagnostics& out) {
 
 std::span<const LimitField> limitFields() {
   static constexpr LimitField kFields[] = {
-      {"maximum_depth_m", &VehicleLimits::maximum_depth_m},
-      {"minimum_altitude_m", &VehicleLimits::minimum_altitude_m},
-      {"maximum_pitch_deg", &VehicleLimits::maximum_pitch_deg},
-      {"maximum_roll_deg", &VehicleLimits::maximum_roll_deg},
-      {"maximum_speed_m_s", &VehicleLimits::maximum_speed_m_s},
-      {"maximum_turn_rate_deg_s", &VehicleLimits::maximum_turn_rate_deg_s},
-      {"maximum_fin_deg", &VehicleLimits::maximum_fin_deg},
-      {"maximum_temperature_c", &VehicleLimits::maximum_temperature_c},
-      {"minimum_battery_fraction", &VehicleLimits::minimum_battery_fraction},
+      {"maximum_depth_m", &VehicleLimits::maximum_depth_m, 1, 11000},
+      {"minimum_altitude_m", &VehicleLimits::minimum_altitude_m, 0, 1000},
+      {"maximum_pitch_deg", &VehicleLimits::maximum_pitch_deg, 1, 90},
+      {"maximum_roll_deg", &VehicleLimits::maximum_roll_deg, 1, 180},
+      {"maximum_speed_m_s", &VehicleLimits::maximum_speed_m_s, 0.1, 20},
+      {"maximum_turn_rate_deg_s", &VehicleLimits::maximum_turn_rate_deg_s, 0.1, 180},
+      {"maximum_fin_deg", &VehicleLimits::maximum_fin_deg, 1, 60},
+      {"maximum_temperature_c", &VehicleLimits::maximum_temperature_c, 0, 150},
+      {"minimum_battery_fraction", &VehicleLimits::minimum_battery_fraction, 0, 1},
   };
   return kFields;
 }

@@ -28,6 +28,7 @@ struct VehicleLimits {
 struct LimitField {
   const char* name;
   double VehicleLimits::*field;
+  double minimum, maximum;  // the physical range a limit can have
 };
 std::span<const LimitField> limitFields();
 

@@ -145,6 +145,10 @@ std::optional<Fault> parseFault(const std::string& text, std::string& error) {
     error = "fault '" + text + "': " + kind + " names a component, e.g. " + kind + ":Captain@100";
     return std::nullopt;
   }
+  if ((f.kind == Fault::Kind::Kill || f.kind == Fault::Kind::Hang) && (comma != std::string::npos || f.duration > 0)) {
+    error = "fault '" + text + "': " + kind + " takes no FACTOR or DURATION";
+    return std::nullopt;
+  }
   if (f.kind == Fault::Kind::Leak && f.target.empty()) f.target = "c3";
   if (f.kind == Fault::Kind::Leak && f.target != "nose" && f.target != "c3" && f.target != "tail" && f.target != "payload") {
     error = "fault '" + text + "': leak section must be nose, c3, tail or payload";

@@ -308,7 +308,9 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
       return std::ranges::find(c->componentNames(), f.target) != c->componentNames().end();
     });
     if ((f.kind == sim::Fault::Kind::Kill || f.kind == sim::Fault::Kind::Hang) && !known) {
-      errors.error(options.config_file, 0, "fault '" + f.text + "': no component '" + f.target + "' in the configuration");
+      errors.error("--fault", 0, "fault '" + f.text + "': " +
+                                     (f.target == "Simulator" ? std::string("the Simulator is the world, not a component of the vehicle")
+                                                              : "no component '" + f.target + "' in the vehicle configuration"));
       return std::nullopt;
     }
   }

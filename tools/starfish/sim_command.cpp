@@ -31,9 +31,15 @@ std::optional<std::pair<std::string, double>> parseLimit(const std::string& text
     error = "limit '" + text + "': expected NAME=VALUE with NAME one of " + names;
     return std::nullopt;
   }
-  const auto value = equals == std::string::npos ? std::nullopt : parseReal(text.substr(equals + 1));
-  if (!value || *value < 0) {
-    error = "limit '" + text + "': the value must be a non-negative number";
+  if (equals == std::string::npos) {
+    error = "limit '" + text + "': expected NAME=VALUE";
+    return std::nullopt;
+  }
+  const LimitField& field = *std::ranges::find_if(limitFields(), [&](const LimitField& f) { return name == f.name; });
+  const auto value = parseReal(text.substr(equals + 1));
+  if (!value || *value < field.minimum || *value > field.maximum) {
+    error = "limit '" + text + "': " + name + " must be a number from " + formatNumber(field.minimum) + " to " +
+            formatNumber(field.maximum);
     return std::nullopt;
   }
   return std::pair{name, *value};
@@ -112,7 +118,9 @@ nlohmann::json trackJson(const sim::TrackScorer& track) {
 nlohmann::json safetyActions(const sim::MissionEvaluator& e) {
   nlohmann::json list = nlohmann::json::array();
   for (const auto& a : e.safetyActions())
-    list.push_back({{"t", a.t}, {"action", a.action == safety_action_t::EMERGENCY ? "EMERGENCY" : "ABORT"}, {"reason", a.reason}});
+    list.push_back({{"t", a.t},
+                    {"action", a.action == safety_action_t::EMERGENCY ? "EMERGENCY" : a.action == safety_action_t::RESTART ? "RESTART" : "ABORT"},
+                    {"reason", a.reason}});
   return list;
 }
 
