@@ -74,6 +74,9 @@ std::optional<MissionParameters> readParameters(const XMLElement& element, const
     } else if (!polygon) {
       reader.error("attribute 'OperatingArea' " + error);
       ok = false;
+    } else if (const std::string defect = polygonDefect(*polygon); !defect.empty()) {
+      reader.error("attribute 'OperatingArea' " + defect);
+      ok = false;
     } else {
       *operating_area = std::move(*polygon);
     }

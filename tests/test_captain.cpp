@@ -294,6 +294,18 @@ TEST_SUITE("test_captain") {
     CHECK(f.captain.tick(3 * kMicrosPerSecond).mission.empty());
   }
 
+  TEST_CASE("rule 1b: a vehicle without a Safety_Officer starts no mission") {
+    Captain::Settings settings;
+    settings.has_safety_officer = false;
+    Captain captain(settings, {"Task_Planner"});
+    captain.onStatus("Task_Planner", State::Standby);
+    captain.onOperator(command(operator_command_t::START, 1, 1), 0);
+    const auto orders = captain.tick(0);
+    CHECK_FALSE(ordered(orders, "Task_Planner", Event::Start));
+    CHECK(captain.missionState().mode == +mission_state_t::FAULT);
+    CHECK(captain.missionState().reason == "START refused: this vehicle has no Safety_Officer");
+  }
+
   TEST_CASE("after an operator STOP, a new START restarts the stopped components and then starts") {
     Fixture f;
     f.startAndPlan();

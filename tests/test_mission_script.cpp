@@ -241,6 +241,9 @@ TEST_SUITE("test_mission_script") {
           "m.xml:4: leg at x=10 y=20 is outside the mission's OperatingArea");
     CHECK(firstError(wrap(leg, params + R"(0,0 100,0"/>)")).str() ==
           "m.xml:3: <parameters>: attribute 'OperatingArea' needs at least 3 vertices");
+    CHECK(firstError(wrap(leg, params + R"(-50,-10 500,10 500,-10 -50,10"/>)")).str() ==
+          "m.xml:3: <parameters>: attribute 'OperatingArea' has crossing edges (1 and 3)");
+    CHECK(firstError(wrap(leg, params + R"(0,0 0,0 0,0"/>)")).str() == "m.xml:3: <parameters>: attribute 'OperatingArea' encloses no area");
     CHECK(firstError(wrap(leg, params + R"(0,0 100,x 5,5"/>)")).str() ==
           "m.xml:3: <parameters>: attribute 'OperatingArea' bad vertex '100,x' (expected X,Y)");
     CHECK(firstError(wrap(R"(<leg type="STEER" x="1" y="2" z="-3"><parameter OperatingArea="0,0 1,0 1,1"/></leg>)")).str() ==

@@ -177,11 +177,12 @@ TEST_SUITE("test_wiring") {
             "mission") {
     const std::string text =
         "<vehicle><container name=\"c\" rate_hz=\"10\"><component type=\"Captain\"/></container>"
-        "<container name=\"m\" rate_hz=\"10\"><component type=\"Task_Planner\"/></container></vehicle>";
+        "<container name=\"m\" rate_hz=\"10\"><component type=\"Task_Planner\"/></container>"
+        "<container name=\"s\" rate_hz=\"10\"><component type=\"Safety_Officer\"/></container></vehicle>";
     Diagnostics d;
     InMemoryBus bus;
     auto containers = test::buildVehicle(text, bus, d);
-    REQUIRE(containers.size() == 2);
+    REQUIRE(containers.size() == 3);
     Container& captain = *containers[0];  // only the Captain ticks: the Task_Planner is played by hand
     test::Capture<component_command_t> orders(bus, "C2_COMMAND_TASK_PLANNER");
     test::Capture<mission_state_t> state(bus, "MISSION_STATE");
@@ -189,6 +190,8 @@ TEST_SUITE("test_wiring") {
     ready.name = "Task_Planner";
     ready.state = static_cast<std::int8_t>(State::Standby);
     bus.send("C2_STATUS_TASK_PLANNER", ready);
+    ready.name = "Safety_Officer";  // not ticked either: present, as the Captain asks (rule 1b)
+    bus.send("C2_STATUS_SAFETY_OFFICER", ready);
     operator_command_t start{};
     start.command = operator_command_t::START;
     start.mission = 3;

@@ -12,4 +12,7 @@
     <component type="Navigator"/>
     <component type="Path_Executor" navigation="path" lookahead_m="20"/>
   </container>
+  <container name="safety" rate_hz="10">
+    <component type="Safety_Officer"/>
+  </container>
 </vehicle>

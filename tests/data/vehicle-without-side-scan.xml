@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!-- A STARFISH with the Advanced Navigation payload (its DVL) and no side-scan section: a mission
      whose leg names SIDESONARSCAN is refused before the start (docs/payloads.md). Only the
-     components a mission needs to start and fly. -->
+     components a mission needs to start and fly (a Safety_Officer among them). -->
 <vehicle name="STARFISH">
   <payload name="ADVANCED_NAVIGATION" type="advanced_navigation"/>
   <container name="supervisory" rate_hz="5">
@@ -14,5 +14,8 @@
   <container name="pilot" rate_hz="10">
     <component type="Navigator"/>
     <component type="Path_Executor" navigation="path" lookahead_m="20"/>
+  </container>
+  <container name="safety" rate_hz="10">
+    <component type="Safety_Officer"/>
   </container>
 </vehicle>

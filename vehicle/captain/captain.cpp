@@ -71,7 +71,11 @@ void Captain::onOperator(const operator_command_t& command, TimeUs now) {
   const auto abort_by_operator = [this](std::int8_t mode) { abort(mode, mission_state_t::CAUSE_OPERATOR, "operator ABORT"); };
   switch (command.command) {
     case operator_command_t::START:
-      if (pending_start_ || !allows(MissionEvent::Start)) {
+      if (!settings_.has_safety_officer) {
+        // IF the vehicle has no Safety_Officer THEN refuse every START: nothing would protect it (rule 1b).
+        orders_.events.push_back("START refused: this vehicle has no Safety_Officer");
+        transition(MissionEvent::StartRefused, mission_state_t::CAUSE_START_REFUSED, "START refused: this vehicle has no Safety_Officer");
+      } else if (pending_start_ || !allows(MissionEvent::Start)) {
         orders_.events.push_back("START refused: mission " + std::to_string(state_.mission) + " is " +
                                  std::string(missionModeName(state_.mode)));
       } else {

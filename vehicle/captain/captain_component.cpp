@@ -1,5 +1,7 @@
 #include "captain_component.hpp"
 
+#include <algorithm>
+
 #include "captain.hpp"
 
 namespace starfish {
@@ -86,6 +88,9 @@ std::unique_ptr<C2Component> makeCaptainComponent(const std::string& name, Compo
   s.restart_wait_s = settings.real({"restart_wait_s", "s", s.restart_wait_s, 1, 600,
                                     "a restarted component still silent this long: its next failure"});
   for (const PayloadConfig& payload : config.payloads) s.payloads.insert(payload.name);
+  s.has_safety_officer = std::ranges::any_of(config.containers, [](const ContainerConfig& c) {
+    return std::ranges::any_of(c.components, [](const ComponentConfig& k) { return k.type == "Safety_Officer"; });
+  });
   std::vector<std::string> supervised;
   for (const auto& container : config.containers)
     for (const auto& component : container.components)
