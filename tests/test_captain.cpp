@@ -306,6 +306,32 @@ TEST_SUITE("test_captain") {
     CHECK(captain.missionState().reason == "START refused: this vehicle has no Safety_Officer");
   }
 
+  TEST_CASE("rule 0: a fresh Captain takes over the mission the Path_Executor is flying; one idle vehicle it leaves alone") {
+    Fixture f;
+    mission_tasks_t tasks{};
+    tasks.mission = 2;
+    tasks.timeout_s = 600;
+    tasks.tasks = {mission_task_t{}};
+    tasks.task_count = 1;
+    f.captain.onTasks(tasks);
+    leg_progress_t progress{};
+    progress.leg = 1;
+    f.captain.onProgress(progress);
+    f.captain.onStatus("Path_Executor", State::Standby);
+    f.captain.tick(0);
+    CHECK(f.captain.missionState().mode == +mission_state_t::IDLE);  // tasks of a finished mission: not flying
+    f.captain.onStatus("Path_Executor", State::Run);
+    const auto orders = f.captain.tick(kMicrosPerSecond);
+    CHECK(f.captain.missionState().mode == +mission_state_t::RUNNING);
+    CHECK(f.captain.missionState().mission == 2);
+    REQUIRE(orders.events.size() == 1);
+    CHECK(orders.events[0] == "mission 2 adopted: the Path_Executor was flying it when this Captain started");
+    CHECK(orders.commands.empty());  // nothing restarted, nothing re-planned
+    f.captain.tick(602 * kMicrosPerSecond);
+    CHECK(f.captain.missionState().mode == +mission_state_t::ABORTING);  // its time-out holds again
+    CHECK(f.captain.missionState().reason == "mission time-out");
+  }
+
   TEST_CASE("after an operator STOP, a new START restarts the stopped components and then starts") {
     Fixture f;
     f.startAndPlan();

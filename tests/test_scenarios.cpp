@@ -394,6 +394,15 @@ TEST_SUITE("test_scenarios") {
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
   }
 
+  TEST_CASE("the altimeter lost on an altitude leg: aborted within 5 s of the altitude going, surfaced") {
+    const Scenario s = run("altimeter-lost");
+    CHECK(s.summary["outcome"] == "ABORTED");
+    CHECK(s.summary["abort_reason"] == "safety: no altitude for 5 s on altitude leg 0");
+    REQUIRE(s.summary["safety_actions"].size() >= 1);
+    CHECK(s.summary["safety_actions"][0]["t"].get<double>() <= 200 + 2 + 5 + 0.5);  // 2 s stale, then 5 s
+    CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
+  }
+
   TEST_CASE("a battery draining fast: the Safety_Officer has the mission aborted before it is empty") {
     const Scenario s = run("low-battery-abort");
     CHECK(s.summary["outcome"] == "ABORTED");

@@ -312,6 +312,21 @@ void Captain::failed(const std::string& name, const std::string& why, bool reset
     mission_holders_restarted_.insert(name);
 }
 
+// IF this Captain has started no mission and the Path_Executor is flying one (a Captain restarted
+// in a new process under `starfish launch`) THEN take that mission over: its tasks are latched on
+// MISSION_TASKS; its time-out counts from now, and an abort to the start surfaces where it is (rule 0).
+void Captain::adoptRunningMission(TimeUs now) {
+  if (state_.mode != mission_state_t::IDLE || state_.mission != 0 || pending_start_ || !tasks_ || !progress_) return;
+  const auto executor = states_.find(settings_.path_executor);
+  if (executor == states_.end() || executor->second != State::Run) return;
+  state_.mission = tasks_->mission;
+  mission_started_ = now;
+  const std::string reason = "mission " + std::to_string(state_.mission) + " adopted: the " + settings_.path_executor +
+                             " was flying it when this Captain started";
+  transition(MissionEvent::Start, mission_state_t::CAUSE_NONE, reason);
+  orders_.events.push_back(reason);
+}
+
 void Captain::restartStopped() {
   for (const auto& name : supervised_) {
     auto it = states_.find(name);
@@ -340,6 +355,7 @@ Captain::Orders Captain::tick(TimeUs now) {
       pending_start_.reset();
     }
   }
+  adoptRunningMission(now);
   superviseFailures(now);
   superviseHeartbeats(now);
   // IF the Task_Planner or the Path_Executor was restarted mid-mission THEN abort: the mission's

@@ -76,6 +76,7 @@ class Captain {
   std::optional<std::pair<double, double>> abortTarget(std::int8_t mode) const;
   void superviseFailures(TimeUs now);
   void superviseHeartbeats(TimeUs now);
+  void adoptRunningMission(TimeUs now);
   // One failure of `name` counted in the window: the first is answered with RESET where it can
   // be heard, else RESTART; the second with RESTART; the third aborts the mission.
   void failed(const std::string& name, const std::string& why, bool resettable, TimeUs now);

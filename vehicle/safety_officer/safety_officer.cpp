@@ -13,7 +13,9 @@ namespace starfish {
 
 void SafetyOfficer::onMission(const mission_tasks_t& tasks) {
   limits_ = vehicle_;
+  altitude_legs_.clear();
   for (const mission_task_t& t : tasks.tasks) {
+    if (t.altitude_m > 0) altitude_legs_.insert(t.leg);
     if (t.maximum_depth_m > 0) limits_.maximum_depth_m = std::min(limits_.maximum_depth_m, t.maximum_depth_m);
     limits_.minimum_altitude_m = std::max(limits_.minimum_altitude_m, t.minimum_altitude_m);
   }
@@ -84,6 +86,10 @@ void SafetyOfficer::onNav(const nav_state_t& nav, TimeUs now) {
            "runaway dive: " + formatRounded(depth, 1) + " m, beyond MaximumDepth plus " +
                formatNumber(limits_.runaway_margin_m) + " m");
   }
+  // An altitude leg flown without an altitude has lost what keeps it off the seabed.
+  breach("no altitude", altitude_legs_.contains(leg_) && mission_mode_ == mission_state_t::RUNNING && !std::isfinite(nav.altitude_m),
+         now, debounce_.blind_altitude, safety_action_t::ABORT,
+         "no altitude for " + formatRounded(toSeconds(debounce_.blind_altitude), 0) + " s on altitude leg " + std::to_string(leg_));
   if (std::isfinite(nav.altitude_m))
     breach("MinimumAltitude", nav.altitude_m < limits_.minimum_altitude_m, now, debounce_.altitude, safety_action_t::ABORT,
            "altitude " + formatRounded(nav.altitude_m, 1) + " m below MinimumAltitude " +

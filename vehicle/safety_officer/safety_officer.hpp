@@ -39,6 +39,7 @@ struct SafetyDebounce {
   TimeUs altitude = 2 * kMicrosPerSecond;
   TimeUs attitude = 3 * kMicrosPerSecond;
   TimeUs area = 5 * kMicrosPerSecond;
+  TimeUs blind_altitude = 5 * kMicrosPerSecond;  // no altitude this long on an altitude leg: ABORT
   TimeUs health_silence = 2 * kMicrosPerSecond;   // no health records this long: restart the Health_Monitor
   TimeUs health_restart = 10 * kMicrosPerSecond;  // still none this long after: ABORT
 };
@@ -60,6 +61,8 @@ class SafetyOfficer {
   void onLeak(const leak_t& leak, TimeUs now);
   // The battery about to go flat is an emergency: without power nothing brings the vehicle up.
   void onBattery(const battery_t& battery, TimeUs now);
+  // The leg being flown (LEG_PROGRESS): an altitude leg needs the altimeter.
+  void onLeg(int leg) { leg_ = leg; }
   // The Captain's mission mode: when a mission starts, every ABORT cause that still stands is
   // demanded again (the Captain acts on an ABORT only while a mission runs).
   void onMissionMode(std::int8_t mode);
@@ -85,6 +88,8 @@ class SafetyOfficer {
   std::map<std::string, bool> acted_;         // per cause: already reported
   std::set<std::string> aborts_;              // the causes reported as ABORT
   std::int8_t mission_mode_ = -1;
+  std::set<int> altitude_legs_;  // the mission's legs that hold an altitude over the seabed
+  int leg_ = -1;
   bool emergency_ = false;
   TimeUs last_records_ = -1;  // the last GET health answered; -1 = none yet
   std::vector<safety_action_t> actions_;

@@ -30,6 +30,7 @@ class SafetyOfficerComponent final : public C2Component {
     subscribe(channel::kMissionTasks, [this](const mission_tasks_t& m) { officer_.onMission(m); });
     subscribe(channel::kMissionState, [this](const mission_state_t& m) { officer_.onMissionMode(m.mode); });
     subscribe(channel::kBattery, [this](const battery_t& m) { officer_.onBattery(m, now()); });
+    subscribe(channel::kLegProgress, [this](const leg_progress_t& m) { officer_.onLeg(m.leg); });
     subscribe(channel::kOperatorCommand, [this](const operator_command_t& m) {
       if (m.command == operator_command_t::EMERGENCY) officer_.onOperatorEmergency(now());
     });
@@ -121,6 +122,7 @@ std::unique_ptr<C2Component> makeSafetyOfficerComponent(const std::string& name,
   debounce.altitude = seconds("altitude_debounce_s", debounce.altitude, "below MinimumAltitude this long: ABORT");
   debounce.attitude = seconds("attitude_debounce_s", debounce.attitude, "pitch or roll beyond its limit this long: ABORT");
   debounce.area = seconds("area_debounce_s", debounce.area, "outside the operating area this long: ABORT");
+  debounce.blind_altitude = seconds("blind_altitude_debounce_s", debounce.blind_altitude, "no altitude this long on an altitude leg: ABORT");
   const std::string health_monitor =
       settings.text({"health_monitor", "Health_Monitor", "the component asked for health records (GET health)"});
   return std::make_unique<SafetyOfficerComponent>(name, context, limits, debounce, health_monitor);
