@@ -169,6 +169,22 @@ TEST_SUITE("test_safety_officer") {
     CHECK(o.take().empty());
   }
 
+  TEST_CASE("a runaway: still descending fast for 3 s with the elevator hard nose up is an emergency; a dive nose down is not") {
+    const auto dive = [](double elevator, double seconds) {
+      SafetyOfficer o = officer();
+      o.onElevatorCommand(elevator);
+      for (TimeUs t = 0; t <= fromSeconds(seconds); t += 100'000) o.onNav(at(10 + 0.5 * toSeconds(t)), t);  // 0.5 m/s down
+      return o.take();
+    };
+    CHECK(dive(-0.4, 10).empty());  // an ordinary dive: nose down
+    CHECK(dive(0.4, 3.5).empty());  // nose up while the descent rate is still being learnt and the debounce runs
+    const auto runaway = dive(0.4, 6);
+    REQUIRE(runaway.size() == 1);
+    CHECK(runaway[0].action == +safety_action_t::EMERGENCY);
+    CHECK(runaway[0].reason.starts_with("runaway dive: descending 0.4"));  // the rate low-passed over about a second
+    CHECK(runaway[0].reason.ends_with(" m/s with the elevator hard nose up"));
+  }
+
   TEST_CASE("a battery about to go flat is an emergency: below 3 % the ballast goes while there is power") {
     SafetyOfficer o = officer();
     battery_t battery{};

@@ -85,6 +85,16 @@ void SafetyOfficer::onNav(const nav_state_t& nav, TimeUs now) {
     breach("runaway depth", depth > runaway, now, debounce_.runaway, safety_action_t::EMERGENCY,
            "runaway dive: " + formatRounded(depth, 1) + " m, beyond MaximumDepth plus " +
                formatNumber(limits_.runaway_margin_m) + " m");
+    if (last_depth_at_ >= 0 && now > last_depth_at_) {
+      const double dt = toSeconds(now - last_depth_at_);
+      descent_m_s_ += std::min(1.0, dt) * ((depth - last_depth_) / dt - descent_m_s_);
+    }
+    last_depth_ = depth;
+    last_depth_at_ = now;
+    // Thesis 3.3.3: still diving fast although the elevator is hard nose up: the hull no longer answers.
+    breach("runaway descent", descent_m_s_ > limits_.runaway_descent_m_s && elevator_command_ >= limits_.hard_nose_up_rad, now,
+           debounce_.runaway_descent, safety_action_t::EMERGENCY,
+           "runaway dive: descending " + formatRounded(descent_m_s_, 2) + " m/s with the elevator hard nose up");
   }
   // An altitude leg flown without an altitude has lost what keeps it off the seabed.
   breach("no altitude", altitude_legs_.contains(leg_) && mission_mode_ == mission_state_t::RUNNING && !std::isfinite(nav.altitude_m),

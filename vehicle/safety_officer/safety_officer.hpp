@@ -1,4 +1,5 @@
 #pragma once
+#include <cmath>
 #include <map>
 #include <set>
 #include <string>
@@ -21,6 +22,8 @@ namespace starfish {
 struct SafetyLimits {
   double maximum_depth_m = 50;
   double runaway_margin_m = 3;     // this much deeper than MaximumDepth is a runaway: EMERGENCY
+  double runaway_descent_m_s = 0.3;   // still descending this fast ...
+  double hard_nose_up_rad = 0.38;     // ... with the elevator commanded this far nose up: a runaway
   double minimum_altitude_m = 1;
   double maximum_pitch_rad = 0.7;
   double maximum_roll_rad = 0.61;
@@ -36,6 +39,7 @@ struct SafetyLimits {
 struct SafetyDebounce {
   TimeUs depth = kMicrosPerSecond;
   TimeUs runaway = kMicrosPerSecond / 2;
+  TimeUs runaway_descent = 3 * kMicrosPerSecond;
   TimeUs altitude = 2 * kMicrosPerSecond;
   TimeUs attitude = 3 * kMicrosPerSecond;
   TimeUs area = 5 * kMicrosPerSecond;
@@ -61,6 +65,8 @@ class SafetyOfficer {
   void onLeak(const leak_t& leak, TimeUs now);
   // The battery about to go flat is an emergency: without power nothing brings the vehicle up.
   void onBattery(const battery_t& battery, TimeUs now);
+  // The elevator the controllers command (FIN_CMD), radians, nose up positive.
+  void onElevatorCommand(double elevator_rad) { elevator_command_ = elevator_rad; }
   // The leg being flown (LEG_PROGRESS): an altitude leg needs the altimeter.
   void onLeg(int leg) { leg_ = leg; }
   // The Captain's mission mode: when a mission starts, every ABORT cause that still stands is
@@ -88,7 +94,11 @@ class SafetyOfficer {
   std::map<std::string, bool> acted_;         // per cause: already reported
   std::set<std::string> aborts_;              // the causes reported as ABORT
   std::int8_t mission_mode_ = -1;
-  std::set<int> altitude_legs_;  // the mission's legs that hold an altitude over the seabed
+  std::set<int> altitude_legs_;
+  double elevator_command_ = 0;
+  double last_depth_ = std::nan("");
+  TimeUs last_depth_at_ = -1;
+  double descent_m_s_ = 0;  // the depth's rate, low-passed over about a second  // the mission's legs that hold an altitude over the seabed
   int leg_ = -1;
   bool emergency_ = false;
   TimeUs last_records_ = -1;  // the last GET health answered; -1 = none yet

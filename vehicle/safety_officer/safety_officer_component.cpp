@@ -1,5 +1,6 @@
 #include "safety_officer_component.hpp"
 
+#include <cmath>
 #include <numbers>
 
 #include "common/chart_setting.hpp"
@@ -31,6 +32,9 @@ class SafetyOfficerComponent final : public C2Component {
     subscribe(channel::kMissionState, [this](const mission_state_t& m) { officer_.onMissionMode(m.mode); });
     subscribe(channel::kBattery, [this](const battery_t& m) { officer_.onBattery(m, now()); });
     subscribe(channel::kLegProgress, [this](const leg_progress_t& m) { officer_.onLeg(m.leg); });
+    subscribe(channel::kFinCmd, [this](const fin_cmd_t& m) {
+      if (m.authority == fin_cmd_t::AUTHORITY_CONTROLLER && std::isfinite(m.elevator_rad)) officer_.onElevatorCommand(m.elevator_rad);
+    });
     subscribe(channel::kOperatorCommand, [this](const operator_command_t& m) {
       if (m.command == operator_command_t::EMERGENCY) officer_.onOperatorEmergency(now());
     });
@@ -111,6 +115,9 @@ std::unique_ptr<C2Component> makeSafetyOfficerComponent(const std::string& name,
                            {chart->maxX(), chart->maxY()}, {chart->originX(), chart->maxY()}};
   limits.critical_battery_fraction = settings.real({"critical_battery_fraction", "", limits.critical_battery_fraction, 0, 0.5,
                                                     "below this battery fraction: EMERGENCY, while the ballast can still be released"});
+  limits.hard_nose_up_rad = 0.9 * config.limits.maximum_fin_deg * kDegree;
+  limits.runaway_descent_m_s = settings.real({"runaway_descent_m_s", "m/s", limits.runaway_descent_m_s, 0.05, 5,
+                                              "still descending this fast with the elevator hard nose up: EMERGENCY"});
   limits.runaway_margin_m = settings.real({"runaway_margin_m", "m", limits.runaway_margin_m, 0.5, 50,
                                            "this much deeper than MaximumDepth is a runaway dive: EMERGENCY"});
   SafetyDebounce debounce;
@@ -119,6 +126,8 @@ std::unique_ptr<C2Component> makeSafetyOfficerComponent(const std::string& name,
   };
   debounce.depth = seconds("depth_debounce_s", debounce.depth, "MaximumDepth crossed this long: ABORT");
   debounce.runaway = seconds("runaway_debounce_s", debounce.runaway, "the runaway depth crossed this long: EMERGENCY");
+  debounce.runaway_descent = seconds("runaway_descent_debounce_s", debounce.runaway_descent,
+                                     "descending fast with the elevator hard nose up this long: EMERGENCY");
   debounce.altitude = seconds("altitude_debounce_s", debounce.altitude, "below MinimumAltitude this long: ABORT");
   debounce.attitude = seconds("attitude_debounce_s", debounce.attitude, "pitch or roll beyond its limit this long: ABORT");
   debounce.area = seconds("area_debounce_s", debounce.area, "outside the operating area this long: ABORT");
