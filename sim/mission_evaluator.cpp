@@ -16,6 +16,10 @@ void MissionEvaluator::onState(const mission_state_t& state) {
 
 void MissionEvaluator::onPath(const mission_path_t& path) {
   if (path.count == 0) return;
+  // A replanned or modified path takes over from the waypoints already reached, which the
+  // Path_Executor keeps counting; a new mission counts from none.
+  if (path_ && path.revision != path_->revision)
+    reached_before_path_ = path.mission == path_->mission && progress_ ? progress_->waypoints_reached : 0;
   path_ = path;
   // Without a truth yet the vehicle is taken to start at waypoint 0.
   const Eigen::Vector2d start = last_ ? Eigen::Vector2d(last_->position_m[0], last_->position_m[1])
@@ -41,8 +45,7 @@ void MissionEvaluator::onProgress(const leg_progress_t& p) {
   const double t = toSeconds(p.utime);
   const bool keeping = p.behaviour == leg_progress_t::STATIONKEEPING;
   const bool was_keeping = progress_ && progress_->behaviour == leg_progress_t::STATIONKEEPING;
-  if (keeping && (!was_keeping || episodes_.empty() || episodes_.back().waypoint != p.waypoint))
-    episodes_.push_back({p.waypoint, t, t});
+  if (keeping && (!was_keeping || episodes_.empty() || episodes_.back().leg != p.leg)) episodes_.push_back({p.leg, t, t});
   if (keeping) episodes_.back().end_s = t;
   // Waypoints are reached in order, so this path's first waypoints_reached ones are behind it.
   for (int w = 0; w < p.waypoints_reached; ++w)
@@ -106,12 +109,13 @@ void MissionEvaluator::onTruth(const ground_truth_t& truth) {
   }
   track_.onNotSteering();
   last_heading_.reset();
-  if (progress_->behaviour == leg_progress_t::STATIONKEEPING && !episodes_.empty()) {
+  if (progress_->behaviour == leg_progress_t::STATIONKEEPING && !episodes_.empty() &&
+      progress_->path_revision == path_->revision && progress_->waypoint >= 0 && progress_->waypoint < path_->count) {
     Episode& e = episodes_.back();
-    const auto w = static_cast<std::size_t>(e.waypoint);
+    const auto w = static_cast<std::size_t>(progress_->waypoint);  // the point kept, on the path flown now
     const double r = std::hypot(truth.position_m[0] - path_->x_m[w], truth.position_m[1] - path_->y_m[w]);
     ++e.samples;
-    e.inside += r <= radiusOfLeg(path_->leg[w]);
+    e.inside += r <= radiusOfLeg(e.leg);
     e.depth_error_max = std::max(e.depth_error_max, std::abs(truth.position_m[2] - path_->z_m[w]));
   }
 }

@@ -56,7 +56,8 @@ class MissionEvaluator {
   void onSafety(const safety_action_t& action) { safety_.push_back({toSeconds(action.utime), action.action, action.reason}); }
 
   double distance() const { return distance_; }
-  int waypointsTotal() const { return path_ ? path_->count : 0; }
+  // Those reached before the last path change and those of the path flown since.
+  int waypointsTotal() const { return path_ ? reached_before_path_ + path_->count : 0; }
   int waypointsReached() const { return static_cast<int>(reached_.size()); }
   // Cross-track error, turn overshoot and bearing oscillation against the segment being flown.
   const TrackScorer& track() const { return track_; }
@@ -92,7 +93,7 @@ class MissionEvaluator {
 
  private:
   struct Episode {
-    int waypoint;
+    int leg;  // a keep is one per mission leg, whatever path revision carries it
     double start_s = 0, end_s = 0;
     int samples = 0, inside = 0;
     double depth_error_max = 0;
@@ -110,6 +111,7 @@ class MissionEvaluator {
   std::optional<leg_progress_t> progress_;
   mission_state_t state_{};
   std::vector<int> reached_;
+  int reached_before_path_ = 0;
   std::vector<Episode> episodes_;
   std::vector<Event> events_;
   TrackScorer track_;

@@ -403,6 +403,15 @@ TEST_SUITE("test_scenarios") {
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
   }
 
+  TEST_CASE("MODIFY_PATH of a later leg while keeping station: the keep runs its 300 s, not more, then the new point is flown") {
+    const Scenario s = run("modify-path-keeping");
+    CHECK(s.summary["outcome"] == "COMPLETED");
+    REQUIRE(s.summary["station_keeping"].size() == 1);
+    CHECK(s.summary["station_keeping"][0]["duration_s"].get<double>() == doctest::Approx(300).epsilon(0.01));
+    CHECK(s.summary["waypoints_reached"] == s.summary["waypoints_total"]);
+    CHECK(std::hypot(s.summary["final_position"]["x"].get<double>() - 300, s.summary["final_position"]["y"].get<double>() - 100) < 15);
+  }
+
   TEST_CASE("a battery draining fast: the Safety_Officer has the mission aborted before it is empty") {
     const Scenario s = run("low-battery-abort");
     CHECK(s.summary["outcome"] == "ABORTED");

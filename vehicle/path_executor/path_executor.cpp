@@ -70,12 +70,22 @@ void PathExecutor::replace(const mission_tasks_t& tasks, const mission_path_t& p
   const int reached = progress_.waypoints_reached, manoeuvres = avoidance_.manoeuvres();
   const Eigen::Vector2d home = home_;
   ObstacleAvoidance avoidance = std::move(avoidance_);
+  const TimeUs keeping_since = keeping_since_;
+  const int keeping_leg = keeping_since_ >= 0 ? path_.leg[static_cast<std::size_t>(waypoint_)] : -1;
   load(tasks, path, at);
   home_ = home;
   avoidance_ = std::move(avoidance);
   avoidance_.pathChanged();
   progress_.waypoints_reached = reached;
   progress_.avoidance_manoeuvres = manoeuvres;
+  // A new path (a MODIFY_PATH of later legs) that begins with the leg being kept carries the
+  // keeping on at its point: its time is not started again.
+  for (int w = 0; keeping_leg >= 0 && w < path_.count && path_.leg[static_cast<std::size_t>(w)] == keeping_leg; ++w)
+    if (path_.leg_end[static_cast<std::size_t>(w)]) {
+      waypoint_ = w;
+      keeping_since_ = keeping_since;
+      break;
+    }
 }
 
 PathExecutor::LegTask PathExecutor::legOf(int waypoint) const {
