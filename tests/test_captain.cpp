@@ -296,7 +296,7 @@ TEST_SUITE("test_captain") {
 
   TEST_CASE("rule 1b: a vehicle without a Safety_Officer starts no mission") {
     Captain::Settings settings;
-    settings.has_safety_officer = false;
+    settings.safety_officer.clear();
     Captain captain(settings, {"Task_Planner"});
     captain.onStatus("Task_Planner", State::Standby);
     captain.onOperator(command(operator_command_t::START, 1, 1), 0);
@@ -330,6 +330,19 @@ TEST_SUITE("test_captain") {
     f.captain.tick(602 * kMicrosPerSecond);
     CHECK(f.captain.missionState().mode == +mission_state_t::ABORTING);  // its time-out holds again
     CHECK(f.captain.missionState().reason == "mission time-out");
+  }
+
+  TEST_CASE("rule 8f: the operator's EMERGENCY with the Safety_Officer silent: the Captain surfaces the vehicle instead") {
+    Fixture f;
+    f.startAndPlan();
+    f.captain.onStatus("Safety_Officer", State::Run, 0);
+    f.captain.onOperator(command(operator_command_t::EMERGENCY, 8), kMicrosPerSecond);
+    CHECK(f.captain.tick(kMicrosPerSecond).mission.empty());  // heard 1 s ago: its to take
+    f.captain.onOperator(command(operator_command_t::EMERGENCY, 9), 3 * kMicrosPerSecond);
+    const auto orders = f.captain.tick(3 * kMicrosPerSecond);
+    REQUIRE(orders.mission.size() == 1);
+    CHECK(orders.mission[0].abort_mode == +mission_state_t::ABORT_IMMEDIATE);
+    CHECK(f.captain.missionState().reason == "operator EMERGENCY, the Safety_Officer silent: surfacing instead");
   }
 
   TEST_CASE("after an operator STOP, a new START restarts the stopped components and then starts") {

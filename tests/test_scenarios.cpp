@@ -373,7 +373,7 @@ TEST_SUITE("test_scenarios") {
           !e["event"].get<std::string>().ends_with("passed to Task_Planner"))
         answers.emplace_back(e["t"].get<double>(), e["event"].get<std::string>());
     REQUIRE(answers.size() == 4);
-    CHECK(answers[0].second.starts_with("MODIFY_PATH refused: leg 0 (x=300 y=1800): target is too shallow"));
+    CHECK(answers[0].second == "MODIFY_PATH refused: leg 0 (x=300 y=1800): target is on land (the chart's 3 m above the water)");
     CHECK(answers[1].second == "MODIFY_PATH refused: leg 1 (x=650 y=0): target is in the forbidden zone 'marine_reserve'");
     CHECK(answers[2].second.starts_with("MODIFY_PATH flown: 3 waypoints"));
     CHECK(answers[3].second.starts_with("MODIFY_PATH refused: MODIFY_PATH point 1: depth 60 m is outside 0 to 49 m"));

@@ -148,7 +148,8 @@ void addMissionCommand(CLI::App& app, Runner& run) {
   CLI::App* check = mission->add_subcommand("check", "validate a mission script and print its task sequences");
   check->add_option("FILE", options->file, "mission script (XML)")->required();
   check->add_option("--mission", options->mission, "only this mission number")->check(CLI::Range(1, 255));
-  check->add_option("--config", options->config, "vehicle configuration: every leg's payload must be attached to it");
+  check->add_option("--config", options->config, "vehicle configuration: every leg's payload must be attached to it, every leg within its limits")
+      ->check(CLI::ExistingFile);
   check->add_flag("--json", options->json, "print the task sequences as JSON");
   check->callback([&run, options] { run = [options] { return runMissionCheck(*options); }; });
 }

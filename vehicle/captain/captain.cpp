@@ -71,7 +71,7 @@ void Captain::onOperator(const operator_command_t& command, TimeUs now) {
   const auto abort_by_operator = [this](std::int8_t mode) { abort(mode, mission_state_t::CAUSE_OPERATOR, "operator ABORT"); };
   switch (command.command) {
     case operator_command_t::START:
-      if (!settings_.has_safety_officer) {
+      if (settings_.safety_officer.empty()) {
         // IF the vehicle has no Safety_Officer THEN refuse every START: nothing would protect it (rule 1b).
         orders_.events.push_back("START refused: this vehicle has no Safety_Officer");
         transition(MissionEvent::StartRefused, mission_state_t::CAUSE_START_REFUSED, "START refused: this vehicle has no Safety_Officer");
@@ -104,7 +104,15 @@ void Captain::onOperator(const operator_command_t& command, TimeUs now) {
       }
       break;
     case operator_command_t::EMERGENCY:
-      break;  // the Safety_Officer's to act on, at once and without the Captain (docs/safety.md)
+      // The Safety_Officer's to act on, at once and without the Captain (docs/safety.md). IF it is
+      // silent THEN nothing would: surface where the vehicle is instead (rule 8f).
+      if (const auto heard = last_heard_.find(settings_.safety_officer);
+          heard != last_heard_.end() && toSeconds(now - heard->second) > settings_.heartbeat_timeout_s) {
+        orders_.events.push_back("operator EMERGENCY with the " + settings_.safety_officer + " silent: aborting instead");
+        abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_SAFETY,
+              "operator EMERGENCY, the " + settings_.safety_officer + " silent: surfacing instead");
+      }
+      break;
     case operator_command_t::MODIFY_PATH:
       // IF a mission runs THEN the Task_Planner replaces its points and replans (rule 9a).
       if (!missionActive()) {

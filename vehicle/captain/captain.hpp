@@ -34,7 +34,7 @@ class Captain {
     double failure_window_s = 60;    // a second failure within this window escalates RESET to RESTART
     double heartbeat_timeout_s = 2;  // a component's 1 Hz status missing this long: it is silent
     double restart_wait_s = 10;      // a restarted component still silent this long fails again
-    bool has_safety_officer = true;  // false: the vehicle config has none, and no mission may start
+    std::string safety_officer = "Safety_Officer";  // "": the vehicle config has none, and no mission may start
     std::set<std::string> payloads;  // the payload sections attached (the vehicle config's)
   };
   struct Orders {

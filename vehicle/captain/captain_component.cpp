@@ -88,9 +88,10 @@ std::unique_ptr<C2Component> makeCaptainComponent(const std::string& name, Compo
   s.restart_wait_s = settings.real({"restart_wait_s", "s", s.restart_wait_s, 1, 600,
                                     "a restarted component still silent this long: its next failure"});
   for (const PayloadConfig& payload : config.payloads) s.payloads.insert(payload.name);
-  s.has_safety_officer = std::ranges::any_of(config.containers, [](const ContainerConfig& c) {
-    return std::ranges::any_of(c.components, [](const ComponentConfig& k) { return k.type == "Safety_Officer"; });
-  });
+  s.safety_officer.clear();
+  for (const auto& container : config.containers)
+    for (const auto& component : container.components)
+      if (component.type == "Safety_Officer") s.safety_officer = component.name;
   std::vector<std::string> supervised;
   for (const auto& container : config.containers)
     for (const auto& component : container.components)

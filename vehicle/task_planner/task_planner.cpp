@@ -91,6 +91,7 @@ std::string TaskPlanner::whyBlocked(Point2 p, const PlanningGrid::Constraints& k
     if (zone.contains(p.x, p.y)) return "target is in the forbidden zone '" + zone.name + "'";
   const double depth = chart_->depthAt(p.x, p.y);
   if (!std::isfinite(depth)) return "target is in unknown water (no chart data)";
+  if (depth <= 0) return "target is on land (the chart's " + formatRounded(-depth, 1) + " m above the water)";
   if (depth < k.depth_m + k.minimum_altitude_m)
     return "target is too shallow: " + std::to_string(depth).substr(0, 5) + " m of water for " +
            std::to_string(k.depth_m).substr(0, 5) + " m depth plus " + std::to_string(k.minimum_altitude_m).substr(0, 4) +
