@@ -34,6 +34,7 @@ include(starfish_boundaries)
 
 add_subdirectory(lcmtypes)
 add_subdirectory(common)
+add_subdirectory(ccl)
 add_subdirectory(vehicle)
 add_subdirectory(sim)
 add_subdirectory(tools)
