@@ -18,9 +18,12 @@ constexpr CodeName kCodes[] = {
     {Command::Code::ModifyPath, "MODIFY_PATH"},
 };
 constexpr int kWaypointsAt = 6, kWaypointBytes = 6, kMaxWaypoints = 4;
-
-bool fitsInt16(double v) { return std::isfinite(v) && std::round(v) >= -32768 && std::round(v) <= 32767; }
 }  // namespace
+
+bool fitsSlot(const Waypoint& w) {
+  const auto fits = [](double v) { return std::isfinite(v) && std::abs(std::round(v)) <= 32767; };
+  return fits(w.x) && fits(w.y) && std::isfinite(w.depth) && w.depth >= 0;
+}
 
 const char* nameOf(Command::Code code) {
   for (const CodeName& c : kCodes)
@@ -57,8 +60,7 @@ std::variant<Frame, std::string> encode(const Command& c) {
   if (c.first_index < 0 || c.first_index > 255) return std::string("first_index must be 0..255");
   if (c.waypoints.size() > kMaxWaypoints) return std::string("waypoints: at most 4");
   for (const Waypoint& w : c.waypoints)
-    if (!fitsInt16(w.x) || !fitsInt16(w.y) || !std::isfinite(w.depth) || w.depth < 0)
-      return std::string("waypoints: x and y must be -32768..32767 m, depth a non-negative number");
+    if (!fitsSlot(w)) return std::string(kSlotProblem);
   Frame f{};
   f[0] = kModeCommand;
   f[1] = static_cast<std::uint8_t>(c.message_id);
