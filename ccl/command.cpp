@@ -20,10 +20,7 @@ constexpr CodeName kCodes[] = {
 constexpr int kWaypointsAt = 6, kWaypointBytes = 6, kMaxWaypoints = 4;
 }  // namespace
 
-bool fitsSlot(const Waypoint& w) {
-  const auto fits = [](double v) { return std::isfinite(v) && std::abs(std::round(v)) <= 32767; };
-  return fits(w.x) && fits(w.y) && std::isfinite(w.depth) && w.depth >= 0;
-}
+bool fitsSlot(const Waypoint& w) { return fitsInt16(w.x) && fitsInt16(w.y) && std::isfinite(w.depth) && w.depth >= 0; }
 
 const char* nameOf(Command::Code code) {
   for (const CodeName& c : kCodes)

@@ -1,5 +1,7 @@
 #include "frame.hpp"
 
+#include <cmath>
+
 namespace starfish::ccl {
 
 std::uint32_t getUnsigned(const Frame& frame, int offset, int bytes) {
@@ -21,5 +23,7 @@ void putUnsigned(Frame& frame, int offset, int bytes, std::uint32_t value) {
 void putSigned(Frame& frame, int offset, int bytes, std::int32_t value) {
   putUnsigned(frame, offset, bytes, static_cast<std::uint32_t>(value));
 }
+
+bool fitsInt16(double metres) { return std::isfinite(metres) && std::abs(std::round(metres)) <= 32767; }
 
 }  // namespace starfish::ccl
