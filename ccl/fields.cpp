@@ -71,6 +71,10 @@ TimeDate decodeTimeDate(std::uint32_t raw) {
   return t;
 }
 
+bool isValid(const TimeDate& t) {
+  return t.month >= 1 && t.month <= 12 && t.day >= 1 && t.day <= 31 && t.hour <= 23 && t.minute <= 59 && t.second <= 56;
+}
+
 std::uint8_t encodeTemperature(double c) { return truncated<std::uint8_t>((std::max(c, -4.0) + 4) * 256 / 40 + 0.5, 255); }
 double decodeTemperature(std::uint8_t raw) { return raw * 40.0 / 256 - 4; }
 

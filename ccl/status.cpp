@@ -87,8 +87,7 @@ std::variant<Status, DecodeError> decodeStatus(const Frame& f) {
   if (f[18] != kNoLeg) s.leg = f[18];
   s.temperature = getSigned(f, 19, 1);
   s.time = decodeTimeDate(getUnsigned(f, 20, 3));
-  if (s.time.month < 1 || s.time.month > 12 || s.time.day < 1 || s.time.hour > 23 || s.time.minute > 59 || s.time.second > 56)
-    return DecodeError{20, "time", "not a time of day and date"};
+  if (!isValid(s.time)) return DecodeError{20, "time", "not a time of day and date"};
   s.faults = getUnsigned(f, 23, 4);
   s.mission = f[27];
   s.last_command_id = f[28];
