@@ -12,6 +12,7 @@ void addRunnerCommands(CLI::App& app, Runner& run);
 void addSimCommand(CLI::App& app, Runner& run);
 void addDescribeCommand(CLI::App& app, Runner& run);
 void addLogCommand(CLI::App& app, Runner& run);
+void addCclCommand(CLI::App& app, Runner& run);
 
 constexpr int kExitBadInput = 2;
 // `starfish container` exits with this when one of its components was ordered to RESTART;

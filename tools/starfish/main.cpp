@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   starfish::cli::addSimCommand(app, run);
   starfish::cli::addDescribeCommand(app, run);
   starfish::cli::addLogCommand(app, run);
+  starfish::cli::addCclCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
