@@ -43,6 +43,15 @@ class Keys {
     if (!object_[key].is_array()) throw std::invalid_argument(std::string("key '") + key + "': must be a list");
     return object_[key];
   }
+  // A list of objects, each read with its own Keys; `shape` says what each must be.
+  std::vector<Keys> objects(const char* key, const char* shape) const {
+    std::vector<Keys> out;
+    for (const json& item : list(key)) {
+      if (!item.is_object()) throw std::invalid_argument(std::string("key '") + key + "': each must be an object " + shape);
+      out.emplace_back(item);
+    }
+    return out;
+  }
   bool has(const char* key) const { return object_.contains(key) && !object_[key].is_null(); }
   TimeDate time(const char* key) const {
     if (!object_.contains(key)) return {};
@@ -65,11 +74,7 @@ json waypointsJson(const std::vector<Waypoint>& ws) {
 }
 std::vector<Waypoint> waypointsOf(const Keys& keys) {
   std::vector<Waypoint> out;
-  for (const json& w : keys.list("waypoints")) {
-    if (!w.is_object()) throw std::invalid_argument("key 'waypoints': each must be an object {x, y, depth}");
-    const Keys k(w);
-    out.push_back({k.number("x"), k.number("y"), k.number("depth")});
-  }
+  for (const Keys& w : keys.objects("waypoints", "{x, y, depth}")) out.push_back({w.number("x"), w.number("y"), w.number("depth")});
   return out;
 }
 
@@ -201,21 +206,15 @@ std::variant<Frame, std::string> fromJson(const json& object) {
     }
     if (type == "MDAT_OBSTACLES_STARFISH") {
       Obstacles r;
-      for (const json& o : k.list("obstacles")) {
-        if (!o.is_object()) return std::string("key 'obstacles': each must be an object {x, y, top_depth, radius}");
-        const Keys ok(o);
-        r.obstacles.push_back({ok.number("x"), ok.number("y"), ok.number("top_depth"), ok.number("radius")});
-      }
+      for (const Keys& o : k.objects("obstacles", "{x, y, top_depth, radius}"))
+        r.obstacles.push_back({o.number("x"), o.number("y"), o.number("top_depth"), o.number("radius")});
       r.sequence = k.integer("sequence");
       return encode(r);
     }
     if (type == "MDAT_TARGETS_STARFISH") {
       Targets r;
-      for (const json& t : k.list("targets")) {
-        if (!t.is_object()) return std::string("key 'targets': each must be an object {x, y, confidence}");
-        const Keys tk(t);
-        r.targets.push_back({tk.number("x"), tk.number("y"), tk.integer("confidence")});
-      }
+      for (const Keys& t : k.objects("targets", "{x, y, confidence}"))
+        r.targets.push_back({t.number("x"), t.number("y"), t.integer("confidence")});
       r.time = k.time("time");
       r.sequence = k.integer("sequence");
       return encode(r);
