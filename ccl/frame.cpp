@@ -24,6 +24,6 @@ void putSigned(Frame& frame, int offset, int bytes, std::int32_t value) {
   putUnsigned(frame, offset, bytes, static_cast<std::uint32_t>(value));
 }
 
-bool fitsInt16(double metres) { return std::isfinite(metres) && std::abs(std::round(metres)) <= 32767; }
+bool fitsInt16(double metres) { return std::isfinite(metres) && std::round(metres) >= -32768 && std::round(metres) <= 32767; }
 
 }  // namespace starfish::ccl

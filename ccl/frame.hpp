@@ -21,7 +21,7 @@ std::uint32_t getUnsigned(const Frame& frame, int offset, int bytes);
 std::int32_t getSigned(const Frame& frame, int offset, int bytes);
 void putUnsigned(Frame& frame, int offset, int bytes, std::uint32_t value);  // the low `bytes` bytes
 void putSigned(Frame& frame, int offset, int bytes, std::int32_t value);
-// A local coordinate the int16 metres of a frame can carry once rounded (-32767..32767).
+// A local coordinate the int16 metres of a frame can carry once rounded (-32768..32767).
 bool fitsInt16(double metres);
 
 }  // namespace starfish::ccl

@@ -30,7 +30,7 @@ std::variant<Frame, std::string> encode(const Obstacles& r) {
   for (std::size_t k = 0; k < r.obstacles.size(); ++k) {
     const Obstacles::Obstacle& o = r.obstacles[k];
     if (!fitsInt16(o.x) || !fitsInt16(o.y) || !std::isfinite(o.top_depth) || !std::isfinite(o.radius) || o.radius < 0)
-      return std::string("obstacles: x and y must be -32767..32767 m, top_depth and radius numbers, radius not negative");
+      return std::string("obstacles: x and y must be -32768..32767 m, top_depth and radius numbers, radius not negative");
     const int at = kSlotsAt + static_cast<int>(k) * kObstacleBytes;
     putXY(f, at, o.x, o.y);
     putUnsigned(f, at + 4, 2, encodeDepth(o.top_depth));
@@ -63,7 +63,7 @@ std::variant<Frame, std::string> encode(const Targets& r) {
   for (std::size_t k = 0; k < r.targets.size(); ++k) {
     const Targets::Target& t = r.targets[k];
     if (!fitsInt16(t.x) || !fitsInt16(t.y) || t.confidence < 0 || t.confidence > 100)
-      return std::string("targets: x and y must be -32767..32767 m, confidence 0..100 percent");
+      return std::string("targets: x and y must be -32768..32767 m, confidence 0..100 percent");
     const int at = kSlotsAt + static_cast<int>(k) * kTargetBytes;
     putXY(f, at, t.x, t.y);
     f[static_cast<std::size_t>(at + 4)] = static_cast<std::uint8_t>(t.confidence);
@@ -85,6 +85,7 @@ std::variant<Targets, DecodeError> decodeTargets(const Frame& f) {
     r.targets.push_back({static_cast<double>(getSigned(f, at, 2)), static_cast<double>(getSigned(f, at + 2, 2)), confidence});
   }
   r.time = decodeTimeDate(getUnsigned(f, 27, 3));
+  if (!isValid(r.time)) return DecodeError{27, "time", "not a time of day and date"};
   r.sequence = static_cast<int>(getUnsigned(f, 30, 2));
   return r;
 }

@@ -5,7 +5,8 @@
 
 namespace starfish::ccl {
 namespace {
-std::uint32_t percent5(double p) { return static_cast<std::uint32_t>(std::trunc(std::clamp(p, 0.0, 100.0) * 31 / 100)); }
+// The 1e-9 keeps a decoded value (raw x 100/31) on its own step when it is encoded again.
+std::uint32_t percent5(double p) { return static_cast<std::uint32_t>(std::trunc(std::clamp(p, 0.0, 100.0) * 31 / 100 + 1e-9)); }
 // Pitch in 6 signed bits: deg x 63/180, rounded half away from zero, clamped to +-90 degrees.
 // +90 degrees rounds to 32, one past the field: the raw value is kept to the field's -32..31.
 std::uint32_t pitch6(double deg) {
@@ -57,6 +58,7 @@ std::variant<State, DecodeError> decodeState(const Frame& f) {
   s.latitude = decodeLatLon(getUnsigned(f, 1, 3));
   if (std::abs(s.latitude) > 90) return DecodeError{1, "latitude", std::to_string(s.latitude) + " is past 90 degrees"};
   s.longitude = decodeLatLon(getUnsigned(f, 4, 3));
+  if (std::abs(s.longitude) > 180) return DecodeError{4, "longitude", "past 180 degrees"};
   s.fix_age = f[7] * 4.0;
   s.time = decodeTimeDate(getUnsigned(f, 8, 3));
   if (!isValid(s.time)) return DecodeError{8, "time", "not a time of day and date"};
@@ -73,6 +75,7 @@ std::variant<State, DecodeError> decodeState(const Frame& f) {
   s.lat_goal = decodeLatLon(getUnsigned(f, 23, 3));
   if (std::abs(s.lat_goal) > 90) return DecodeError{23, "lat_goal", std::to_string(s.lat_goal) + " is past 90 degrees"};
   s.lon_goal = decodeLatLon(getUnsigned(f, 26, 3));
+  if (std::abs(s.lon_goal) > 180) return DecodeError{26, "lon_goal", "past 180 degrees"};
   s.battery_percent = f[29];
   if (s.battery_percent > 100) return DecodeError{29, "battery_percent", std::to_string(s.battery_percent) + " is past 100"};
   const std::uint32_t packed = getUnsigned(f, 30, 2);

@@ -71,13 +71,16 @@ std::variant<Status, DecodeError> decodeStatus(const Frame& f) {
   s.latitude = decodeLatLon(getUnsigned(f, 1, 3));
   if (std::abs(s.latitude) > 90) return DecodeError{1, "latitude", std::to_string(s.latitude) + " is past 90 degrees"};
   s.longitude = decodeLatLon(getUnsigned(f, 4, 3));
+  if (std::abs(s.longitude) > 180) return DecodeError{4, "longitude", "past 180 degrees"};
   const auto depth_and_mode = static_cast<std::uint16_t>(getUnsigned(f, 7, 2));
   s.depth = decodeDepth(depth_and_mode);
   s.mode = static_cast<Status::Mode>(depth_and_mode >> 13);
   s.bearing = decodeHeading(f[9]);
   s.heading = decodeHeading(f[10]);
   s.pitch = getSigned(f, 11, 1);
+  if (s.pitch == -128) return DecodeError{11, "pitch", "-128 is past 127 degrees"};
   s.roll = getSigned(f, 12, 1);
+  if (s.roll == -128) return DecodeError{12, "roll", "-128 is past 127 degrees"};
   if (const auto altitude = getUnsigned(f, 13, 2); altitude != kNoAltitude) s.altitude = altitude / 10.0;
   s.thruster = getSigned(f, 15, 1);
   if (s.thruster < -100 || s.thruster > 100) return DecodeError{15, "thruster", std::to_string(s.thruster) + " is past 100 percent"};
@@ -86,6 +89,7 @@ std::variant<Status, DecodeError> decodeStatus(const Frame& f) {
   if (s.battery > 100) return DecodeError{17, "battery", std::to_string(s.battery) + " is past 100 percent"};
   if (f[18] != kNoLeg) s.leg = f[18];
   s.temperature = getSigned(f, 19, 1);
+  if (s.temperature == -128) return DecodeError{19, "temperature", "-128 is past 127 degrees C"};
   s.time = decodeTimeDate(getUnsigned(f, 20, 3));
   if (!isValid(s.time)) return DecodeError{20, "time", "not a time of day and date"};
   s.faults = getUnsigned(f, 23, 4);

@@ -30,5 +30,15 @@ add_test(NAME shared_data_absent_fails_in_ci
   COMMAND ${CMAKE_COMMAND} "-DCOMMAND=${CMAKE_COMMAND}|-E|env|CI=true|STARFISH_SHARED_DIR=${CMAKE_CURRENT_BINARY_DIR}/no-shared|$<TARGET_FILE:starfish_tests>|--test-suite=test_shared_data"
     -DEXPECT_CODE=1 "-DEXPECT_OUTPUT=CI=true but .*portsmouth_sh2007_1m.grid is absent" -P ${expect_run})
 
+# The CCL decoder's libFuzzer target (fuzz/), ASan and UBSan, for a bounded 60 s, where clang and
+# its fuzzer runtime are installed (scripts/setup.sh installs them).
+find_program(STARFISH_CLANGXX clang++)
+find_program(STARFISH_XXD xxd)
+if(STARFISH_CLANGXX AND STARFISH_XXD)
+  add_test(NAME fuzz_ccl_decode
+    COMMAND bash ${PROJECT_SOURCE_DIR}/fuzz/run-ccl-fuzz.sh ${CMAKE_CURRENT_BINARY_DIR}/fuzz-ccl 60)
+  set_tests_properties(fuzz_ccl_decode PROPERTIES TIMEOUT 300 LABELS fuzz)
+endif()
+
 add_subdirectory(boundary)
 add_subdirectory(install)

@@ -91,7 +91,7 @@ TEST_SUITE("test_ccl_command") {
     CHECK(std::get<std::string>(encode(c)) == "message_id must be 1..255");
     c.message_id = 1;
     c.waypoints = {{40000, 0, 5}};
-    CHECK(std::get<std::string>(encode(c)) == "waypoints: x and y must be -32767..32767 m, depth a non-negative number");
+    CHECK(std::get<std::string>(encode(c)) == "waypoints: x and y must be -32768..32767 m, depth a non-negative number");
     c.waypoints = {{0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}, {0, 0, 1}};
     CHECK(std::get<std::string>(encode(c)) == "waypoints: at most 4");
   }

@@ -50,7 +50,7 @@ TEST_SUITE("test_ccl_reports") {
     Frame t = std::get<Frame>(encode(Targets{{{1, 2, 50}}, {}, 0}));
     t[6] = 150;
     CHECK(std::get<DecodeError>(decodeTargets(t)).str() == "byte 6 (confidence): 150 is past 100 percent");
-    CHECK(std::get<std::string>(encode(Targets{{{1, 2, 101}}, {}, 0})) == "targets: x and y must be -32767..32767 m, confidence 0..100 percent");
+    CHECK(std::get<std::string>(encode(Targets{{{1, 2, 101}}, {}, 0})) == "targets: x and y must be -32768..32767 m, confidence 0..100 percent");
     CHECK(std::get<std::string>(encode(Obstacles{std::vector<Obstacles::Obstacle>(5), 0})) == "obstacles: at most 4 a frame");
   }
 }
