@@ -15,4 +15,4 @@ for hex in $(grep -v '^#' fuzz/ccl-seeds.txt); do
 done
 limit=(-max_total_time="$seconds")
 [ -n "$runs" ] && limit=(-runs="$runs")
-exec "$out/ccl_decode_fuzz" "${limit[@]}" -max_len=64 -print_final_stats=1 "$out/corpus"
+exec "$out/ccl_decode_fuzz" "${limit[@]}" -max_len=64 -print_final_stats=1 -artifact_prefix="$out/" "$out/corpus"
