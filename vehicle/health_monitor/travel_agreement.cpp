@@ -18,12 +18,6 @@ TravelAgreement::Verdict TravelAgreement::add(TimeUs t, double reading, double t
   return v;
 }
 
-void RateIntegral::add(TimeUs t, double rate) {
-  if (last_ >= 0 && t > last_ && t - last_ <= longest_gap_) total_ += rate_ * toSeconds(t - last_);
-  last_ = t;
-  rate_ = std::isfinite(rate) ? rate : 0;
-}
-
 TimeUs FlatLine::repeatedFor(TimeUs t, double reading) {
   if (same_since_ < 0 || reading != last_) same_since_ = t;
   last_ = reading;

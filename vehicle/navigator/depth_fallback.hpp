@@ -1,6 +1,7 @@
 #pragma once
 #include <optional>
 
+#include "common/rate_integral.hpp"
 #include "common/time.hpp"
 
 namespace starfish {
@@ -21,8 +22,9 @@ class DepthFallback {
  private:
   std::optional<double> last_reading_;
   double anchor_depth_ = 0, anchor_travel_ = 0;  // the depth at the anchor, and the travel then
-  double travel_ = 0, down_speed_ = 0;           // the DVL's vertical travel so far, down positive
-  TimeUs last_sample_ = -1;
+  // The DVL's vertical travel so far, down positive; a DVL silent for over a second carries no
+  // travel across the gap: its last speed is not known to hold.
+  RateIntegral travel_{kMicrosPerSecond};
 };
 
 }  // namespace starfish
