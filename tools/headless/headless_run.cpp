@@ -110,20 +110,14 @@ bool parseModifyPath(const std::string& text, const std::string& spec, operator_
     return false;
   }
   command.first_index = static_cast<std::int16_t>(*index);
-  std::string points = spec.substr(colon + 1);
-  for (std::size_t start = 0; start <= points.size();) {
-    const auto end = std::min(points.find(';', start), points.size());
-    const std::string point = points.substr(start, end - start);
-    double v[3];
-    std::size_t field = 0, from = 0;
-    for (; field < 3 && from <= point.size(); ++field) {
-      const auto comma = std::min(point.find(',', from), point.size());
-      const auto value = parseReal(point.substr(from, comma - from));
-      if (!value) break;
-      v[field] = *value;
-      from = comma + 1;
-    }
-    if (field != 3 || from <= point.size() || v[2] < 0) {
+  std::vector<std::string> points = sim::splitList(spec.substr(colon + 1), ';');
+  if (points.empty()) points.emplace_back();  // no point at all is a malformed one
+  for (const std::string& point : points) {
+    const std::vector<std::string> fields = sim::splitList(point, ',');
+    std::vector<double> v;
+    for (const std::string& field : fields)
+      if (const auto value = parseReal(field)) v.push_back(*value);
+    if (fields.size() != 3 || v.size() != 3 || v[2] < 0) {
       error = "command '" + text + "': point '" + point + "' is not X,Y,DEPTH (finite numbers, DEPTH not negative)";
       return false;
     }
@@ -135,7 +129,6 @@ bool parseModifyPath(const std::string& text, const std::string& spec, operator_
     command.y_m.push_back(v[1]);
     command.z_m.push_back(-v[2]);
     ++command.waypoint_count;
-    start = end + 1;
   }
   return true;
 }
@@ -334,14 +327,14 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     const bool at_surface = !truth || -truth->position_m[2] < kAfloatDepthM;
     if (!at_surface) afloat_since = -1;
     else if (afloat_since < 0) afloat_since = now;
+    // The Safety_Officer's emergency ends the mission even when the Captain is dead to say so.
+    const bool emergency = mode == mission_state_t::EMERGENCY || emergencyTaken(result.evaluation);
     const auto beaconed = [&] {
       return std::ranges::any_of(result.evaluation.events(), [](const auto& e) { return e.source == "Emergency_Beacon"; });
     };
-    const bool afloat = at_surface && (now - afloat_since >= 60 * kMicrosPerSecond || beaconed());
-    // The Safety_Officer's emergency ends the mission even when the Captain is dead to say so.
-    const bool emergency = mode == mission_state_t::EMERGENCY || emergencyTaken(result.evaluation);
+    const bool emergency_afloat = emergency && at_surface && (now - afloat_since >= 60 * kMicrosPerSecond || beaconed());
     const bool ended = mode == mission_state_t::COMPLETED || mode == mission_state_t::SURFACED ||
-                       mode == mission_state_t::FAULT || (emergency && afloat) ||
+                       mode == mission_state_t::FAULT || emergency_afloat ||
                        (mode == mission_state_t::IDLE && result.evaluation.state().mission != 0);
     // The run ends when the mission has ended and the operator has nothing more to say.
     if (ended && operator_script.finished() && finished_at < 0) finished_at = now;
