@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace starfish::ccl {
 namespace {
@@ -83,6 +84,26 @@ std::variant<State, DecodeError> decodeState(const Frame& f) {
   s.oil = (packed >> 5 & 0x1F) * 100.0 / 31;
   s.pitch = pitchOf(packed >> 10);
   return s;
+}
+
+std::vector<std::string> faultNames(std::uint32_t faults) {
+  static constexpr const char* kNames[16] = {"voltage",      "current",      "ground fault", "compass",
+                                             "attitude",     "pitch motor",  "rudder",       "thruster",
+                                             "acoustic nav", "depth sensor", "leak",         "leak continuity",
+                                             "energy",       "disk",         "hardware",     "ranger ping"};
+  std::vector<std::string> names;
+  for (int bit = 0; bit < 32; ++bit) {
+    const std::uint32_t mask = std::uint32_t{1} << bit;
+    if (!(faults & mask)) continue;
+    if (bit < 16) {
+      names.emplace_back(kNames[bit]);
+    } else {
+      char text[16];
+      std::snprintf(text, sizeof text, "bit 0x%X", mask);
+      names.emplace_back(text);
+    }
+  }
+  return names;
 }
 
 }  // namespace starfish::ccl

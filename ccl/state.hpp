@@ -1,6 +1,7 @@
 #pragma once
 #include <string>
 #include <variant>
+#include <vector>
 
 #include "fields.hpp"
 #include "frame.hpp"
@@ -30,5 +31,9 @@ struct State {
 inline constexpr std::uint8_t kModeState = 0x0E;
 std::variant<Frame, std::string> encode(const State& state);
 std::variant<State, DecodeError> decodeState(const Frame& frame);
+
+// The names of the set fault bits (shared CCL.md, MDAT_STATE bytes 14-17), lowest bit first:
+// "voltage", "current", "ground fault", ..., and "bit 0x10000" for a bit CCL does not name.
+std::vector<std::string> faultNames(std::uint32_t faults);
 
 }  // namespace starfish::ccl

@@ -25,7 +25,7 @@ std::vector<ChannelInfo> allChannels() {
           kMissionCommand.info(), kPlanStatus.info(),   kLegProgress.info(),    kObstacles.info(),
           kPathObstacles.info(),  kChartRoom.info(),  kReplanRequest.info(),  kPathModification.info(), kHealth.info(),  kSafetyAction.info(),       kPayloadCmd.info(),     kPayloadState.info(),   kPayloadFault.info(),   kSideScan.info(),
           kSeabedTargets.info(),     kModemTx.info(),
-          kModemRx.info(),        kBeaconTx.info(),     kModemStats.info(),   kSimClock.info(),     kGroundTruth.info(),    kEvents.info(),
+          kModemRx.info(),        kBeaconTx.info(),     kModemStats.info(),   kSimClock.info(),     kGroundTruth.info(),    kSimTargets.info(),  kEvents.info(),
           kStatus.info(),         kCommand.info(),      kRequest.info(),        kReply.info()};
 }
 

@@ -168,6 +168,10 @@ inline constexpr Channel<modem_stats_t> kModemStats{"MODEM_STATS", D::Periodic,
 inline constexpr Channel<sim_clock_t> kSimClock{"SIM_CLOCK", D::Periodic, "simulated time, at the fastest follower's rate; the runners of containers that follow sim time read it"};
 inline constexpr Channel<ground_truth_t> kGroundTruth{"SIM_TRUTH", D::Periodic,
                                                       "ground truth for the run evaluator and the log, never a C2 input"};
+// The seabed targets laid in the simulated sea, once at the simulator's start, so a log holds
+// what the side-scan score is measured against.
+inline constexpr Channel<seabed_targets_t> kSimTargets{"SIM_TARGETS", D::BestEffort,
+                                                       "the simulated sea's seabed targets (truth) for the run evaluator and the log, never a C2 input"};
 inline constexpr Channel<sim_event_t> kEvents{"EVENTS", D::BestEffort, "notable events, for the log and the run summary"};
 inline constexpr ComponentChannel<component_status_t> kStatus{
     "C2_STATUS_", D::Periodic, "the component's state, on each transition and at 1 Hz"};

@@ -44,10 +44,12 @@ class AcousticModems final : public Tickable {
   const std::string& name() const override { return name_; }
   Direction toMothership() const;
   Direction toVehicle() const;
+  // Both modems' MODEM_STATS now (also periodically from tick): a run publishes them once more at
+  // its end, so its log holds the final counts.
+  void publishStats(TimeUs now);
 
  private:
   void deliver(int node, MessageBus& bus, const std::string& channel);
-  void publishStats(TimeUs now);
   modem_stats_t statsOf(int node, TimeUs now) const;
   void sendFrom(int node, const modem_frame_t& frame, TimeUs now);
   Direction between(int from, int to) const;

@@ -47,7 +47,7 @@ class SimulatorComponent final : public C2Component {
  public:
   SimulatorComponent(const std::string& name, ComponentContext& context, SimSettings settings, double warp,
                      TimeUs clock_period)
-      : C2Component(name, context), world_(std::move(settings)), warp_(warp), clock_grid_{clock_period} {
+      : C2Component(name, context), targets_(settings.targets), world_(std::move(settings)), warp_(warp), clock_grid_{clock_period} {
     subscribe(channel::kThrusterCmd, [this](const thruster_cmd_t& m) {
       arbiter_.commandThruster(world_.now(), m.authority, m.source, m.percent);
       actuate();
@@ -79,6 +79,7 @@ class SimulatorComponent final : public C2Component {
  protected:
   void initialise(TimeUs now) override {
     simulate(now);
+    announceTargets(now);
     apply(Event::Initialised, "sea ready");
   }
   void standby(TimeUs now) override { simulate(now); }
@@ -104,6 +105,24 @@ class SimulatorComponent final : public C2Component {
     if (truth_grid_.due(world_.now())) truth_out_.sendAt(world_.now(), world_.truth());
   }
 
+  // The sea's targets, for the log and the evaluator: what the side scan should find.
+  void announceTargets(TimeUs now) {
+    seabed_targets_t list{};
+    for (const SeabedTarget& t : targets_) {
+      seabed_target_t target{};
+      target.utime = now;
+      target.sequence = static_cast<std::int32_t>(list.targets.size() + 1);
+      target.device = "sim";
+      target.x_m = t.x;
+      target.y_m = t.y;
+      target.depth_m = NAN;
+      target.confidence = 1;
+      list.targets.push_back(target);
+    }
+    list.count = static_cast<std::int16_t>(list.targets.size());
+    targets_out_.sendAt(now, list);
+  }
+
   // The arbiter's outputs onto the hull, and its decisions onto EVENTS.
   void actuate() {
     world_.commandThruster(arbiter_.thrusterPercent());
@@ -114,6 +133,7 @@ class SimulatorComponent final : public C2Component {
       actuator_events_.sendAt(decision.utime, eventNote("actuators", decision.text));
   }
 
+  std::vector<SeabedTarget> targets_;
   SimWorld world_;
   ActuatorArbiter arbiter_;
   double warp_;
@@ -122,6 +142,7 @@ class SimulatorComponent final : public C2Component {
   Output<sim_clock_t> clock_out_ = publishes(channel::kSimClock);
   Output<ground_truth_t> truth_out_ = publishes(channel::kGroundTruth);
   Output<sim_event_t> actuator_events_ = publishes(channel::kEvents);
+  Output<seabed_targets_t> targets_out_ = publishes(channel::kSimTargets);
 };
 
 SonarClutter clutterFrom(const ComponentSettings& s, const SonarGeometry& sonar) {

@@ -6,9 +6,9 @@ add_executable(starfish_tests
   test_captain.cpp test_chart_checker.cpp test_obstacle_avoidance.cpp test_safety_officer.cpp test_shared_data.cpp test_mission_mode.cpp
   test_actuator_arbiter.cpp test_framework.cpp test_describe.cpp test_wiring.cpp test_launch.cpp
   test_message_set.cpp test_mission_evaluator.cpp test_chief_scientist.cpp test_side_scan.cpp test_emergency_beacon.cpp test_ccl_fields.cpp test_ccl_command.cpp test_ccl_text_and_path.cpp test_ccl_status.cpp test_ccl_reports.cpp test_ccl_state.cpp test_ccl_json.cpp
-  test_ccl_published.cpp test_acoustic_physics.cpp test_acoustic_channel.cpp test_signalling_officer.cpp test_operator_link.cpp test_operator_config.cpp)
+  test_ccl_published.cpp test_acoustic_physics.cpp test_acoustic_channel.cpp test_signalling_officer.cpp test_operator_link.cpp test_operator_config.cpp test_console_rules.cpp test_report.cpp)
 target_link_libraries(starfish_tests PRIVATE starfish_source_root starfish_headless starfish_vehicle starfish_sim starfish_ccl starfish_acoustic starfish_operator
-  starfish_common doctest::doctest nlohmann_json::nlohmann_json)
+  starfish_console starfish_common doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(starfish_tests PRIVATE
   STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STARFISH_BINARY="$<TARGET_FILE:starfish>")
 add_dependencies(starfish_tests starfish)
@@ -53,3 +53,14 @@ endif()
 
 add_subdirectory(boundary)
 add_subdirectory(install)
+
+# The console under the offscreen platform, with QTest (docs/console.md); port 7831 for its fake
+# vehicle.
+find_package(Qt5 REQUIRED COMPONENTS Test)
+add_executable(console_tests console/test_console.cpp)
+set_target_properties(console_tests PROPERTIES AUTOMOC ON)
+target_link_libraries(console_tests PRIVATE starfish_source_root starfish_console Qt5::Test)
+target_compile_definitions(console_tests PRIVATE STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STARFISH_BINARY="$<TARGET_FILE:starfish>")
+add_dependencies(console_tests starfish)
+add_test(NAME console_tests COMMAND console_tests)
+set_tests_properties(console_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

@@ -1,14 +1,24 @@
 add_subdirectory(headless)
 
+# `starfish report`'s figures, drawn with the console's code (docs/console.md).
+add_library(starfish_report STATIC report/report_figures.cpp)
+target_link_libraries(starfish_report PUBLIC starfish_source_root starfish_console)
+
 add_executable(starfish
   starfish/data_dir.cpp starfish/main.cpp starfish/mission_command.cpp starfish/runner_commands.cpp
   starfish/signals.cpp starfish/sim_command.cpp starfish/describe_command.cpp
   starfish/log_command.cpp starfish/ccl_command.cpp starfish/link_options.cpp starfish/modem_command.cpp
-  starfish/operator_command.cpp)
-target_link_libraries(starfish PRIVATE starfish_source_root starfish_headless starfish_vehicle starfish_sim starfish_common starfish_ccl starfish_operator
+  starfish/operator_command.cpp starfish/summary_json.cpp starfish/report_command.cpp)
+target_link_libraries(starfish PRIVATE starfish_source_root starfish_report starfish_headless starfish_vehicle starfish_sim starfish_common starfish_ccl starfish_operator
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(starfish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # No source path is compiled in: `starfish` finds its data at run time (tools/starfish/data_dir.hpp).
 # In the build tree this file, next to the binary and never installed, names the source tree.
 file(GENERATE OUTPUT ${PROJECT_BINARY_DIR}/starfish-data-dir CONTENT "${PROJECT_SOURCE_DIR}\n")
 install(TARGETS starfish RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
+
+# The operator's console (docs/console.md); finds its data as `starfish` does.
+add_executable(starfish-console console/main.cpp starfish/data_dir.cpp)
+target_link_libraries(starfish-console PRIVATE starfish_source_root starfish_console CLI11::CLI11)
+set_target_properties(starfish-console PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
+install(TARGETS starfish-console RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -1,2 +1,2 @@
-add_library(starfish_headless STATIC headless_run.cpp mortal_container.cpp run_folder.cpp)
+add_library(starfish_headless STATIC headless_run.cpp mortal_container.cpp run_folder.cpp run_summary.cpp)
 target_link_libraries(starfish_headless PUBLIC starfish_source_root starfish_vehicle starfish_sim starfish_operator starfish_common)

@@ -61,61 +61,12 @@ class OperatorScript final : public Tickable {
   std::string name_ = "operator";
 };
 
-// Feeds the evaluator from the bus at the simulator's rate.
-class EvaluatorTap final : public Tickable {
- public:
-  EvaluatorTap(MessageBus& bus, const Channels& ch, sim::MissionEvaluator& e) : inbox_(bus) {
-    inbox_.on(ch, channel::kGroundTruth, [&e](const ground_truth_t& m) { e.onTruth(m); });
-    inbox_.on(ch, channel::kMissionPath, [&e](const mission_path_t& m) { e.onPath(m); });
-    inbox_.on(ch, channel::kMissionTasks, [&e](const mission_tasks_t& m) { e.onTasks(m); });
-    inbox_.on(ch, channel::kLegProgress, [&e](const leg_progress_t& m) { e.onProgress(m); });
-    inbox_.on(ch, channel::kMissionState, [&e](const mission_state_t& m) { e.onState(m); });
-    inbox_.on(ch, channel::kEvents, [&e](const sim_event_t& m) { e.onEvent(m); });
-    inbox_.on(ch, channel::kChartRoom, [&e](const chart_room_t& m) { e.onChartRoom(m); });
-    inbox_.on(ch, channel::kSafetyAction, [&e](const safety_action_t& m) { e.onSafety(m); });
-    inbox_.on(ch, channel::kSeabedTargets, [&e](const seabed_targets_t& m) { e.onSeabedTargets(m); });
-    inbox_.on(ch, channel::kOperatorReply, [this](const operator_reply_t& m) {
-      const std::pair<int, TimeUs> reply{m.message_id, m.utime};
-      if (replies_.empty() || replies_.back() != reply) replies_.push_back(reply);  // not the latched repeats
-    });
-  }
-  // Each answer of the Captain to an operator command: its ID and when (repeats included).
-  const std::vector<std::pair<int, TimeUs>>& replies() const { return replies_; }
-  void tick(TimeUs) override { inbox_.drain(); }
-  TimeUs period() const override { return 20'000; }
-  const std::string& name() const override { return name_; }
-
- private:
-  Inbox inbox_;
-  std::vector<std::pair<int, TimeUs>> replies_;
-  std::string name_ = "evaluator";
-};
-
 constexpr double kAfloatDepthM = 0.5;
 
-bool emergencyTaken(const sim::MissionEvaluator& e) {
-  return std::ranges::any_of(e.safetyActions(), [](const auto& a) { return a.action == safety_action_t::EMERGENCY; });
-}
-
-const char* abortModeName(std::int8_t mode) {
-  switch (mode) {
-    case mission_state_t::ABORT_IMMEDIATE: return "immediate";
-    case mission_state_t::ABORT_NEXT_POINT: return "next_point";
-    case mission_state_t::ABORT_START: return "start";
-    case mission_state_t::ABORT_DESTINATION: return "destination";
-    default: return "none";
-  }
-}
-
-
-// Per command: when the operator queued it, when the Captain answered it (the first answer after
-// it was queued), when the operator heard so, and how often it went out.
-LinkSummary linkSummary(const OperatorLink& link, const sim::AcousticModems& modems,
-                        const std::vector<std::pair<int, TimeUs>>& replies) {
-  LinkSummary summary;
-  summary.to_mothership = modems.toMothership();
-  summary.to_vehicle = modems.toVehicle();
-  if (link.picture().state) summary.beacon_heard_s = toSeconds(link.picture().state->at);
+// Per command: when the operator queued it, when the Captain answered it, when the operator heard
+// so, and how often it went out.
+std::vector<LinkSummary::Command> commandsOf(const OperatorLink& link, const RunObserver& observer) {
+  std::vector<LinkSummary::Command> commands;
   for (const CommandQueue::Entry& e : link.commands().entries()) {
     LinkSummary::Command c;
     c.id = e.id;
@@ -125,14 +76,10 @@ LinkSummary linkSummary(const OperatorLink& link, const sim::AcousticModems& mod
     c.sent_s = toSeconds(e.queued);
     c.sends = e.sends;
     if (e.answered) c.answered_s = toSeconds(*e.answered);
-    for (const auto& [id, at] : replies)
-      if (id == e.id && at >= e.queued) {
-        c.acted_s = toSeconds(at);
-        break;
-      }
-    summary.commands.push_back(c);
+    c.acted_s = observer.actedAt(e.id, e.queued);
+    commands.push_back(c);
   }
-  return summary;
+  return commands;
 }
 
 // modify_path:INDEX:X,Y,DEPTH[;X,Y,DEPTH]... (CCL MODIFY_PATH: at most four points).
@@ -349,9 +296,8 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   sim::AcousticModems modems(bus, channels, mothership, modem_settings);
 
   HeadlessResult result;
-  result.evaluation.targets().setTargets(options.targets);
   OperatorScript operator_script(operator_link, commands);
-  EvaluatorTap evaluator(bus, channels, result.evaluation);
+  RunObserver observer(bus, channels, mothership);
   LockstepScheduler scheduler;
   scheduler.add(simulator);
   // Each container as a process that a `kill:` or `hang:` fault can end (mortal_container.hpp).
@@ -383,7 +329,7 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   scheduler.add(modems);
   scheduler.add(operator_link);
   scheduler.add(operator_script);
-  scheduler.add(evaluator);
+  scheduler.add(observer);
 
   const double limit_s = options.max_time_s > 0 ? options.max_time_s : mission->timeout_min * 60 + 900;
   const auto wall_start = std::chrono::steady_clock::now();
@@ -395,22 +341,24 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
       const auto due = wall_start + std::chrono::microseconds(static_cast<std::int64_t>(static_cast<double>(now) / options.warp));
       std::this_thread::sleep_until(due);
     }
-    const auto mode = result.evaluation.state().mode;
+    const auto mode = observer.evaluation().state().mode;
     // After an emergency the dark vehicle rises on its dropped ballast: the run ends at the surface,
     // once the mothership has heard the emergency beacon's first position (or a minute afloat
     // without one).
-    const auto& truth = result.evaluation.lastTruth();
+    const auto& truth = observer.evaluation().lastTruth();
     const bool at_surface = !truth || -truth->position_m[2] < kAfloatDepthM;
     if (!at_surface) afloat_since = -1;
     else if (afloat_since < 0) afloat_since = now;
     // The Safety_Officer's emergency ends the mission even when the Captain is dead to say so.
-    const bool emergency = mode == mission_state_t::EMERGENCY || emergencyTaken(result.evaluation);
+    const bool emergency = mode == mission_state_t::EMERGENCY ||
+                           std::ranges::any_of(observer.evaluation().safetyActions(),
+                                               [](const auto& a) { return a.action == safety_action_t::EMERGENCY; });
     // The mothership knows where the dark vehicle is once it has heard the beacon's MDAT_STATE.
     const auto beaconed = [&] { return operator_link.picture().state.has_value(); };
     const bool emergency_afloat = emergency && at_surface && (now - afloat_since >= 60 * kMicrosPerSecond || beaconed());
     const bool ended = mode == mission_state_t::COMPLETED || mode == mission_state_t::SURFACED ||
                        mode == mission_state_t::FAULT || emergency_afloat ||
-                       (mode == mission_state_t::IDLE && result.evaluation.state().mission != 0);
+                       (mode == mission_state_t::IDLE && observer.evaluation().state().mission != 0);
     // The run ends when the mission has ended and the operator has nothing more to say.
     if (ended && operator_script.finished() && finished_at < 0) finished_at = now;
     if (!ended) finished_at = -1;
@@ -418,31 +366,14 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     return finished_at < 0 || now - finished_at < 3 * kMicrosPerSecond;
   });
   hit_limit = finished_at < 0;
-  result.sim_time_s = toSeconds(scheduler.now());
+  // The run's end goes into its messages, so that a report of its log reaches the same summary.
+  if (hit_limit) bus.send(channels(channel::kEvents), eventNote("sim", limitEvent(limit_s), scheduler.now()));
+  modems.publishStats(scheduler.now());
+  observer.drain();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-  const mission_state_t& state = result.evaluation.state();
-  result.abort_mode = abortModeName(state.abort_mode);
-  result.abort_reason = state.mode == mission_state_t::COMPLETED ? "" : state.reason;
-  switch (state.mode) {
-    case mission_state_t::COMPLETED: result.outcome = "COMPLETED"; break;
-    case mission_state_t::EMERGENCY: result.outcome = "EMERGENCY"; break;
-    case mission_state_t::FAULT: result.outcome = "FAILED"; break;
-    case mission_state_t::IDLE:
-      result.outcome = state.mission != 0 ? "ABORTED" : "FAILED";
-      result.abort_mode = "stop";
-      break;
-    default:
-      result.outcome = state.cause == mission_state_t::CAUSE_TIMEOUT ? "TIMEOUT" : "ABORTED";
-  }
-  if (state.mode != mission_state_t::EMERGENCY && emergencyTaken(result.evaluation)) {
-    result.outcome = "EMERGENCY";
-    result.abort_mode = "none";
-    result.abort_reason = "emergency: " + result.evaluation.safetyActions().back().reason + " (no word from the Captain)";
-  } else if (hit_limit) {
-    result.outcome = "TIMEOUT";
-    result.abort_reason = "simulation limit of " + std::to_string(static_cast<long>(limit_s)) + " s reached";
-  }
-  result.link = linkSummary(operator_link, modems, evaluator.replies());
+  decideOutcome(observer, result);
+  result.evaluation = observer.evaluation();
+  result.link = observer.link(commandsOf(operator_link, observer));
   if (recorder) {
     if (!recorder->flush()) {
       errors.error(options.log_file, 0, "the log could not be written: " + recorder->writeError());

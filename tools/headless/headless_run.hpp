@@ -5,8 +5,8 @@
 
 #include "ccl/command.hpp"
 #include "common/diagnostics.hpp"
+#include "run_summary.hpp"
 #include "sim/acoustic_modems.hpp"
-#include "sim/mission_evaluator.hpp"
 #include "sim/scenario.hpp"
 
 namespace starfish {
@@ -46,33 +46,6 @@ struct HeadlessOptions {
   std::string log_file;
   double warp = 0;                  // sim seconds per wall second; 0 = as fast as possible
   double max_time_s = 0;            // 0 = the mission's TimeOut plus 15 minutes
-};
-
-// What the acoustic link carried (`link` in the summary).
-struct LinkSummary {
-  struct Command {
-    int id = 0;
-    std::string name, outcome, reason;
-    double sent_s = 0;                   // when the operator queued it
-    std::optional<double> acted_s;       // when the Captain answered it on the vehicle: acted on or refused
-    std::optional<double> answered_s;    // when the operator heard the echo or the refusal
-    int sends = 0;
-  };
-  sim::AcousticModems::Direction to_mothership, to_vehicle;
-  std::vector<Command> commands;
-  std::optional<double> beacon_heard_s;  // when the mothership first heard the emergency beacon's MDAT_STATE
-};
-
-struct HeadlessResult {
-  std::string outcome;      // COMPLETED, ABORTED, EMERGENCY, TIMEOUT, FAILED
-  std::string abort_mode;   // none, immediate, next_point, start, destination, stop
-  std::string abort_reason;
-  double sim_time_s = 0;
-  double wall_time_s = 0;
-  sim::MissionEvaluator evaluation;
-  std::string log_file;
-  std::int64_t log_events = 0;
-  LinkSummary link;
 };
 
 // Runs one simulated mission; nullopt (with `FILE:LINE` or field errors) on bad input.

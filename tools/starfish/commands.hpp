@@ -15,6 +15,7 @@ void addLogCommand(CLI::App& app, Runner& run);
 void addCclCommand(CLI::App& app, Runner& run);
 void addModemCommand(CLI::App& app, Runner& run);
 void addOperatorCommand(CLI::App& app, Runner& run);
+void addReportCommand(CLI::App& app, Runner& run);
 
 
 constexpr int kExitBadInput = 2;

@@ -19,6 +19,7 @@ int main(int argc, char** argv) {
   starfish::cli::addCclCommand(app, run);
   starfish::cli::addModemCommand(app, run);
   starfish::cli::addOperatorCommand(app, run);
+  starfish::cli::addReportCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -9,11 +9,11 @@
 #include "commands.hpp"
 #include "finite_range.hpp"
 #include "common/chart.hpp"
-#include "common/clock.hpp"
 #include "common/lcm_bus.hpp"
 #include "common/numbers.hpp"
 #include "common/operator_config.hpp"
 #include "data_dir.hpp"
+#include "operator/backend/operator_clock.hpp"
 #include "operator/backend/operator_link.hpp"
 #include "signals.hpp"
 #include "tools/headless/headless_run.hpp"
@@ -66,21 +66,6 @@ std::string commandOf(const OperatorOptions& o, ccl::Command& c) {
   }
   return "";
 }
-
-// The mothership's time: the modem's MOTHERSHIP_SIM_CLOCK when it passes the simulator's on,
-// else the wall clock.
-class OperatorClock {
- public:
-  explicit OperatorClock(MessageBus& bus) : sim_(bus, kMothershipChannels(channel::kSimClock)) {}
-  TimeUs now() {
-    const TimeUs sim = sim_.now();
-    return sim >= 0 ? sim : wall_.now();
-  }
-
- private:
-  SimClockFollower sim_;
-  WallClock wall_;
-};
 
 void printFrame(const OperatorLink::LinkFrame& f, bool json) {
   if (!f.received) return;

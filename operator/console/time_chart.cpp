@@ -1,0 +1,97 @@
+#include "time_chart.hpp"
+
+#include <QApplication>
+#include <QPainter>
+#include <QtCharts/QChartView>
+#include <QtCharts/QLineSeries>
+#include <QtCharts/QScatterSeries>
+#include <QtCharts/QValueAxis>
+#include <algorithm>
+#include <cmath>
+
+namespace starfish {
+namespace {
+using namespace QtCharts;
+
+// The data's span, widened a little (and to 1 when flat) so a line is never on the frame.
+std::pair<double, double> spanOf(const PlotSpec& spec, bool right, bool vertical) {
+  double lo = INFINITY, hi = -INFINITY;
+  for (const PlotSeries& s : spec.series) {
+    if (vertical && s.right_axis != right) continue;
+    for (const QPointF& p : s.points) {
+      const double v = vertical ? p.y() : p.x();
+      if (std::isfinite(v)) lo = std::min(lo, v), hi = std::max(hi, v);
+    }
+  }
+  if (!std::isfinite(lo)) return {0, 1};
+  if (hi <= lo) return {lo - 0.5, hi + 0.5};
+  const double pad = vertical ? (hi - lo) * 0.05 : 0;
+  return {lo - pad, hi + pad};
+}
+
+QValueAxis* axis(const QString& title, std::pair<double, double> range, bool reversed) {
+  auto* a = new QValueAxis;
+  a->setTitleText(title);
+  a->setRange(range.first, range.second);
+  a->setReverse(reversed);
+  a->setLabelFormat("%.4g");
+  a->applyNiceNumbers();  // round ticks: 0, 500, 1000 s rather than 616.8
+  return a;
+}
+}  // namespace
+
+void fillChart(QChart& chart, const PlotSpec& spec) {
+  chart.removeAllSeries();
+  for (QAbstractAxis* a : chart.axes()) {
+    chart.removeAxis(a);
+    delete a;
+  }
+  chart.setTitle(spec.title);
+  chart.legend()->setAlignment(Qt::AlignBottom);
+  QValueAxis* x = axis(spec.x_label, spanOf(spec, false, false), false);
+  QValueAxis* left = axis(spec.left_label, spec.left_range.value_or(spanOf(spec, false, true)), spec.left_reversed);
+  chart.addAxis(x, Qt::AlignBottom);
+  chart.addAxis(left, Qt::AlignLeft);
+  QValueAxis* right = nullptr;
+  if (!spec.right_label.isEmpty()) {
+    right = axis(spec.right_label, spec.right_range.value_or(spanOf(spec, true, true)), false);
+    chart.addAxis(right, Qt::AlignRight);
+  }
+  for (const PlotSeries& s : spec.series) {
+    QXYSeries* series = nullptr;
+    if (s.scatter) {
+      auto* scatter = new QScatterSeries;
+      scatter->setMarkerSize(7);
+      scatter->setBorderColor(s.colour);
+      series = scatter;
+    } else {
+      series = new QLineSeries;
+    }
+    series->setName(s.name);
+    QPen pen(s.colour, 2, s.dashed ? Qt::DashLine : Qt::SolidLine);
+    series->setPen(pen);
+    series->setColor(s.colour);
+    QVector<QPointF> points;
+    points.reserve(static_cast<int>(s.points.size()));
+    for (const QPointF& p : s.points)
+      if (std::isfinite(p.x()) && std::isfinite(p.y())) points << p;
+    series->replace(points);
+    chart.addSeries(series);
+    series->attachAxis(x);
+    series->attachAxis(s.right_axis && right ? right : left);
+  }
+}
+
+QImage renderChart(const PlotSpec& spec, QSize size) {
+  // Through a view, as in the console: a chart alone in a scene is never laid out.
+  QChartView view(new QChart);
+  view.setAttribute(Qt::WA_DontShowOnScreen);
+  view.setRenderHint(QPainter::Antialiasing);
+  view.resize(size);
+  fillChart(*view.chart(), spec);
+  view.show();
+  QApplication::processEvents();
+  return view.grab().toImage();
+}
+
+}  // namespace starfish

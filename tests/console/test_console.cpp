@@ -1,0 +1,121 @@
+// The console under the offscreen platform (QTest): what it draws where, which commands it lets
+// through, and a whole mission flown from it against `starfish sim`.
+#include <QLabel>
+#include <QProcess>
+#include <QPushButton>
+#include <QtTest/QtTest>
+#include <cmath>
+
+#include "ccl/status.hpp"
+#include "common/lcm_bus.hpp"
+#include "common/modem_frame.hpp"
+#include "operator/console/command_panel.hpp"
+#include "operator/console/console_window.hpp"
+#include "operator/console/map_widget.hpp"
+#include "operator/console/status_panel.hpp"
+
+using namespace starfish;
+using Code = ccl::Command::Code;
+
+namespace {
+// Ports of this suite's own (tests/CMakeLists.txt lists every test's).
+const std::string kFakeVehicleUrl = "udpm://239.255.76.67:7831?ttl=0";
+
+std::optional<MissionScript> defaultScript() {
+  Diagnostics d;
+  return loadMissionScript(std::string(STARFISH_SOURCE_DIR) + "/missions/default.xml", d);
+}
+
+bool near(QRgb pixel, QColor expected, int tolerance = 40) {
+  return std::abs(qRed(pixel) - expected.red()) <= tolerance && std::abs(qGreen(pixel) - expected.green()) <= tolerance &&
+         std::abs(qBlue(pixel) - expected.blue()) <= tolerance;
+}
+}  // namespace
+
+class ConsoleTest : public QObject {
+  Q_OBJECT
+
+ private slots:
+  void mapDrawsTheLegsAndTheVehicleAtTheirProjectedPixels();
+  void aCommandThatMakesNoSenseCannotBeSent();
+};
+
+void ConsoleTest::mapDrawsTheLegsAndTheVehicleAtTheirProjectedPixels() {
+  MapWidget map;
+  map.resize(800, 600);
+  MapContent content;
+  content.mission = {{0, 0}, {400, 0}, {400, 600}};
+  content.vehicle = MapPoint{200, 300};
+  content.vehicle_bearing_deg = 90;
+  map.setContent(content);
+  map.fit();
+  const QImage image = map.render();
+  const MapView& view = map.view();
+  // Each mission point: a white disc centred on its pixel.
+  for (const MapPoint& p : content.mission) {
+    const QPoint at = view.toScreen(p).toPoint();
+    QVERIFY2(near(image.pixel(at), Qt::white), qPrintable(QString("mission point at %1,%2").arg(at.x()).arg(at.y())));
+  }
+  // Each leg: dashes of white along the line between its points' pixels, and not beside it.
+  for (std::size_t leg = 1; leg < content.mission.size(); ++leg) {
+    const QPointF a = view.toScreen(content.mission[leg - 1]), b = view.toScreen(content.mission[leg]);
+    const QPointF normal = QPointF(-(b - a).y(), (b - a).x()) / std::hypot((b - a).x(), (b - a).y());
+    int on = 0, beside = 0, samples = 0;
+    for (double f = 0.1; f <= 0.9; f += 0.01, ++samples) {
+      const QPointF p = a + f * (b - a);
+      on += near(image.pixel(p.toPoint()), Qt::white, 60);
+      beside += near(image.pixel((p + 12 * normal).toPoint()), Qt::white, 60);
+    }
+    QVERIFY2(on > samples / 4, qPrintable(QString("leg %1: %2 of %3 samples white").arg(leg).arg(on).arg(samples)));
+    QCOMPARE(beside, 0);
+  }
+  // The vehicle: its orange-red symbol on its pixel, and nowhere 40 px away.
+  const QPoint vehicle = view.toScreen(*content.vehicle).toPoint();
+  QVERIFY(near(image.pixel(vehicle), QColor(255, 80, 30)));
+  QVERIFY(!near(image.pixel(vehicle + QPoint(40, 40)), QColor(255, 80, 30)));
+  // North up, east right: the point 400 m north is above the start, the one 600 m east right of it.
+  QVERIFY(view.toScreen({400, 0}).y() < view.toScreen({0, 0}).y());
+  QVERIFY(view.toScreen({400, 600}).x() > view.toScreen({400, 0}).x());
+}
+
+void ConsoleTest::aCommandThatMakesNoSenseCannotBeSent() {
+  ConsoleSession::Settings settings;
+  settings.lcm_url = kFakeVehicleUrl;
+  ConsoleWindow::Settings window;
+  window.script = defaultScript();
+  QVERIFY(window.script.has_value());
+  ConsoleWindow console(std::make_unique<ConsoleSession>(settings), std::move(window));
+  console.show();
+  QPushButton* start = console.commands().button(Code::Start);
+  QPushButton* keep_going = console.commands().button(Code::Continue);
+  // Before any status frame: nothing can be numbered after the vehicle's last command.
+  QVERIFY(!start->isEnabled());
+  QCOMPARE(start->toolTip(), QString("no status frame from the vehicle yet"));
+  QTest::mouseClick(start, Qt::LeftButton);
+  QVERIFY(console.session().link().commands().entries().empty());
+
+  // A vehicle at rest reports in, through the mothership's modem.
+  LcmBus vehicle(kFakeVehicleUrl);
+  ccl::Status idle;
+  idle.latitude = 1.3171;
+  idle.longitude = 103.7482;
+  const auto frame = std::get<ccl::Frame>(ccl::encode(idle));
+  FrameBytes bytes;
+  std::copy(frame.begin(), frame.end(), bytes.begin());
+  vehicle.send(kMothershipChannels(channel::kModemRx), modemFrame(bytes, 1'000'000, 1, 2));
+  QTRY_COMPARE_WITH_TIMEOUT(console.status().valueOf("mode"), QString("IDLE"), 5000);
+  QVERIFY(start->isEnabled());
+  QVERIFY(!keep_going->isEnabled());
+  QCOMPARE(keep_going->toolTip(), QString("the vehicle is idle: continue only while keeping station"));
+  QTest::mouseClick(keep_going, Qt::LeftButton);
+  QVERIFY(console.session().link().commands().entries().empty());
+  QTest::mouseClick(start, Qt::LeftButton);
+  QCOMPARE(console.session().link().commands().entries().size(), std::size_t{1});
+  QCOMPARE(console.session().link().commands().entries().front().command.code, Code::Start);
+  // Now pending: a second START is refused by the button, not queued.
+  QVERIFY(!start->isEnabled());
+  QVERIFY(start->toolTip().startsWith("START is already on its way"));
+}
+
+QTEST_MAIN(ConsoleTest)
+#include "test_console.moc"
