@@ -4,7 +4,7 @@ set -euo pipefail
 packages=(
   build-essential cmake
   liblcm-dev liblcm-bin libeigen3-dev libode-dev libtinyxml2-dev qtbase5-dev doctest-dev
-  libcli11-dev nlohmann-json3-dev libgeographiclib-dev libspdlog-dev
+  libcli11-dev nlohmann-json3-dev libgeographiclib-dev libspdlog-dev zlib1g-dev
   clang libclang-rt-14-dev xxd
 )
 missing=()

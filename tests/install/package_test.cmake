@@ -19,7 +19,7 @@ if(NOT n EQUAL 1)
 endif()
 starfish_run(rc fields ${OUT} ${DPKG_DEB} --field ${debs} Package Version Architecture Maintainer Depends Description)
 foreach(expected "Package: starfish-c2" "Version: [0-9]" "Maintainer: .+@" "Depends: .*liblcm1" "Depends: .*libode8"
-    "Depends: .*libtinyxml2-9" "Depends: .*libspdlog" "Depends: .*libgeographiclib23" "Description: command and control")
+    "Depends: .*libtinyxml2-9" "Depends: .*libspdlog" "Depends: .*libgeographiclib23" "Depends: .*zlib1g" "Description: command and control")
   if(NOT fields MATCHES "${expected}")
     message(FATAL_ERROR "control fields do not match '${expected}'")
   endif()
