@@ -5,6 +5,7 @@
 
 #include "ccl/command.hpp"
 #include "ccl/reports.hpp"
+#include "ccl/script_report.hpp"
 #include "ccl/status.hpp"
 #include "ccl/text_and_path.hpp"
 #include "common/modem_frame.hpp"
@@ -53,6 +54,24 @@ std::vector<ccl::Frame> run(SignallingOfficer& officer, TimeUs from, TimeUs unti
   for (TimeUs t = from; t <= until; t += kS / 10)
     for (const modem_frame_t& f : officer.tick(t).frames) frames.push_back(bytesOf(f));
   return frames;
+}
+
+mission_tasks_t tasksOf(int mission, std::uint32_t crc32, TimeUs planned) {
+  mission_tasks_t t{};
+  t.utime = planned;
+  t.mission = static_cast<std::int16_t>(mission);
+  t.script_crc32 = crc32;
+  return t;
+}
+
+// The texts of the MDAT_ERROR frames among `frames`, in order; "status" for a status frame.
+std::vector<std::string> textsAndStatus(const std::vector<ccl::Frame>& frames) {
+  std::vector<std::string> out;
+  for (const ccl::Frame& f : frames) {
+    if (f[0] == ccl::kModeError) out.push_back(std::get<ccl::ErrorText>(ccl::decodeError(f)).text);
+    else if (f[0] == ccl::kModeStatus) out.emplace_back("status");
+  }
+  return out;
 }
 
 SignallingOfficer::Settings settingsWith(const std::string& window_file = "") {
@@ -238,6 +257,60 @@ TEST_SUITE("test_signalling_officer") {
       kinds += c && c->frame ? 'e' : 'p';  // an error, or a periodic frame
     }
     CHECK(kinds == "eepeepee");
+  }
+
+  TEST_CASE("script check: an accepted START is followed, after its echo, by the script of the mission planned") {
+    SignallingOfficer officer(settingsWith());
+    officer.onTasks(tasksOf(1, 0x11111111u, 0));  // an earlier mission's: not what this START runs
+    officer.tick(0);                               // the first slot's status
+    officer.onFrame(fromMothership(commandFrame(7, ccl::Command::Code::Start, 2)), kS);
+    officer.tick(kS);
+    operator_reply_t started = reply(7, true, "mission 2 starting", operator_command_t::START);
+    started.utime = 2 * kS;
+    officer.onReply(started);
+    officer.onTasks(tasksOf(2, 0x1a2b3c4du, 2 * kS + kS / 10));  // planned after the answer
+    // Slots every 10 s: the echo at 10 s, the report at 20 s, then the status again.
+    const auto frames = run(officer, 2 * kS, 30 * kS);
+    CHECK(textsAndStatus(frames) == std::vector<std::string>{"status", "mission 2 script 1a2b3c4d", "status"});
+    CHECK(std::get<ccl::Status>(ccl::decodeStatus(frames[0])).last_command_id == 7);
+  }
+
+  TEST_CASE("script check: a repeated START is answered with the report again; a refused START gets none") {
+    SignallingOfficer officer(settingsWith());
+    officer.onFrame(fromMothership(commandFrame(7, ccl::Command::Code::Start, 1)), 0);
+    officer.tick(0);
+    officer.onReply(reply(7, true, "mission 1 starting", operator_command_t::START));
+    officer.onTasks(tasksOf(1, 0xcbf43926u, kS));
+    CHECK(textsAndStatus(run(officer, kS, 25 * kS)) == std::vector<std::string>{"status", "mission 1 script cbf43926"});
+    // The echo was lost: the operator sends START 7 again, twice before the next slot.
+    officer.onFrame(fromMothership(commandFrame(7, ccl::Command::Code::Start, 1)), 26 * kS);
+    officer.onFrame(fromMothership(commandFrame(7, ccl::Command::Code::Start, 1)), 27 * kS);
+    CHECK(officer.tick(27 * kS).commands.empty());  // not acted on again
+    CHECK(textsAndStatus(run(officer, 28 * kS, 45 * kS)) == std::vector<std::string>{"status", "mission 1 script cbf43926"});
+
+    officer.onFrame(fromMothership(commandFrame(8, ccl::Command::Code::Start, 1)), 46 * kS);
+    officer.tick(46 * kS);
+    officer.onReply(reply(8, false, "mission 1 is RUNNING", operator_command_t::START));
+    officer.onTasks(tasksOf(1, 0xcbf43926u, 47 * kS));  // a replan's tasks: no report owed
+    CHECK(textsAndStatus(run(officer, 47 * kS, 75 * kS)) == std::vector<std::string>{"#8 mission 1 is RUNNING", "status", "status"});
+  }
+
+  TEST_CASE("the frame schedule: a script report goes after the echo, before older notices") {
+    FrameSchedule schedule({10, 0, 10, 30});
+    const ccl::Frame notice = std::get<ccl::Frame>(encode(ccl::ErrorText{"ABORT: old"}));
+    const ccl::Frame report = std::get<ccl::Frame>(encode(ccl::ErrorText{"mission 1 script 00000001"}));
+    const ccl::Frame newer = std::get<ccl::Frame>(encode(ccl::ErrorText{"mission 1 script 00000002"}));
+    schedule.next(0);  // the first status
+    schedule.queueError(notice, false);
+    schedule.statusSoon();
+    schedule.queueScriptReport(report);
+    schedule.queueScriptReport(newer);  // replaces the one not yet sent
+    std::vector<std::string> sent;
+    for (TimeUs t = 10 * kS; t <= 40 * kS; t += 10 * kS) {
+      const auto c = schedule.next(t);
+      sent.push_back(!c ? "-" : c->frame ? std::get<ccl::ErrorText>(ccl::decodeError(*c->frame)).text : "periodic");
+    }
+    CHECK(sent == std::vector<std::string>{"periodic", "mission 1 script 00000002", "ABORT: old", "periodic"});
   }
 
   TEST_CASE("new Chart Room obstacles go out in batches of four, each batch twice, with its sequence number") {

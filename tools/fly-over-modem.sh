@@ -4,7 +4,8 @@
 #   <- mothership network ->  starfish operator start 1 (then watch, or abort)
 # Usage: tools/fly-over-modem.sh [--starfish BIN] [--warp W] [--vehicle-url URL] [--mothership-url URL]
 #                                [--abort-after SECONDS] [--timeout SECONDS] [--logs DIR]
-# Exit 0 when the mission ends as asked (completed, or surfaced after the abort), 1 otherwise.
+# Exit 0 when the mission ends as asked (completed, or surfaced after the abort), 1 otherwise, and
+# 1 as soon as the script check does not confirm the vehicle runs missions/default.xml.
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 starfish=$here/build/starfish
@@ -40,7 +41,13 @@ pids+=($!)
   >"$logs/modem.txt" 2>&1 &
 pids+=($!)
 echo "vehicle on $vehicle_url, mothership on $mothership_url, warp $warp; logs in $logs"
-"$starfish" operator start 1 --lcm-url "$mothership_url"
+# The vehicle's configuration names missions/default.xml: its script report must match ours.
+started=$("$starfish" operator start 1 --lcm-url "$mothership_url" --mission "$here/missions/default.xml" 2>&1)
+echo "$started"
+if ! grep -q "^script check: " <<<"$started"; then
+  echo "fly-over-modem: the script check did not confirm the vehicle runs missions/default.xml" >&2
+  exit 1
+fi
 until_modes=(--until completed --until surfaced --until emergency --until fault)
 if [ -n "$abort_after" ]; then
   sleep "$abort_after"

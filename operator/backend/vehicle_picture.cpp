@@ -33,6 +33,7 @@ std::string VehiclePicture::take(const ccl::Frame& frame, TimeUs at) {
       keep(ccl::decodeError(frame), [&](const ccl::ErrorText& e) {
         texts.push_back({at, e.text});
         if (texts.size() > kTexts) texts.pop_front();
+        if (const auto report = ccl::parseScriptReport(e.text)) script = Heard<ccl::ScriptReport>{*report, at};
       });
       break;
     // Each batch comes twice (shared CCL.md), and a restarted Signalling_Officer sends the Chart

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "ccl/reports.hpp"
+#include "ccl/script_report.hpp"
 #include "ccl/state.hpp"
 #include "ccl/status.hpp"
 #include "ccl/text_and_path.hpp"
@@ -33,11 +34,13 @@ struct VehiclePicture {
   std::vector<ccl::Obstacles::Obstacle> obstacles;  // every one reported, repeats dropped
   std::vector<ccl::Targets::Target> targets;
   std::deque<Text> texts;
+  // The vehicle's last report of the script it runs ("mission N script HHHHHHHH", also in texts):
+  // what script_check.hpp compares with the operator's own.
+  std::optional<Heard<ccl::ScriptReport>> script;
   int frames = 0, refused = 0;  // frames decoded; frames that did not decode
 
   // Takes in one frame; the reason it was refused, or "".
   std::string take(const ccl::Frame& frame, TimeUs at);
-
 };
 
 }  // namespace starfish

@@ -10,11 +10,14 @@
 #include "finite_range.hpp"
 #include "common/chart.hpp"
 #include "common/clock.hpp"
+#include "common/file_checksum.hpp"
 #include "common/lcm_bus.hpp"
+#include "common/mission_script.hpp"
 #include "common/numbers.hpp"
 #include "common/operator_config.hpp"
 #include "data_dir.hpp"
 #include "operator/backend/operator_link.hpp"
+#include "operator/backend/script_check.hpp"
 #include "signals.hpp"
 #include "tools/headless/headless_run.hpp"
 
@@ -25,6 +28,7 @@ struct OperatorOptions {
   std::string config, lcm_url, chart;  // the URL and chart override the configuration's
   std::string action;  // start, abort, emergency, stop, continue, modify, watch
   std::vector<std::string> arguments;
+  std::string mission_file;  // start: the script the vehicle should be running (its script check)
   int retries = 5;
   double retry_s = 28, wait_s = 40, duration_s = 0;
   bool json = false;
@@ -82,6 +86,33 @@ class OperatorClock {
   WallClock wall_;
 };
 
+// start --mission FILE: the CRC-32 the vehicle's script report must carry; nullopt (problems
+// printed) when the file does not read, does not parse or has no such mission.
+std::optional<std::uint32_t> scriptToCheck(const std::string& file, int mission) {
+  Diagnostics d;
+  const auto script = loadMissionScript(file, d);
+  const auto crc = script ? fileCrc32(file, d) : std::nullopt;
+  for (const Diagnostic& e : d.all()) std::cerr << e.str() << "\n";
+  if (!crc) return std::nullopt;
+  if (!script->find(mission)) {
+    std::cerr << file << ": no mission number " << mission << "\n";
+    return std::nullopt;
+  }
+  return crc;
+}
+
+// The script check's verdict: a line on standard output when it matches, else a warning on
+// standard error. Either way the START was acknowledged, and the exit code stays 0.
+void printScriptCheck(const ScriptCheck& check, const std::string& file, double waited_s) {
+  if (check.result == ScriptCheck::Result::Matches) {
+    std::cout << "script check: " << describe(check, file) << "\n";
+    return;
+  }
+  std::cerr << "starfish operator: WARNING: " << describe(check, file)
+            << (check.reported ? "" : " (no report in " + formatNumber(waited_s) + " s)")
+            << "; the START was acknowledged, so the exit code is still 0\n";
+}
+
 void printFrame(const OperatorLink::LinkFrame& f, bool json) {
   if (!f.received) return;
   nlohmann::json line = {{"arrival_s", toSeconds(f.at)}, {"hex", ccl::toHex(f.data)}};
@@ -100,6 +131,15 @@ int runOperator(const OperatorOptions& o) {
       std::cerr << "starfish operator: " << problem << "\n";
       return kExitBadInput;
     }
+  }
+  std::optional<std::uint32_t> script_crc;
+  if (!o.mission_file.empty()) {
+    if (o.action != "start") {
+      std::cerr << "starfish operator: --mission: only with start\n";
+      return kExitBadInput;
+    }
+    script_crc = scriptToCheck(o.mission_file, command.mission);
+    if (!script_crc) return kExitBadInput;
   }
   OperatorConfig config;
   if (!o.config.empty()) {
@@ -149,6 +189,7 @@ int runOperator(const OperatorOptions& o) {
   const auto wall_start = std::chrono::steady_clock::now();
   const auto wall_s = [&] { return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count(); };
   std::optional<int> id;
+  std::optional<double> checking_since;  // start --mission: acknowledged at this wall time, the script report awaited
   int exit_code = 0;
   while (!stop.load()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
@@ -173,11 +214,23 @@ int runOperator(const OperatorOptions& o) {
       continue;
     }
     const CommandQueue::Entry* e = link.commands().find(*id);
+    if (checking_since) {
+      // The report follows the echo in the vehicle's next slot; one heard since the START was
+      // queued is this start's.
+      const ScriptCheck check = checkScript(link.picture(), *script_crc, command.mission, e->queued);
+      if (check.result == ScriptCheck::Result::NotReported && wall_s() - *checking_since < o.wait_s) continue;
+      printScriptCheck(check, o.mission_file, o.wait_s);
+      break;
+    }
     if (e->outcome == CommandQueue::Outcome::Pending) continue;
     std::cout << "command " << e->id << " " << ccl::nameOf(e->command.code) << ": " << nameOf(e->outcome);
     if (!e->reason.empty()) std::cout << " (" << e->reason << ")";
-    std::cout << " after " << e->sends << (e->sends == 1 ? " send" : " sends") << "\n";
+    std::cout << " after " << e->sends << (e->sends == 1 ? " send" : " sends") << std::endl;
     exit_code = e->outcome == CommandQueue::Outcome::Acknowledged ? 0 : 1;
+    if (exit_code == 0 && script_crc) {
+      checking_since = wall_s();
+      continue;
+    }
     break;
   }
   bus.stop();
@@ -201,7 +254,10 @@ void addOperatorCommand(CLI::App& app, Runner& run) {
   op->add_option("--chart", o->chart, "the chart whose datum turns latitude and longitude into local metres (default: the configuration's)");
   op->add_option("--retries", o->retries, "sends after the first before giving up (default 5)")->check(FiniteRange(0, 100));
   op->add_option("--retry", o->retry_s, "seconds between sends (default 28: two TDMA cycles)")->check(FiniteRange(1.0, 3600.0));
-  op->add_option("--wait", o->wait_s, "wall seconds to wait for the vehicle's first status (default 40)")->check(FiniteRange(1.0, 86400.0));
+  op->add_option("--mission", o->mission_file,
+                 "start: the mission script the vehicle should run; after the acknowledgement, wait (--wait) for the "
+                 "vehicle's script report and warn if its CRC-32 differs (docs/acoustic.md, \"Script check\")");
+  op->add_option("--wait", o->wait_s, "wall seconds to wait for the vehicle's first status, and with --mission for its script report (default 40)")->check(FiniteRange(1.0, 86400.0));
   op->add_flag("--json", o->json, "watch: one JSON object per frame");
   op->add_option("--until", o->until, "watch: stop at the first status in this vehicle mode (repeatable, e.g. surfaced)")
       ->check(CLI::IsMember({"idle", "running", "station_keeping", "aborting", "surfaced", "completed", "emergency", "fault"}));

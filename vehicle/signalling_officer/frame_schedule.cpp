@@ -1,6 +1,7 @@
 #include "frame_schedule.hpp"
 
 #include <cmath>
+#include <utility>
 
 namespace starfish {
 namespace {
@@ -36,6 +37,7 @@ std::optional<FrameSchedule::Choice> FrameSchedule::next(TimeUs now) {
   // At most one refusal a cycle comes (one command a mothership slot): it cannot starve the rest.
   if (!refusals_.empty()) return take(refusals_);
   if (status_soon_) return status_now();
+  if (script_report_) return Choice{std::exchange(script_report_, std::nullopt), std::nullopt};
   // How overdue each periodic frame is, in periods; never sent counts as due.
   const auto overdue = [now](const std::optional<TimeUs>& last, double period_s) {
     return last ? toSeconds(now - *last) / period_s : INFINITY;

@@ -13,10 +13,12 @@ namespace starfish {
 // one frame a slot, chosen when the slot comes, so a status or path frame is never stale:
 //   1. an MDAT_ERROR answering a command (a refusal), so the sender knows before the echo;
 //   2. the status, at once after a command was handled (its echo is the acknowledgement);
-//   3. any other MDAT_ERROR (an abort's reason, a safety action), oldest first, at most two in a
+//   3. the script report of a mission just started, so it follows the START's echo in the next
+//      slot (docs/acoustic.md, "Script check");
+//   4. any other MDAT_ERROR (an abort's reason, a safety action), oldest first, at most two in a
 //      row while a status or path is due;
-//   4. an obstacle or target batch, each sent twice in different slots, taking turns with 5;
-//   5. the status or the path, whichever is the more overdue for its period.
+//   5. an obstacle or target batch, each sent twice in different slots, taking turns with 6;
+//   6. the status or the path, whichever is the more overdue for its period.
 // A slot with nothing due stays silent, for the mothership.
 class FrameSchedule {
  public:
@@ -38,6 +40,9 @@ class FrameSchedule {
   // `answers_command`: a refusal, sent before the echo that acknowledges the command.
   void queueError(const ccl::Frame& frame, bool answers_command);
   void queueReport(const ccl::Frame& frame);
+  // One at a time: a newer report replaces one not yet sent. At most one comes per START (or its
+  // repeat), so it cannot starve the rest.
+  void queueScriptReport(const ccl::Frame& frame) { script_report_ = frame; }
   void statusSoon() { status_soon_ = true; }
   // Due: what this slot carries; nullopt between slots or when nothing is due.
   std::optional<Choice> next(TimeUs now);
@@ -52,6 +57,7 @@ class FrameSchedule {
   SlotClock slots_;
   std::deque<ccl::Frame> refusals_, errors_;
   std::deque<Report> reports_;
+  std::optional<ccl::Frame> script_report_;
   static constexpr int kErrorsInARow = 2;
   bool status_soon_ = false, last_was_report_ = false;
   int errors_in_a_row_ = 0;

@@ -6,6 +6,7 @@
 
 #include "ccl/command.hpp"
 #include "ccl/reports.hpp"
+#include "ccl/script_report.hpp"
 #include "common/modem_frame.hpp"
 #include "common/numbers.hpp"
 
@@ -59,6 +60,12 @@ void SignallingOfficer::queueText(const std::string& text, bool answers_command)
   if (const auto frame = ccl::encoded(ccl::ErrorText{asErrorText(text)})) schedule_.queueError(*frame, answers_command);
 }
 
+// The vehicle's report of the script it runs: "mission N script HHHHHHHH" (ccl/script_report.hpp).
+void SignallingOfficer::queueScriptReport() {
+  const ccl::ScriptReport report{tasks_->mission, static_cast<std::uint32_t>(tasks_->script_crc32)};
+  if (const auto frame = ccl::encoded(ccl::ErrorText{ccl::scriptReportText(report)})) schedule_.queueScriptReport(*frame);
+}
+
 void SignallingOfficer::onFrame(const modem_frame_t& frame, TimeUs now) {
   if (frame.source != settings_.mothership_address ||
       (frame.destination != settings_.address && frame.destination != kModemBroadcast))
@@ -89,6 +96,8 @@ void SignallingOfficer::onCommandFrame(const ccl::Frame& frame, TimeUs now) {
   if (window_.contains(id)) {
     echo_id_ = id;
     schedule_.statusSoon();
+    // The sender did not hear the echo, so may have missed the script report too.
+    if (id == started_id_ && !report_owed_since_ && tasks_) queueScriptReport();
     orders_.events.push_back("command " + std::to_string(id) + " repeated: echoed, not acted on again");
     return;
   }
@@ -111,6 +120,24 @@ void SignallingOfficer::onReply(const operator_reply_t& reply) {
   schedule_.statusSoon();
   // The ID names the command; the 31 characters go to the reason.
   if (!reply.accepted) queueText(ccl::commandAnswer(reply.message_id, reply.reason), true);
+  // The Captain answers START before it orders the Task_Planner to plan: the report waits for
+  // the tasks planned after this answer, not those of an earlier mission.
+  if (reply.accepted && reply.command == operator_command_t::START) {
+    started_id_ = reply.message_id;
+    report_owed_since_ = reply.utime;
+    reportIfOwed();
+  }
+}
+
+void SignallingOfficer::onTasks(const mission_tasks_t& tasks) {
+  tasks_ = tasks;
+  reportIfOwed();
+}
+
+void SignallingOfficer::reportIfOwed() {
+  if (!report_owed_since_ || !tasks_ || tasks_->utime < *report_owed_since_) return;
+  report_owed_since_.reset();
+  queueScriptReport();
 }
 
 // Notable failures go to the operator as MDAT_ERROR text: why the mission aborted, failed or

@@ -7,6 +7,7 @@
 
 #include <starfish/acoustic_link_t.hpp>
 #include <starfish/chart_room_t.hpp>
+#include <starfish/mission_tasks_t.hpp>
 #include <starfish/modem_frame_t.hpp>
 #include <starfish/operator_command_t.hpp>
 #include <starfish/operator_reply_t.hpp>
@@ -48,6 +49,8 @@ class SignallingOfficer {
   void onSafety(const safety_action_t& action);
   void onChartRoom(const chart_room_t& room);
   void onTargets(const seabed_targets_t& targets);
+  // The mission's tasks, with the CRC-32 of the script they were read from.
+  void onTasks(const mission_tasks_t& tasks);
   // Navigation, battery, thruster, temperature, health, path and progress: kept as they come.
   VehicleSnapshot& snapshot() { return snapshot_; }
   Orders tick(TimeUs now);
@@ -57,6 +60,8 @@ class SignallingOfficer {
  private:
   void onCommandFrame(const ccl::Frame& frame, TimeUs now);
   void queueText(const std::string& text, bool answers_command = false);
+  void queueScriptReport();
+  void reportIfOwed();
 
   Settings settings_;
   std::shared_ptr<const LocalFrame> datum_;  // shared: a LocalFrame does not copy
@@ -69,6 +74,12 @@ class SignallingOfficer {
   bool link_lost_ = false, emergency_told_ = false;
   std::int8_t last_mode_ = -1;
   int echo_id_ = 0;
+  // The script check (docs/acoustic.md): an accepted START owes the operator a report of the
+  // script of the first MISSION_TASKS planned after its answer; a repeat of that START is
+  // answered with the report again.
+  std::optional<mission_tasks_t> tasks_;
+  std::optional<TimeUs> report_owed_since_;
+  int started_id_ = 0;
   std::size_t dropped_told_ = 0;  // queue drops already named in an event
   int status_sequence_ = 0, obstacle_sequence_ = 0, target_sequence_ = 0;
   int obstacles_sent_ = 0, targets_sent_ = 0, targets_mission_ = 0;

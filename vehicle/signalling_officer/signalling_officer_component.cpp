@@ -50,6 +50,7 @@ class SignallingOfficerComponent final : public C2Component {
     });
     subscribe(channel::kHealth, [this](const health_report_t& m) { officer_.snapshot().health = m; });
     subscribe(channel::kMissionPath, [this](const mission_path_t& m) { officer_.snapshot().path = m; });
+    subscribe(channel::kMissionTasks, [this](const mission_tasks_t& m) { officer_.onTasks(m); });
     subscribe(channel::kLegProgress, [this](const leg_progress_t& m) { officer_.snapshot().progress = m; });
   }
 

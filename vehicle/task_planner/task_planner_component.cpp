@@ -5,6 +5,8 @@
 #include <variant>
 
 #include "common/chart_setting.hpp"
+#include "common/file_checksum.hpp"
+#include "common/xml_input.hpp"
 #include "path_modification.hpp"
 #include "task_planner.hpp"
 
@@ -63,11 +65,16 @@ class TaskPlannerComponent final : public C2Component {
 
  private:
   // The mission being flown: as MODIFY_PATH left it, else the script's; or why there is none.
-  std::variant<Mission, std::string> missionNumbered(int number) const {
+  // Thesis 3.4.1: the script is loaded whenever a mission starts. The CRC-32 of the very bytes
+  // parsed goes out in MISSION_TASKS, so the operator can check the vehicle runs the script they
+  // loaded (docs/acoustic.md, "Script check"); a MODIFY_PATH keeps the script's.
+  std::variant<Mission, std::string> missionNumbered(int number) {
     if (modified_) return *modified_;
     Diagnostics diagnostics;
-    const auto script = loadMissionScript(script_, diagnostics);
+    const auto text = readInputFile(script_, diagnostics);
+    const auto script = text ? parseMissionScript(*text, script_, diagnostics) : std::nullopt;
     if (!script) return diagnostics.all().empty() ? "cannot read the mission script" : diagnostics.all().front().str();
+    script_crc32_ = crc32Of(*text);
     if (const Mission* mission = script->find(number)) return *mission;
     return script_ + ": no mission number " + std::to_string(number);
   }
@@ -84,6 +91,7 @@ class TaskPlannerComponent final : public C2Component {
       revision_ = plan.path.revision;
       status.path_revision = plan.path.revision;
       status.path_length_m = plan.length_m;
+      plan.tasks.script_crc32 = script_crc32_;
       tasks_out_.send(plan.tasks);
       path_out_.send(plan.path);
     }
@@ -150,6 +158,7 @@ class TaskPlannerComponent final : public C2Component {
   std::optional<replan_request_t> replan_;
   bool planned_ = false;
   int revision_ = 0;
+  std::uint32_t script_crc32_ = 0;  // of the script as last read
   Output<mission_tasks_t> tasks_out_ = publishes(channel::kMissionTasks);
   Output<mission_path_t> path_out_ = publishes(channel::kMissionPath);
   Output<plan_status_t> plan_out_ = publishes(channel::kPlanStatus);
