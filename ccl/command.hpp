@@ -12,6 +12,7 @@ namespace starfish::ccl {
 // frame (x north, y east), the depth in CCL's DEPTH encoding; a slot with depth 0xFFFF is empty.
 struct Waypoint {
   double x = 0, y = 0, depth = 0;
+  bool operator==(const Waypoint&) const = default;
 };
 inline constexpr std::uint16_t kEmptySlot = 0xFFFF;
 
@@ -26,6 +27,7 @@ struct Command {
   int mission = 0;      // START, else 0
   int first_index = 0;  // MODIFY_PATH's first mission leg, else 0
   std::vector<Waypoint> waypoints;  // MODIFY_PATH's, at most 4
+  bool operator==(const Command&) const = default;
 };
 inline constexpr std::uint8_t kModeCommand = 0x0B;
 const char* nameOf(Command::Code code);  // "ABORT_TO_START", ...

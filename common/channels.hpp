@@ -11,6 +11,7 @@
 #include <starfish/ballast_release_t.hpp>
 #include <starfish/battery_t.hpp>
 #include <starfish/chart_room_t.hpp>
+#include <starfish/command_record_t.hpp>
 #include <starfish/component_command_t.hpp>
 #include <starfish/component_status_t.hpp>
 #include <starfish/depth_t.hpp>
@@ -165,6 +166,10 @@ inline constexpr Channel<modem_frame_t> kBeaconTx{
     "BEACON_TX", D::BestEffort, "the simulated emergency beacon's MDAT_STATE frames, for its own acoustic modem"};
 inline constexpr Channel<modem_stats_t> kModemStats{"MODEM_STATS", D::Periodic,
                                                     "the acoustic modem's link statistics: frames, losses by cause, SNR; 1 Hz"};
+// Only on the mothership's network (kMothershipChannels below), from the operator link.
+inline constexpr Channel<command_record_t> kCommandRecord{
+    "COMMAND_RECORD", D::BestEffort,
+    "each operator command as it stands, on every change (queued, sent, answered, failed); the latest per ID and queue time is the command"};
 inline constexpr Channel<sim_clock_t> kSimClock{"SIM_CLOCK", D::Periodic, "simulated time, at the fastest follower's rate; the runners of containers that follow sim time read it"};
 inline constexpr Channel<ground_truth_t> kGroundTruth{"SIM_TRUTH", D::Periodic,
                                                       "ground truth for the run evaluator and the log, never a C2 input"};

@@ -30,6 +30,7 @@ int CommandQueue::add(ccl::Command command, TimeUs now) {
   entries_.push_back(entry);
   // Keep the answered history bounded; pending entries are never dropped.
   while (entries_.size() > kHistory && entries_.front().outcome != Outcome::Pending) entries_.pop_front();
+  changed(entries_.back(), now);
   return command.message_id;
 }
 
@@ -62,6 +63,7 @@ std::optional<ccl::Command> CommandQueue::due(TimeUs now) {
       e.outcome = Outcome::Failed;
       e.reason = "no acknowledgement after " + std::to_string(e.sends) + " sends (" +
                  formatRounded(toSeconds(now - e.queued), 0) + " s)";
+      changed(e, now);
       continue;
     }
     const bool emergency = e.command.code == ccl::Command::Code::Emergency;
@@ -70,6 +72,7 @@ std::optional<ccl::Command> CommandQueue::due(TimeUs now) {
   if (!chosen) return std::nullopt;
   chosen->last_sent = now;
   ++chosen->sends;
+  changed(*chosen, now);
   return chosen->command;
 }
 
@@ -77,6 +80,7 @@ void CommandQueue::onEcho(int id, TimeUs now) {
   if (Entry* e = pending(id)) {
     e->outcome = Outcome::Acknowledged;
     e->answered = now;
+    changed(*e, now);
   }
 }
 
@@ -88,6 +92,7 @@ void CommandQueue::onRefusal(int id, const std::string& reason, TimeUs now) {
     if (e->outcome == Outcome::Pending) e->answered = now;
     e->outcome = Outcome::Refused;
     e->reason = reason;
+    changed(*e, now);
     return;
   }
 }

@@ -1,5 +1,6 @@
 #pragma once
 #include <deque>
+#include <functional>
 #include <optional>
 #include <string>
 
@@ -26,7 +27,10 @@ class CommandQueue {
     int sends = 0;
     Outcome outcome = Outcome::Pending;
     std::string reason;  // a refusal's, or why it failed
+    bool operator==(const Entry&) const = default;
   };
+  // Called with an entry each time it changes (queued, sent, answered, failed) and when.
+  using Observer = std::function<void(const Entry& entry, TimeUs at)>;
   static constexpr std::size_t kHistory = 256;  // answered entries kept for the console and the summary
 
   explicit CommandQueue(Settings settings) : settings_(settings) {}
@@ -43,14 +47,19 @@ class CommandQueue {
   const std::deque<Entry>& entries() const { return entries_; }
   const Entry* find(int id) const;
   bool idle() const;  // nothing pending
+  void observe(Observer observer) { observer_ = std::move(observer); }
 
  private:
   Entry* pending(int id);
+  void changed(const Entry& entry, TimeUs at) const {
+    if (observer_) observer_(entry, at);
+  }
 
   Settings settings_;
   std::deque<Entry> entries_;
   int next_id_ = 1;
   bool numbered_ = false;  // an ID was given out: continueAfter() no longer applies
+  Observer observer_;
 };
 
 const char* nameOf(CommandQueue::Outcome outcome);  // "pending", "acknowledged", "refused", "failed"

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 
+#include "command_records.hpp"
 #include "common/modem_frame.hpp"
 
 namespace starfish {
@@ -14,6 +15,10 @@ OperatorLink::OperatorLink(MessageBus& bus, Settings settings)
       queue_(settings.retries) {
   inbox_.on(kMothershipChannels, channel::kModemRx, [this](const modem_frame_t& m) { onFrame(m); });
   inbox_.on(kMothershipChannels, channel::kModemStats, [this](const modem_stats_t& m) { modem_stats_ = m; });
+  // Every change of a command goes on the mothership's network, so its recording alone holds them.
+  queue_.observe([this](const CommandQueue::Entry& e, TimeUs at) {
+    bus_.send(kMothershipChannels(channel::kCommandRecord), commandRecord(e, at));
+  });
 }
 
 void OperatorLink::onFrame(const modem_frame_t& frame) {

@@ -18,7 +18,7 @@ namespace starfish {
 // in the mothership's transmit slots, each repeated until the vehicle acknowledges it; whatever
 // the vehicle sends is decoded into the VehiclePicture. When it has nothing to say for
 // heartbeat_s, it sends its own MDAT_STATE, so the vehicle can tell a quiet operator from a lost
-// link.
+// link. Each command's every change goes out as a command_record_t on MOTHERSHIP_COMMAND_RECORD.
 class OperatorLink final : public Tickable {
  public:
   struct Settings {

@@ -210,6 +210,7 @@ void printChannels(const std::vector<ComponentDescription>& all, const DescribeO
       {channel::kModemTx.info(), "the operator link", "the mothership's modem"},
       {channel::kModemRx.info(), "the mothership's modem", "the operator link"},
       {channel::kModemStats.info(), "the mothership's modem", "the operator link"},
+      {channel::kCommandRecord.info(), "the operator link", "none live: a recording's reader (`operator/backend/command_records.hpp`)"},
       {{std::string(channel::kSimClock.name), channel::kSimClock.info().type, Delivery::Periodic,
         "the simulator's time, passed on by `starfish modem`; the operator side's clock when present"},
        "`starfish modem`", "the operator link"},
