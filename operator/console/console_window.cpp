@@ -13,6 +13,7 @@
 #include "link_panel.hpp"
 #include "map_widget.hpp"
 #include "modify_dialog.hpp"
+#include "operator/backend/script_check.hpp"
 #include "plots_panel.hpp"
 #include "status_panel.hpp"
 
@@ -145,7 +146,26 @@ void ConsoleWindow::refresh() {
       if (e.command.code == code && e.outcome == CommandQueue::Outcome::Pending) context.pending_sends = e.sends;
     return context;
   });
+  showScriptCheck();
   clock_->setText(QString("%1 time %2 s").arg(session_->simulatedTime() ? "simulator" : "wall").arg(toSeconds(now), 0, 'f', 0));
+}
+
+// Once a START is acknowledged: does the vehicle run the script loaded here? (docs/console.md)
+void ConsoleWindow::showScriptCheck() {
+  const CommandQueue::Entry* started = nullptr;
+  for (const CommandQueue::Entry& e : session_->link().commands().entries())
+    if (e.command.code == ccl::Command::Code::Start && e.outcome == CommandQueue::Outcome::Acknowledged) started = &e;
+  if (!started) return;
+  if (!settings_.script) {
+    script_->setText("no script loaded: what the vehicle runs is not checked");
+    return;
+  }
+  const ScriptCheck check = checkScript(session_->link().picture(), settings_.script_crc32, started->command.mission, started->queued);
+  const QString text = QString::fromStdString("script check: " + describe(check, settings_.script->file));
+  script_->setText(text);
+  script_->setToolTip(text);
+  const char* styles[] = {"color: #606060", "color: #107010", "background: #d00000; color: white; font-weight: bold"};
+  script_->setStyleSheet(styles[static_cast<int>(check.result)]);
 }
 
 void ConsoleWindow::openModify(std::optional<int> dragged_leg, double x, double y) {

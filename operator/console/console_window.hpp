@@ -28,6 +28,7 @@ class ConsoleWindow final : public QMainWindow {
  public:
   struct Settings {
     std::optional<MissionScript> script;     // --mission FILE
+    std::uint32_t script_crc32 = 0;          // of that file's bytes, for the script check
     std::shared_ptr<const Chart> chart;      // --chart FILE, or the mothership configuration's
     double mothership_x = 0, mothership_y = 0;
   };
@@ -43,6 +44,7 @@ class ConsoleWindow final : public QMainWindow {
 
  private:
   void refresh();
+  void showScriptCheck();
   void openModify(std::optional<int> dragged_leg, double x, double y);
   std::vector<ccl::Waypoint> missionWaypoints() const;
   const Mission* chosenMission() const;

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <iostream>
 
+#include "common/file_checksum.hpp"
 #include "common/operator_config.hpp"
 #include "operator/console/console_window.hpp"
 #include "tools/starfish/data_dir.hpp"
@@ -45,8 +46,11 @@ int run(int argc, char** argv, const ConsoleOptions& o) {
   }
   if (!o.mission.empty()) {
     Diagnostics d;
-    window.script = loaded(loadMissionScript(o.mission, d), d);
-    if (!window.script) return kExitBadInput;
+    auto script = loadMissionScript(o.mission, d);
+    const auto crc = loaded(script ? fileCrc32(o.mission, d) : std::nullopt, d);
+    if (!crc) return kExitBadInput;
+    window.script = std::move(script);
+    window.script_crc32 = *crc;
   }
   ConsoleSession::Settings session;
   session.lcm_url = o.lcm_url.empty() ? config.lcm_url : o.lcm_url;

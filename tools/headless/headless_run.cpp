@@ -63,25 +63,6 @@ class OperatorScript final : public Tickable {
 
 constexpr double kAfloatDepthM = 0.5;
 
-// Per command: when the operator queued it, when the Captain answered it, when the operator heard
-// so, and how often it went out.
-std::vector<LinkSummary::Command> commandsOf(const OperatorLink& link, const RunObserver& observer) {
-  std::vector<LinkSummary::Command> commands;
-  for (const CommandQueue::Entry& e : link.commands().entries()) {
-    LinkSummary::Command c;
-    c.id = e.id;
-    c.name = ccl::nameOf(e.command.code);
-    c.outcome = nameOf(e.outcome);
-    c.reason = e.reason;
-    c.sent_s = toSeconds(e.queued);
-    c.sends = e.sends;
-    if (e.answered) c.answered_s = toSeconds(*e.answered);
-    c.acted_s = observer.actedAt(e.id, e.queued);
-    commands.push_back(c);
-  }
-  return commands;
-}
-
 // modify_path:INDEX:X,Y,DEPTH[;X,Y,DEPTH]... (CCL MODIFY_PATH: at most four points).
 bool parseModifyPath(const std::string& text, const std::string& spec, ccl::Command& command, std::string& error) {
   const auto colon = spec.find(':');
@@ -373,7 +354,7 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   decideOutcome(observer, result);
   result.evaluation = observer.evaluation();
-  result.link = observer.link(commandsOf(operator_link, observer));
+  result.link = observer.link();
   if (recorder) {
     if (!recorder->flush()) {
       errors.error(options.log_file, 0, "the log could not be written: " + recorder->writeError());

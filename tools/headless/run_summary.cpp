@@ -50,6 +50,7 @@ RunObserver::RunObserver(MessageBus& vehicle, const Channels& ch, MessageBus& mo
   vehicle_.on(ch, channel::kSimClock, [this](const sim_clock_t& m) { last_clock_ = std::max(last_clock_, m.utime); });
   vehicle_.on(ch, channel::kModemStats, [this](const modem_stats_t& m) { vehicle_modem_ = m; });
   mothership_.on(kMothershipChannels, channel::kModemStats, [this](const modem_stats_t& m) { mothership_modem_ = m; });
+  mothership_.on(kMothershipChannels, channel::kCommandRecord, [this](const command_record_t& m) { commands_.take(m); });
   // The mothership knows where the dark vehicle is once it hears its beacon's MDAT_STATE.
   mothership_.on(kMothershipChannels, channel::kModemRx, [this](const modem_frame_t& m) {
     if (beacon_heard_ || m.source != kEmergencyBeaconAddress) return;
@@ -63,13 +64,7 @@ void RunObserver::drain() {
   mothership_.drain();
 }
 
-std::optional<double> RunObserver::actedAt(int id, TimeUs queued) const {
-  for (const auto& [reply_id, at] : replies_)
-    if (reply_id == id && at >= queued) return toSeconds(at);
-  return std::nullopt;
-}
-
-LinkSummary RunObserver::link(std::vector<LinkSummary::Command> commands) const {
+LinkSummary RunObserver::link() const {
   LinkSummary summary;
   // Losses are counted at the receiver (sim/acoustic_modems.cpp).
   const auto direction = [](const std::optional<modem_stats_t>& from, const std::optional<modem_stats_t>& to) {
@@ -80,7 +75,24 @@ LinkSummary RunObserver::link(std::vector<LinkSummary::Command> commands) const 
   };
   summary.to_mothership = direction(vehicle_modem_, mothership_modem_);
   summary.to_vehicle = direction(mothership_modem_, vehicle_modem_);
-  summary.commands = std::move(commands);
+  // Per command: when the operator queued it, when the Captain answered it (the first answer
+  // after it was queued), when the operator heard so, and how often it went out.
+  for (const CommandQueue::Entry& e : commands_.commands()) {
+    LinkSummary::Command c;
+    c.id = e.id;
+    c.name = ccl::nameOf(e.command.code);
+    c.outcome = nameOf(e.outcome);
+    c.reason = e.reason;
+    c.sent_s = toSeconds(e.queued);
+    c.sends = e.sends;
+    if (e.answered) c.answered_s = toSeconds(*e.answered);
+    for (const auto& [id, at] : replies_)
+      if (id == e.id && at >= e.queued) {
+        c.acted_s = toSeconds(at);
+        break;
+      }
+    summary.commands.push_back(c);
+  }
   if (beacon_heard_) summary.beacon_heard_s = toSeconds(*beacon_heard_);
   return summary;
 }

@@ -7,6 +7,7 @@
 #include "common/channels.hpp"
 #include "common/inbox.hpp"
 #include "common/scheduler.hpp"
+#include "operator/backend/command_records.hpp"
 #include "sim/acoustic_modems.hpp"
 #include "sim/mission_evaluator.hpp"
 
@@ -52,11 +53,9 @@ class RunObserver final : public Tickable {
 
   sim::MissionEvaluator& evaluation() { return evaluation_; }
   const sim::MissionEvaluator& evaluation() const { return evaluation_; }
-  // When the Captain first answered command `id` after it was queued at `queued`.
-  std::optional<double> actedAt(int id, TimeUs queued) const;
-  // The link's frame counts (from both modems' last MODEM_STATS) and when the beacon was heard;
-  // the commands are the caller's.
-  LinkSummary link(std::vector<LinkSummary::Command> commands) const;
+  // The link's frame counts (from both modems' last MODEM_STATS), when the beacon was heard, and
+  // the operator's commands (their MOTHERSHIP_COMMAND_RECORDs, with the Captain's OPERATOR_REPLY).
+  LinkSummary link() const;
   // The simulator's last SIM_CLOCK: the run's end.
   TimeUs lastClock() const { return last_clock_; }
   // The simulator's "simulation limit of N s reached" event, when the run was cut short.
@@ -68,6 +67,7 @@ class RunObserver final : public Tickable {
   std::vector<std::pair<int, TimeUs>> replies_;  // the Captain's answers: ID and time, latched repeats dropped
   std::optional<modem_stats_t> vehicle_modem_, mothership_modem_;
   std::optional<TimeUs> beacon_heard_;
+  CommandRecordReader commands_;
   TimeUs last_clock_ = 0;
   std::string name_ = "evaluator";
 };

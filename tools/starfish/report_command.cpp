@@ -80,7 +80,7 @@ int runReport(const ReportOptions& o) {
   HeadlessResult result;
   decideOutcome(observer, result);
   result.evaluation = observer.evaluation();
-  result.link = observer.link({});
+  result.link = observer.link();
   result.log_file = o.log;
   result.log_events = events;
 
