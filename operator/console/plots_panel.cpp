@@ -19,7 +19,7 @@ PlotSpec depthPlot(const ConsoleHistory& history) {
 
 PlotSpec bearingPlot(const ConsoleHistory& history) {
   PlotSpec spec{"Bearing and speed", "time (s)", "bearing (°)", "speed (m/s)", false, std::pair{0.0, 360.0}, std::nullopt, {}};
-  PlotSeries bearing{"bearing", QColor(30, 90, 200), {}, false, false, false};
+  PlotSeries bearing{"bearing", QColor(30, 90, 200), {}, false, false, false, 360};
   PlotSeries speed{"speed over ground", QColor(20, 160, 60), {}, true, false, false};
   for (const ConsoleHistory::StatusSample& s : history.samples()) {
     bearing.points.emplace_back(s.t_s, s.bearing);

@@ -3,6 +3,7 @@
 #include <QApplication>
 #include <QPainter>
 #include <QtCharts/QChartView>
+#include <QtCharts/QLegendMarker>
 #include <QtCharts/QLineSeries>
 #include <QtCharts/QScatterSeries>
 #include <QtCharts/QValueAxis>
@@ -35,7 +36,19 @@ QValueAxis* axis(const QString& title, std::pair<double, double> range, bool rev
   a->setRange(range.first, range.second);
   a->setReverse(reversed);
   a->setLabelFormat("%.4g");
-  a->applyNiceNumbers();  // round ticks: 0, 500, 1000 s rather than 616.8
+  // Round ticks (0, 500, 1000 s rather than 616.8) on the data's own range: about six of them,
+  // 1, 2 or 5 times a power of ten apart.
+  const double span = std::max(range.second - range.first, 1e-9);
+  const double power = std::pow(10.0, std::floor(std::log10(span / 6)));
+  double step = power;
+  for (double m : {1.0, 2.0, 5.0, 10.0})
+    if (span / (m * power) <= 8) {
+      step = m * power;
+      break;
+    }
+  a->setTickType(QValueAxis::TicksDynamic);
+  a->setTickAnchor(0);
+  a->setTickInterval(step);
   return a;
 }
 }  // namespace
@@ -58,27 +71,33 @@ void fillChart(QChart& chart, const PlotSpec& spec) {
     chart.addAxis(right, Qt::AlignRight);
   }
   for (const PlotSeries& s : spec.series) {
-    QXYSeries* series = nullptr;
-    if (s.scatter) {
-      auto* scatter = new QScatterSeries;
-      scatter->setMarkerSize(7);
-      scatter->setBorderColor(s.colour);
-      series = scatter;
-    } else {
-      series = new QLineSeries;
+    // One QXYSeries per unbroken run of points; only the first has a legend entry.
+    std::vector<QVector<QPointF>> runs(1);
+    for (const QPointF& p : s.points) {
+      if (!std::isfinite(p.x()) || !std::isfinite(p.y())) continue;
+      if (s.wrap > 0 && !runs.back().isEmpty() && std::abs(p.y() - runs.back().back().y()) > s.wrap / 2) runs.emplace_back();
+      runs.back() << p;
     }
-    series->setName(s.name);
-    QPen pen(s.colour, 2, s.dashed ? Qt::DashLine : Qt::SolidLine);
-    series->setPen(pen);
-    series->setColor(s.colour);
-    QVector<QPointF> points;
-    points.reserve(static_cast<int>(s.points.size()));
-    for (const QPointF& p : s.points)
-      if (std::isfinite(p.x()) && std::isfinite(p.y())) points << p;
-    series->replace(points);
-    chart.addSeries(series);
-    series->attachAxis(x);
-    series->attachAxis(s.right_axis && right ? right : left);
+    for (std::size_t k = 0; k < runs.size(); ++k) {
+      QXYSeries* series = nullptr;
+      if (s.scatter) {
+        auto* scatter = new QScatterSeries;
+        scatter->setMarkerSize(7);
+        scatter->setBorderColor(s.colour);
+        series = scatter;
+      } else {
+        series = new QLineSeries;
+      }
+      series->setName(s.name);
+      series->setPen(QPen(s.colour, 2, s.dashed ? Qt::DashLine : Qt::SolidLine));
+      series->setColor(s.colour);
+      series->replace(runs[k]);
+      chart.addSeries(series);
+      series->attachAxis(x);
+      series->attachAxis(s.right_axis && right ? right : left);
+      if (k > 0)
+        for (QLegendMarker* marker : chart.legend()->markers(series)) marker->setVisible(false);
+    }
   }
 }
 

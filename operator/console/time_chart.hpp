@@ -19,6 +19,7 @@ struct PlotSeries {
   bool right_axis = false;  // on the second y axis
   bool dashed = false;
   bool scatter = false;     // points, not a line (a link timeline's frames)
+  double wrap = 0;          // > 0: an angle modulo this; the line breaks where it wraps, not crosses the plot
 };
 struct PlotSpec {
   QString title, x_label, left_label, right_label;  // no right axis when right_label is empty

@@ -114,8 +114,8 @@ PlotSpec sideView(const ReportCollector& data) {
 
 PlotSpec bearingOverTime(const ReportCollector& data) {
   PlotSpec spec{"Bearing and its set-point", "time (s)", "bearing (°)", "", false, std::pair{0.0, 360.0}, std::nullopt, {}};
-  PlotSeries bearing{"bearing (truth)", QColor(30, 90, 200), {}, false, false, false};
-  PlotSeries set_point{"bearing set-point (Path_Executor)", QColor(220, 40, 40), {}, false, true, false};
+  PlotSeries bearing{"bearing (truth)", QColor(30, 90, 200), {}, false, false, false, 360};
+  PlotSeries set_point{"bearing set-point (Path_Executor)", QColor(220, 40, 40), {}, false, true, false, 360};
   for (const auto& s : data.truth()) bearing.points.emplace_back(s.t_s, s.bearing_deg);
   for (const auto& s : data.setPoints()) set_point.points.emplace_back(s.t_s, s.bearing_deg);
   spec.series = {bearing, set_point};

@@ -74,7 +74,9 @@ int runReport(const ReportOptions& o) {
   }
   if (!unknown.empty()) {
     std::cerr << o.log << ": messages this starfish cannot read (message set version " << kMessageSetVersion << ") on "
-              << unknown.begin()->first << " and " << unknown.size() - 1 << " other channels\n";
+              << unknown.begin()->first;
+    if (unknown.size() > 1) std::cerr << " and " << unknown.size() - 1 << " other channel" << (unknown.size() > 2 ? "s" : "");
+    std::cerr << "\n";
     return kExitBadInput;
   }
   HeadlessResult result;
