@@ -6,6 +6,7 @@
 #include <thread>
 
 #include "common/component_registry.hpp"
+#include "common/lcm_bridge.hpp"
 #include "common/log_recorder.hpp"
 #include "common/mission_script.hpp"
 #include "common/numbers.hpp"
@@ -13,6 +14,7 @@
 #include "mortal_container.hpp"
 #include "operator/backend/operator_link.hpp"
 #include "run_folder.hpp"
+#include "sim/mothership_clock.hpp"
 #include "sim/simulator_component.hpp"
 #include "vehicle/components.hpp"
 
@@ -144,6 +146,16 @@ std::optional<TimedCommand> parseTimedCommand(const std::string& text, int defau
 }
 
 std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagnostics& errors) {
+  const bool outside_operator = !options.mothership_url.empty();
+  if (outside_operator && !options.commands.empty()) {
+    errors.error("--command", 0, "not with --mothership-url: the operator on that network sends the commands");
+    return std::nullopt;
+  }
+  // Lockstep at full speed, a mission takes seconds: no operator outside could follow it.
+  if (outside_operator && options.warp <= 0) {
+    errors.error("--mothership-url", 0, "needs --warp X or --realtime, so that an operator can follow the run");
+    return std::nullopt;
+  }
   auto script = loadMissionScript(options.mission_file, errors);
   if (!script) return std::nullopt;
   const Mission* mission = script->find(options.mission);
@@ -233,6 +245,15 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     for (InMemoryBus* network : {&bus, &mothership})
       network->addTap([&recorder](const std::string& channel, const AnyMessage& m) { recorder->record(channel, m); });
   }
+  std::unique_ptr<LcmBridge> mothership_bridge;
+  if (outside_operator) {
+    try {
+      mothership_bridge = std::make_unique<LcmBridge>(mothership, options.mothership_url, kMothershipChannels.prefix());
+    } catch (const std::exception& e) {
+      errors.error("--mothership-url", 0, e.what());
+      return std::nullopt;
+    }
+  }
   const Channels channels(config->channel_prefix);
   Container simulator("sim", settings.physics_hz, bus, channels);
   // One process, lockstep: SIM_CLOCK (only recorded here) on every physics step.
@@ -244,7 +265,7 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   if (errors.hasErrors()) return std::nullopt;
 
   std::vector<TimedCommand> commands = options.commands;
-  if (std::ranges::none_of(commands, [](const TimedCommand& c) { return c.command.code == Code::Start; })) {
+  if (!outside_operator && std::ranges::none_of(commands, [](const TimedCommand& c) { return c.command.code == Code::Start; })) {
     TimedCommand start;
     start.at = kDefaultStart;
     start.command.code = Code::Start;
@@ -273,11 +294,18 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   operator_settings.x_m = modem_settings.mothership_x;
   operator_settings.y_m = modem_settings.mothership_y;
   signalling->settings.set("mothership_address", std::to_string(modem_settings.mothership_address));
-  OperatorLink operator_link(mothership, operator_settings);
+  // The operator at the mothership: in process, or the program on the bridged network (whose
+  // command records the bridge brings in for the summary).
+  std::unique_ptr<OperatorLink> operator_link;
+  std::unique_ptr<OperatorScript> operator_script;
+  if (!outside_operator) {
+    operator_link = std::make_unique<OperatorLink>(mothership, operator_settings);
+    operator_script = std::make_unique<OperatorScript>(*operator_link, commands);
+  }
   sim::AcousticModems modems(bus, channels, mothership, modem_settings);
+  sim::MothershipClock mothership_clock(mothership);
 
   HeadlessResult result;
-  OperatorScript operator_script(operator_link, commands);
   RunObserver observer(bus, channels, mothership);
   LockstepScheduler scheduler;
   scheduler.add(simulator);
@@ -308,8 +336,12 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     }
   }
   scheduler.add(modems);
-  scheduler.add(operator_link);
-  scheduler.add(operator_script);
+  scheduler.add(mothership_clock);
+  if (mothership_bridge) scheduler.add(*mothership_bridge);
+  if (operator_link) {
+    scheduler.add(*operator_link);
+    scheduler.add(*operator_script);
+  }
   scheduler.add(observer);
 
   const double limit_s = options.max_time_s > 0 ? options.max_time_s : mission->timeout_min * 60 + 900;
@@ -334,14 +366,15 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     const bool emergency = mode == mission_state_t::EMERGENCY ||
                            std::ranges::any_of(observer.evaluation().safetyActions(),
                                                [](const auto& a) { return a.action == safety_action_t::EMERGENCY; });
-    // The mothership knows where the dark vehicle is once it has heard the beacon's MDAT_STATE.
-    const auto beaconed = [&] { return operator_link.picture().state.has_value(); };
+    // The mothership knows where the dark vehicle is once it has heard the beacon's MDAT_STATE
+    // (an operator outside does not say so: the minute afloat ends that run).
+    const auto beaconed = [&] { return operator_link && operator_link->picture().state.has_value(); };
     const bool emergency_afloat = emergency && at_surface && (now - afloat_since >= 60 * kMicrosPerSecond || beaconed());
     const bool ended = mode == mission_state_t::COMPLETED || mode == mission_state_t::SURFACED ||
                        mode == mission_state_t::FAULT || emergency_afloat ||
                        (mode == mission_state_t::IDLE && observer.evaluation().state().mission != 0);
     // The run ends when the mission has ended and the operator has nothing more to say.
-    if (ended && operator_script.finished() && finished_at < 0) finished_at = now;
+    if (ended && (!operator_script || operator_script->finished()) && finished_at < 0) finished_at = now;
     if (!ended) finished_at = -1;
     // Let a stopped or completed vehicle settle for a few seconds so the end state is in the log.
     return finished_at < 0 || now - finished_at < 3 * kMicrosPerSecond;

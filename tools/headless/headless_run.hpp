@@ -40,6 +40,9 @@ struct HeadlessOptions {
   std::vector<sim::Fault> faults;
   std::vector<std::pair<std::string, double>> limits;  // <limits> attributes replaced for this run
   std::vector<TimedCommand> commands;  // START is added at 2 s unless one is given
+  // The mothership's network bridged to this LCM URL (`--mothership-url`): the operator is then
+  // the program outside that commands over it, and none is run in process (no commands, no START).
+  std::string mothership_url;
   sim::AcousticModems::Settings modems;  // the link; its mothership position is set from the start unless given
   bool mothership_given = false;
   std::uint64_t seed = 1;

@@ -201,7 +201,8 @@ void printChannels(const std::vector<ComponentDescription>& all, const DescribeO
          "The operator side has an LCM network of its own (default `udpm://239.255.76.67:7675?ttl=0`); only "
          "the acoustic modems (`starfish modem`, or the simulator's in `starfish sim`) join it to the "
          "vehicle's. Its channels carry the `MOTHERSHIP_` prefix, so a log holding both networks tells them "
-         "apart.\n\n"
+         "apart. `starfish sim --mothership-url URL` puts its in-process mothership network on LCM at URL, "
+         "both ways, for an operator outside.\n\n"
          "| channel | type | delivery | publishers | subscribers | what |\n|---|---|---|---|---|---|\n";
   const struct {
     ChannelInfo info;
@@ -212,8 +213,8 @@ void printChannels(const std::vector<ComponentDescription>& all, const DescribeO
       {channel::kModemStats.info(), "the mothership's modem", "the operator link"},
       {channel::kCommandRecord.info(), "the operator link", "none live: a recording's reader (`operator/backend/command_records.hpp`)"},
       {{std::string(channel::kSimClock.name), channel::kSimClock.info().type, Delivery::Periodic,
-        "the simulator's time, passed on by `starfish modem`; the operator side's clock when present"},
-       "`starfish modem`", "the operator link"},
+        "the simulator's time at 10 Hz, passed on by `starfish modem`; the operator side's clock when present"},
+       "`starfish modem`, `starfish sim`", "the operator link"},
   };
   for (const auto& m : mothership)
     out << "| `" << kMothershipChannels.prefix() << m.info.name << "` | `" << m.info.type << "` | " << nameOf(m.info.delivery)

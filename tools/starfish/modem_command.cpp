@@ -13,11 +13,10 @@
 #include "common/vehicle_config.hpp"
 #include "link_options.hpp"
 #include "signals.hpp"
+#include "sim/mothership_clock.hpp"
 
 namespace starfish::cli {
 namespace {
-
-constexpr TimeUs kClockPeriod = 100'000;  // the mothership's SIM_CLOCK, 10 Hz
 
 struct ModemOptions {
   std::string config, operator_config, vehicle_url, mothership_url;  // the URLs override the configurations'
@@ -78,6 +77,7 @@ int runModem(const ModemOptions& o) {
   sim::AcousticModems modems(vehicle, channels, mothership, settings);
   const bool follow_sim = config->hasClockDriver();
   SimClockFollower sim_clock(vehicle, channels(channel::kSimClock));
+  sim::MothershipClock mothership_clock(mothership);
   WallClock wall;
   installStopSignalHandlers();
   vehicle.start();
@@ -86,7 +86,7 @@ int runModem(const ModemOptions& o) {
                settings.vehicle_address, mothership_url, settings.mothership_address, o.link.link,
                follow_sim ? "the simulator's" : "wall");
   std::atomic<bool>& stop = stopRequested();
-  TimeUs last = -1, last_clock = -1, first = -1;
+  TimeUs last = -1, first = -1;
   const auto started = std::chrono::steady_clock::now();
   bool told_waiting = false;
   while (!stop.load()) {
@@ -100,13 +100,7 @@ int runModem(const ModemOptions& o) {
     if (first < 0) first = now;
     last = now;
     modems.tick(now);
-    if (follow_sim && now - last_clock >= kClockPeriod) {
-      last_clock = now;
-      sim_clock_t clock{};
-      clock.utime = now;
-      clock.period_us = kClockPeriod;
-      mothership.send(kMothershipChannels(channel::kSimClock), clock);
-    }
+    if (follow_sim) mothership_clock.tick(now);
     if (o.duration_s > 0 && now - first >= fromSeconds(o.duration_s)) break;
   }
   vehicle.stop();

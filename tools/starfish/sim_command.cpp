@@ -214,6 +214,9 @@ void addSimCommand(CLI::App& app, Runner& run) {
   sim->add_option("--fault", o->faults, "fault KIND[:ARG[,FACTOR]]@SECONDS[+DURATION] (repeatable)");
   sim->add_option("--seed", o->run.seed, "random seed (runs are deterministic for a seed)");
   sim->add_option("--log", o->run.log_file, "record every channel to this LCM log");
+  sim->add_option("--mothership-url", o->run.mothership_url,
+                  "put the mothership's network on this LCM URL, both ways: the operator is a program there "
+                  "(needs --warp or --realtime; no --command)");
   auto* warp = sim->add_option("--warp", o->run.warp, "run at this many times real time")->check(FiniteRange(0.001, 1e6));
   auto* realtime = sim->add_flag("--realtime", o->realtime, "run in real time");
   warp->excludes(realtime);
