@@ -84,6 +84,11 @@ TEST_SUITE("test_message_set") {
     std::ofstream(garbage) << "this is not an LCM log\n";
     const auto not_a_log = test::runCommand(test::starfishBinary() + " log check " + garbage);
     CHECK(not_a_log.exit_code == 2);
-    CHECK(not_a_log.output == garbage + ": no LCM log events (empty, or not an LCM log)\n");
+    CHECK(not_a_log.output == garbage + ": not an LCM log (it does not begin with an event)\n");
+    const std::string empty = dir.file("empty.lcm");
+    std::ofstream{empty};
+    const auto nothing = test::runCommand(test::starfishBinary() + " log check " + empty);
+    CHECK(nothing.exit_code == 2);
+    CHECK(nothing.output == empty + ": no LCM log events (empty)\n");
   }
 }
