@@ -8,7 +8,7 @@ add_executable(starfish_tests
   test_message_set.cpp test_mission_evaluator.cpp test_chief_scientist.cpp test_side_scan.cpp test_emergency_beacon.cpp test_ccl_fields.cpp test_ccl_command.cpp test_ccl_text_and_path.cpp test_ccl_status.cpp test_ccl_reports.cpp test_ccl_state.cpp test_ccl_json.cpp
   test_ccl_published.cpp test_acoustic_physics.cpp test_acoustic_channel.cpp test_signalling_officer.cpp test_operator_link.cpp test_operator_config.cpp
   test_script_check.cpp test_command_records.cpp test_console_rules.cpp test_report.cpp
-  test_lcm_bridge.cpp test_sim_outside_operator.cpp test_log_set.cpp)
+  test_lcm_bridge.cpp test_sim_outside_operator.cpp test_log_set.cpp test_network_recorder.cpp)
 target_link_libraries(starfish_tests PRIVATE starfish_source_root starfish_headless starfish_vehicle starfish_sim starfish_ccl starfish_acoustic starfish_operator
   starfish_console starfish_common doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(starfish_tests PRIVATE
@@ -39,9 +39,12 @@ add_test(NAME multiprocess_operator_start_abort
   COMMAND bash ${PROJECT_SOURCE_DIR}/tools/fly-over-modem.sh --starfish $<TARGET_FILE:starfish> --warp 20 --abort-after 5
     --vehicle-url "udpm://239.255.76.67:7810?ttl=0" --mothership-url "udpm://239.255.76.67:7811?ttl=0"
     --logs ${CMAKE_CURRENT_BINARY_DIR}/fly-over-modem --timeout 120)
-# Its command window in the build tree, not the user's state folder.
+# Its command window in the build tree, not the user's state folder; each run's recordings (some
+# megabytes) replace the last run's.
 set_tests_properties(multiprocess_operator_start_abort PROPERTIES TIMEOUT 300 RUN_SERIAL TRUE
-  ENVIRONMENT STARFISH_STATE_DIR=${CMAKE_CURRENT_BINARY_DIR}/fly-over-modem/state)
+  ENVIRONMENT STARFISH_STATE_DIR=${CMAKE_CURRENT_BINARY_DIR}/fly-over-modem/state FIXTURES_REQUIRED fly_over_modem_clean)
+add_test(NAME multiprocess_operator_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/fly-over-modem)
+set_tests_properties(multiprocess_operator_clean PROPERTIES FIXTURES_SETUP fly_over_modem_clean)
 
 # The CCL decoder's libFuzzer target (fuzz/), ASan and UBSan, for a bounded 60 s, where clang and
 # its fuzzer runtime are installed (scripts/setup.sh installs them).

@@ -12,6 +12,7 @@
 #include "common/operator_config.hpp"
 #include "common/vehicle_config.hpp"
 #include "link_options.hpp"
+#include "network_recorder.hpp"
 #include "signals.hpp"
 #include "sim/mothership_clock.hpp"
 
@@ -24,6 +25,8 @@ struct ModemOptions {
   LinkOptions link;
   std::uint64_t seed = 1;
   double duration_s = 0;
+  bool log = false;      // --log [STEM]: record the mothership's network
+  std::string log_stem;  // empty: NetworkRecorder's default
 };
 
 // `starfish modem`: the two acoustic modems of the simulation as one process between the vehicle's
@@ -63,6 +66,20 @@ int runModem(const ModemOptions& o) {
     std::cerr << "starfish modem: the vehicle's and the mothership's networks must differ (both " << networkOf(vehicle_url) << ")\n";
     return kExitBadInput;
   }
+  // The recorder first, so that the log holds the whole run.
+  std::unique_ptr<NetworkRecorder> recorder;
+  if (o.log) {
+    try {
+      recorder = std::make_unique<NetworkRecorder>(mothership_url, o.log_stem, "mothership");
+    } catch (const NetworkRecorder::BadStem& e) {
+      std::cerr << "starfish modem: " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "starfish modem: " << e.what() << "\n";
+      return 1;
+    }
+    spdlog::info("modem: {}", recorder->description());
+  }
   std::unique_ptr<LcmBus> vehicle_bus, mothership_bus;
   try {
     vehicle_bus = std::make_unique<LcmBus>(vehicle_url);
@@ -89,8 +106,15 @@ int runModem(const ModemOptions& o) {
   TimeUs last = -1, first = -1;
   const auto started = std::chrono::steady_clock::now();
   bool told_waiting = false;
+  int exit_code = 0;
   while (!stop.load()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    if (const auto end = recorder ? recorder->died() : std::nullopt) {
+      std::cerr << "starfish modem: " << recorder->description() << " " << *end << ": stopping\n";
+      exit_code = 1;
+      recorder.reset();
+      break;
+    }
     const TimeUs now = follow_sim ? sim_clock.now() : wall.now();
     if (now < 0 && !told_waiting && std::chrono::steady_clock::now() - started > std::chrono::seconds(2)) {
       told_waiting = true;
@@ -108,7 +132,14 @@ int runModem(const ModemOptions& o) {
   const auto up = modems.toMothership(), down = modems.toVehicle();
   std::cout << "modem: to the mothership " << up.received << "/" << up.sent << " frames (" << up.lost << " lost), to the vehicle "
             << down.received << "/" << down.sent << " (" << down.lost << " lost)\n";
-  return 0;
+  if (recorder) {
+    if (const std::string problem = recorder->stop(); !problem.empty()) {
+      std::cerr << "starfish modem: " << problem << "\n";
+      return 1;
+    }
+    std::cout << "modem: recorded " << recorder->file() << "\n";
+  }
+  return exit_code;
 }
 
 }  // namespace
@@ -128,7 +159,14 @@ void addModemCommand(CLI::App& app, Runner& run) {
   addLinkOptions(*modem, o->link);
   modem->add_option("--seed", o->seed, "random seed of the channel (frame losses)");
   modem->add_option("--duration", o->duration_s, "stop after this many clock seconds from the first (0 = on SIGINT/SIGTERM)")->check(FiniteRange(0.0, 1e9));
-  modem->callback([&run, o] { run = [o] { return runModem(*o); }; });
+  CLI::Option* log = modem->add_option("--log", o->log_stem,
+                                       "record the mothership's network with lcm-logger to STEM-mothership.lcm "
+                                       "(default stem logs/YYYYMMDD-HHMMSS, UTC)")
+                          ->expected(0, 1);
+  modem->callback([&run, o, log] {
+    o->log = log->count() > 0;
+    run = [o] { return runModem(*o); };
+  });
 }
 
 }  // namespace starfish::cli

@@ -1,5 +1,4 @@
 #include <spdlog/spdlog.h>
-#include <sys/prctl.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -11,12 +10,14 @@
 #include <map>
 #include <thread>
 
+#include "child_process.hpp"
 #include "commands.hpp"
 #include "finite_range.hpp"
 #include "common/channels.hpp"
 #include "common/lcm_bus.hpp"
 #include "common/numbers.hpp"
 #include "common/threaded_runner.hpp"
+#include "network_recorder.hpp"
 #include "signals.hpp"
 #include "sim/simulator_component.hpp"
 #include "vehicle/components.hpp"
@@ -33,6 +34,8 @@ struct RunnerOptions {
   std::string lcm_url;     // overrides the configuration's
   int respawn_limit = 3;          // launch: respawns of one container allowed within the window
   double respawn_window_s = 60;   // wall seconds
+  bool log = false;               // launch --log [STEM]: record the vehicle's network
+  std::string log_stem;           // empty: NetworkRecorder's default
 };
 
 std::optional<VehicleConfig> loadConfigOrReport(const RunnerOptions& options) {
@@ -117,38 +120,6 @@ std::vector<std::string> childArguments(const RunnerOptions& options, const std:
   return args;
 }
 
-pid_t spawn(const std::vector<std::string>& args) {
-  const pid_t parent = getpid();
-  // SIGINT/SIGTERM wait, blocked, until the child has launch's handlers replaced by the defaults:
-  // a handler run in the child before exec would swallow the signal.
-  sigset_t stops, before;
-  sigemptyset(&stops);
-  sigaddset(&stops, SIGINT);
-  sigaddset(&stops, SIGTERM);
-  sigprocmask(SIG_BLOCK, &stops, &before);
-  const pid_t pid = fork();
-  if (pid != 0) {
-    sigprocmask(SIG_SETMASK, &before, nullptr);
-    return pid;
-  }
-  std::signal(SIGINT, SIG_DFL);
-  std::signal(SIGTERM, SIG_DFL);
-  sigprocmask(SIG_SETMASK, &before, nullptr);
-  // A container outlives no launch: killed with it, even by SIGKILL (the kernel's death signal).
-  if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(1);
-  std::vector<char*> argv;
-  for (const auto& a : args) argv.push_back(const_cast<char*>(a.c_str()));
-  argv.push_back(nullptr);
-  execv("/proc/self/exe", argv.data());
-  std::perror("starfish launch: exec");
-  _exit(127);
-}
-
-std::string howEnded(int status) {
-  if (WIFSIGNALED(status)) return "killed by signal " + std::to_string(WTERMSIG(status));
-  return "exited with status " + std::to_string(WEXITSTATUS(status));
-}
-
 // The process supervisor (thesis 3.3.1 leaves a dead Captain to no one): every container is a
 // process of its own. One that exits for a RESTART of one of its components starts again; one
 // that dies, or exits when it was not asked to, is respawned, at most respawn_limit times in
@@ -158,23 +129,40 @@ int runLaunch(const RunnerOptions& options) {
   auto config = loadConfigOrReport(options);
   if (!config) return kExitBadInput;
   installStopSignalHandlers();
+  // The recorder first, so that the log holds the whole run.
+  std::unique_ptr<NetworkRecorder> recorder;
+  if (options.log) {
+    if (std::getenv("STARFISH_LCM_LANES"))
+      std::cerr << "starfish launch: --log records " << config->lcm_url << " only, not the other lanes STARFISH_LCM_LANES opens\n";
+    try {
+      recorder = std::make_unique<NetworkRecorder>(config->lcm_url, options.log_stem, "vehicle");
+    } catch (const NetworkRecorder::BadStem& e) {
+      std::cerr << "starfish launch: " << e.what() << "\n";
+      return kExitBadInput;
+    } catch (const std::exception& e) {
+      std::cerr << "starfish launch: " << e.what() << "\n";
+      return 1;
+    }
+    std::cerr << "starfish launch: " << recorder->description() << "\n";
+  }
   std::map<pid_t, std::string> children;
   std::map<std::string, std::vector<std::chrono::steady_clock::time_point>> respawns;
   const auto start = [&](const std::string& name) {
-    const pid_t pid = spawn(childArguments(options, name));
+    std::string error;
+    const pid_t pid = spawnChild({"/proc/self/exe", childArguments(options, name), {}, false}, error);
     if (pid > 0) children[pid] = name;
+    else std::cerr << "starfish launch: cannot start container " << name << ": " << error << "\n";
     return pid;
   };
   for (const ContainerConfig& c : config->containers) {
     if (start(c.name) < 0) {
-      std::cerr << "starfish launch: cannot fork for container " << c.name << "\n";
       stopRequested().store(true);
       break;
     }
   }
   for (const auto& [pid, name] : children) std::cerr << "starfish launch: container " << name << " started, pid " << pid << "\n";
   std::cerr << "starfish launch: " << children.size() << " containers on " << config->lcm_url << "\n";
-  bool forwarded = false;
+  bool forwarded = false, logger_died = false;
   int exit_code = 0;
   while (!children.empty()) {
     if (stopRequested().load() && !forwarded) {
@@ -185,6 +173,15 @@ int runLaunch(const RunnerOptions& options) {
     const pid_t pid = waitpid(-1, &status, WNOHANG);
     if (pid <= 0) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
+      continue;
+    }
+    if (recorder && recorder->reaped(pid, status)) {
+      if (!stopRequested().load()) {
+        logger_died = true;
+        std::cerr << "starfish launch: " << recorder->description() << " " << howEnded(status) << ": stopping every container\n";
+        exit_code = 1;
+        stopRequested().store(true);
+      }
       continue;
     }
     const std::string name = children[pid];
@@ -212,9 +209,18 @@ int runLaunch(const RunnerOptions& options) {
     if (const pid_t again = start(name); again > 0) {
       std::cerr << "starfish launch: container " << name << " " << why << ", pid " << again << "\n";
     } else {
-      std::cerr << "starfish launch: cannot fork for container " << name << ": stopping every container\n";
+      std::cerr << "starfish launch: stopping every container\n";
       exit_code = 1;
       stopRequested().store(true);
+    }
+  }
+  // Every container has gone: the log now holds all they sent.
+  if (recorder) {
+    if (const std::string problem = recorder->stop(); !problem.empty()) {
+      if (!logger_died) std::cerr << "starfish launch: " << problem << "\n";
+      exit_code = 1;
+    } else {
+      std::cerr << "starfish launch: recorded " << recorder->file() << "\n";
     }
   }
   return exit_code;
@@ -250,7 +256,13 @@ void addRunnerCommands(CLI::App& app, Runner& run) {
       ->check(FiniteRange(0, 1000));
   launch->add_option("--respawn-window", options->respawn_window_s, "the respawn window, wall seconds (default 60)")
       ->check(FiniteRange(1.0, 86400.0));
-  launch->callback([&run, options] { run = [options] { return runLaunch(*options); }; });
+  CLI::Option* log = launch->add_option("--log", options->log_stem,
+                     "record the vehicle's network with lcm-logger to STEM-vehicle.lcm (default stem logs/YYYYMMDD-HHMMSS, UTC)")
+      ->expected(0, 1);
+  launch->callback([&run, options, log] {
+    options->log = log->count() > 0;
+    run = [options] { return runLaunch(*options); };
+  });
 }
 
 }  // namespace starfish::cli
