@@ -59,8 +59,8 @@ endif()
 add_subdirectory(boundary)
 add_subdirectory(install)
 
-# The console under the offscreen platform, with QTest (docs/console.md); port 7831 for its fake
-# vehicle.
+# The console under the offscreen platform, with QTest (docs/console.md): ports 7831 (a fake
+# vehicle), 7832 (a warp-mode sim's mothership network) and 7833 (its log replayed).
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(console_tests console/test_console.cpp)
 set_target_properties(console_tests PROPERTIES AUTOMOC ON)

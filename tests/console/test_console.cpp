@@ -1,5 +1,7 @@
 // The console under the offscreen platform (QTest): what it draws where, which commands it lets
 // through, and a whole mission flown from it against `starfish sim`.
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QLabel>
 #include <QProcess>
 #include <QPushButton>
@@ -7,6 +9,7 @@
 #include <cmath>
 
 #include "ccl/status.hpp"
+#include "common/file_checksum.hpp"
 #include "common/lcm_bus.hpp"
 #include "common/modem_frame.hpp"
 #include "operator/console/command_panel.hpp"
@@ -20,6 +23,8 @@ using Code = ccl::Command::Code;
 namespace {
 // Ports of this suite's own (tests/CMakeLists.txt lists every test's).
 const std::string kFakeVehicleUrl = "udpm://239.255.76.67:7831?ttl=0";
+const std::string kLiveUrl = "udpm://239.255.76.67:7832?ttl=0", kReplayUrl = "udpm://239.255.76.67:7833?ttl=0";
+const QString kSource = STARFISH_SOURCE_DIR;
 
 std::optional<MissionScript> defaultScript() {
   Diagnostics d;
@@ -38,6 +43,7 @@ class ConsoleTest : public QObject {
  private slots:
   void mapDrawsTheLegsAndTheVehicleAtTheirProjectedPixels();
   void aCommandThatMakesNoSenseCannotBeSent();
+  void aMissionStartedAndAbortedFromTheConsoleThenReplayed();
 };
 
 void ConsoleTest::mapDrawsTheLegsAndTheVehicleAtTheirProjectedPixels() {
@@ -115,6 +121,92 @@ void ConsoleTest::aCommandThatMakesNoSenseCannotBeSent() {
   // Now pending: a second START is refused by the button, not queued.
   QVERIFY(!start->isEnabled());
   QVERIFY(start->toolTip().startsWith("START is already on its way"));
+}
+
+namespace {
+// Every status field as the panel shows it, but the age, which depends on when one looks.
+std::map<std::string, QString> statusFields(ConsoleWindow& console) {
+  std::map<std::string, QString> fields;
+  for (const char* f : {"mode", "mission", "leg", "abort", "depth", "altitude", "bearing", "heading", "pitch", "roll", "speed",
+                        "thruster", "battery", "temperature", "faults", "position", "time", "command", "sequence"})
+    fields[f] = console.status().valueOf(f);
+  return fields;
+}
+
+std::unique_ptr<ConsoleWindow> consoleOn(const std::string& url) {
+  ConsoleSession::Settings settings;
+  settings.lcm_url = url;
+  ConsoleWindow::Settings window;
+  window.script = defaultScript();
+  const std::string file = window.script->file;
+  Diagnostics d;
+  window.script_crc32 = fileCrc32(file, d).value_or(0);
+  auto console = std::make_unique<ConsoleWindow>(std::make_unique<ConsoleSession>(settings), std::move(window));
+  console->show();
+  return console;
+}
+}  // namespace
+
+// Issue 12's flight: against a warp-mode sim publishing its mothership network, start mission 1,
+// see the status frames arrive, abort to the start, see the vehicle abort and surface; then replay
+// the run's log with stock lcm-logplayer into a second console, which ends where the live one did.
+void ConsoleTest::aMissionStartedAndAbortedFromTheConsoleThenReplayed() {
+  const QString log = QDir::temp().filePath("starfish-console-test.lcm");
+  QFile::remove(log);
+  QProcess sim;
+  sim.setProcessChannelMode(QProcess::ForwardedErrorChannel);
+  sim.start(STARFISH_BINARY, {"sim", kSource + "/missions/default.xml", "--mission", "1", "--chart", kSource + "/missions/charts/terrain-15m.grid",
+                              "--warp", "40", "--mothership-url", QString::fromStdString(kLiveUrl), "--log", log, "--max-time", "1800"});
+  QVERIFY(sim.waitForStarted());
+  auto live = consoleOn(kLiveUrl);
+  QPushButton* start = live->commands().button(Code::Start);
+  QPushButton* abort = live->commands().button(Code::AbortToStart);
+  QTRY_VERIFY_WITH_TIMEOUT(start->isEnabled(), 20000);  // the vehicle's first status: idle
+  QVERIFY(!abort->isEnabled());
+  QTest::mouseClick(start, Qt::LeftButton);
+  QTRY_COMPARE_WITH_TIMEOUT(live->status().valueOf("mode"), QString("RUNNING"), 20000);
+  QTRY_VERIFY_WITH_TIMEOUT(live->findChild<QLabel*>("script_check")->text().startsWith("script check: the vehicle runs mission 1 of"), 20000);
+  QTRY_VERIFY_WITH_TIMEOUT(live->status().valueOf("depth") != "0.0 m", 20000);  // it dived: the frames keep coming
+  // Drag mission point 2 on the map 40 px east; the path editor opens with it moved; send it.
+  live->map().fit();
+  const QPoint point = live->map().view().toScreen(live->mapContent().mission.at(2)).toPoint();
+  QTimer::singleShot(300, [] {
+    auto* dialog = qobject_cast<QDialog*>(QApplication::activeModalWidget());
+    QVERIFY(dialog);
+    dialog->findChild<QDialogButtonBox*>()->button(QDialogButtonBox::Ok)->click();
+  });
+  QTest::mousePress(&live->map(), Qt::LeftButton, {}, point);
+  QTest::mouseMove(&live->map(), point + QPoint(20, 0));
+  QTest::mouseRelease(&live->map(), Qt::LeftButton, {}, point + QPoint(40, 0));
+  const auto modify = [&]() -> const CommandQueue::Entry* {
+    for (const auto& e : live->session().link().commands().entries())
+      if (e.command.code == Code::ModifyPath) return &e;
+    return nullptr;
+  };
+  QVERIFY(modify());
+  QCOMPARE(modify()->command.first_index, 2);
+  QVERIFY(modify()->command.waypoints.at(0).y > live->mapContent().mission.at(2).y + 20 * live->map().view().metresPerPixel());
+  QTRY_COMPARE_WITH_TIMEOUT(modify()->outcome, CommandQueue::Outcome::Acknowledged, 30000);
+  QTest::mouseClick(abort, Qt::LeftButton);
+  QTRY_COMPARE_WITH_TIMEOUT(live->status().valueOf("mode"), QString("ABORTING"), 20000);
+  QCOMPARE(live->status().valueOf("abort"), QString("start"));
+  QTRY_COMPARE_WITH_TIMEOUT(live->status().valueOf("mode"), QString("SURFACED"), 60000);
+  // The run ends a few seconds after the surfacing; the live console has heard its last frame.
+  QVERIFY(sim.waitForFinished(60000));
+  QTest::qWait(500);
+  const auto final_live = statusFields(*live);
+  const auto track_live = live->mapContent().track.size();
+  QVERIFY(track_live > 3);
+
+  auto replayed = consoleOn(kReplayUrl);
+  QProcess player;
+  // The mothership network alone: what the console hears at sea.
+  player.start("lcm-logplayer", {"-s", "50", "-e", "MOTHERSHIP_.*", "--lcm-url", QString::fromStdString(kReplayUrl), log});
+  QVERIFY(player.waitForStarted());
+  QVERIFY(player.waitForFinished(120000));
+  QTest::qWait(500);
+  QCOMPARE(statusFields(*replayed), final_live);
+  QCOMPARE(replayed->mapContent().track.size(), track_live);
 }
 
 QTEST_MAIN(ConsoleTest)

@@ -348,6 +348,10 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   const auto wall_start = std::chrono::steady_clock::now();
   TimeUs finished_at = -1, afloat_since = -1;
   bool hit_limit = false;
+  // Let a stopped or completed vehicle settle for a few seconds so the end state is in the log; an
+  // operator outside learns it only from a status frame, which the vehicle sends at least every
+  // other slot (docs/acoustic.md): then two TDMA cycles more, so the console sees the end.
+  const TimeUs settle = 3 * kMicrosPerSecond + (outside_operator ? fromSeconds(2 * slots.period_s) : 0);
   scheduler.runUntil(fromSeconds(limit_s), [&] {
     const TimeUs now = scheduler.now();
     if (options.warp > 0) {
@@ -376,8 +380,7 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     // The run ends when the mission has ended and the operator has nothing more to say.
     if (ended && (!operator_script || operator_script->finished()) && finished_at < 0) finished_at = now;
     if (!ended) finished_at = -1;
-    // Let a stopped or completed vehicle settle for a few seconds so the end state is in the log.
-    return finished_at < 0 || now - finished_at < 3 * kMicrosPerSecond;
+    return finished_at < 0 || now - finished_at < settle;
   });
   hit_limit = finished_at < 0;
   // The run's end goes into its messages, so that a report of its log reaches the same summary.

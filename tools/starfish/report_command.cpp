@@ -3,9 +3,10 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
-#include <lcm/lcm-cpp.hpp>
+#include <map>
 
 #include "commands.hpp"
+#include "common/log_set.hpp"
 #include "common/message.hpp"
 #include "common/message_set.hpp"
 #include "summary_json.hpp"
@@ -18,24 +19,27 @@ struct ReportOptions {
   std::string log, out, chart;
 };
 
-// The vehicle's channel prefix, from the first MISSION_STATE of the vehicle's network in the log.
-std::optional<std::string> vehiclePrefix(const std::string& file) {
-  lcm::LogFile log(file, "r");
+// The vehicle's channel prefix, from the first MISSION_STATE of the vehicle's network in the log;
+// "" with `error` set when the log cannot be read.
+std::optional<std::string> vehiclePrefix(const std::string& path, std::string& error) {
+  const auto log = LogSet::open(path, error);
+  if (!log) return std::nullopt;
   const std::string suffix(channel::kMissionState.name);
-  for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent())
-    if (e->channel.ends_with(suffix) && !e->channel.starts_with(kMothershipChannels.prefix()))
-      return e->channel.substr(0, e->channel.size() - suffix.size());
+  for (RecordedEvent e; log->next(e);)
+    if (e.channel.ends_with(suffix) && !e.channel.starts_with(kMothershipChannels.prefix()))
+      return e.channel.substr(0, e.channel.size() - suffix.size());
+  error = log->error().empty() ? path + ": no " + suffix + " message: not the log of a vehicle's run" : log->error();
   return std::nullopt;
 }
 
+// LCM's own datagram, which lcm-logger records from every udpm network: not a Starfish message.
+constexpr std::string_view kLcmSelfTest = "LCM_SELF_TEST";
+
 int runReport(const ReportOptions& o) {
-  if (!lcm::LogFile(o.log, "r").good()) {
-    std::cerr << o.log << ": cannot open the log\n";
-    return kExitBadInput;
-  }
-  const auto prefix = vehiclePrefix(o.log);
+  std::string error;
+  const auto prefix = vehiclePrefix(o.log, error);
   if (!prefix) {
-    std::cerr << o.log << ": no " << channel::kMissionState.name << " message: not the log of a vehicle's run\n";
+    std::cerr << error << "\n";
     return kExitBadInput;
   }
   std::optional<Chart> chart;
@@ -57,20 +61,23 @@ int runReport(const ReportOptions& o) {
   const Channels channels(*prefix);
   RunObserver observer(vehicle, channels, mothership);
   ReportCollector collector(vehicle, channels, mothership);
-  lcm::LogFile log(o.log, "r");
+  const auto log = LogSet::open(o.log, error);
   std::int64_t events = 0;
   std::map<std::string, int> unknown;
-  for (const lcm::LogEvent* e = log.readNextEvent(); e; e = log.readNextEvent(), ++events) {
-    const auto size = static_cast<std::size_t>(std::max(e->datalen, 0));
-    if (e->channel == kLogHeaderChannel) continue;
-    if (!findMessageType(fingerprintOf(e->data, size))) {
-      ++unknown[e->channel];
+  for (RecordedEvent e; log && log->next(e); ++events) {
+    if (e.channel == kLogHeaderChannel || e.channel == kLcmSelfTest) continue;
+    if (!findMessageType(fingerprintOf(e.data.data(), e.data.size()))) {
+      ++unknown[e.channel];
       continue;
     }
-    MessageBus& network = e->channel.starts_with(kMothershipChannels.prefix()) ? static_cast<MessageBus&>(mothership) : vehicle;
-    network.publish(e->channel, AnyMessage::fromBytes(e->data, size, e->timestamp));
+    MessageBus& network = e.channel.starts_with(kMothershipChannels.prefix()) ? static_cast<MessageBus&>(mothership) : vehicle;
+    network.publish(e.channel, AnyMessage::fromBytes(e.data.data(), e.data.size(), e.utime));
     observer.drain();
     collector.drain();
+  }
+  if (!log || !log->error().empty()) {
+    std::cerr << (log ? log->error() : error) << "\n";
+    return kExitBadInput;
   }
   if (!unknown.empty()) {
     std::cerr << o.log << ": messages this starfish cannot read (message set version " << kMessageSetVersion << ") on "
@@ -120,7 +127,8 @@ int runReport(const ReportOptions& o) {
 void addReportCommand(CLI::App& app, Runner& run) {
   auto o = std::make_shared<ReportOptions>();
   CLI::App* report = app.add_subcommand("report", "figures and the summary of a recorded run, from its LCM log alone");
-  report->add_option("LOG", o->log, "the run's LCM log (starfish sim --log)")->required();
+  report->add_option("LOG", o->log, "the run's LCM log: one file (starfish sim --log), or the stem or either file of a launch/modem pair")
+      ->required();
   report->add_option("--out", o->out, "the directory for summary.json and the PNG figures")->required();
   report->add_option("--chart", o->chart, "the chart to draw under the top view")->check(CLI::ExistingFile);
   report->callback([&run, o] { run = [o] { return runReport(*o); }; });
