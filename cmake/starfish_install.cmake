@@ -37,7 +37,8 @@ set(CPACK_DEBIAN_PACKAGE_HOMEPAGE "https://example.org/starfish-c2")
 # What the binary links, as dpkg-shlibdeps gives it on Debian 12 (bookworm).
 set(CPACK_DEBIAN_PACKAGE_DEPENDS
   "libc6 (>= 2.35), libfmt9 (>= 9.1.0+ds1), libgcc-s1 (>= 3.0), libgeographiclib23 (>= 1.40), liblcm1, \
-libode8 (>= 2:0.16.2), libspdlog1.10-fmt9, libstdc++6 (>= 11), libtinyxml2-9 (>= 8.0.0), zlib1g (>= 1:1.1.4)")
+libode8 (>= 2:0.16.2), libqt5charts5 (>= 5.15), libqt5core5a (>= 5.15), libqt5gui5 (>= 5.15), libqt5widgets5 (>= 5.15), \
+libspdlog1.10-fmt9, libstdc++6 (>= 11), libtinyxml2-9 (>= 8.0.0), zlib1g (>= 1:1.1.4)")
 set(CPACK_DEBIAN_PACKAGE_SUGGESTS "liblcm-bin")
 set(CPACK_STRIP_FILES ON)
 set(CPACK_SOURCE_IGNORE_FILES "/build/;/\\\\.git/")

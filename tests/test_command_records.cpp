@@ -148,10 +148,7 @@ TEST_SUITE("test_command_records") {
 
   TEST_CASE("sim: the mothership network's records rebuild the summary's commands") {
     const test::TempDir dir("command-records");
-    HeadlessOptions o;
-    o.mission_file = test::sourcePath("missions/default.xml");
-    o.config_file = test::sourcePath("vehicle/config/starfish.xml");
-    o.chart_file = test::sourcePath("missions/charts/terrain-15m.grid");
+    HeadlessOptions o = test::defaultMission();
     TimedCommand needless;  // refused: the vehicle is not keeping station
     needless.at = 30 * kS;
     needless.command.code = Code::Continue;

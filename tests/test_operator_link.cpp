@@ -4,6 +4,7 @@
 
 #include "operator/backend/command_queue.hpp"
 #include "operator/backend/operator_link.hpp"
+#include "test_support.hpp"
 #include "tools/headless/headless_run.hpp"
 
 using namespace starfish;
@@ -18,14 +19,6 @@ ccl::Command command(Code code) {
   ccl::Command c;
   c.code = code;
   return c;
-}
-
-HeadlessOptions defaultMission() {
-  HeadlessOptions o;
-  o.mission_file = STARFISH_SOURCE_DIR "/missions/default.xml";
-  o.config_file = STARFISH_SOURCE_DIR "/vehicle/config/starfish.xml";
-  o.chart_file = STARFISH_SOURCE_DIR "/missions/charts/terrain-15m.grid";
-  return o;
 }
 
 int eventsContaining(const HeadlessResult& r, const std::string& text) {
@@ -87,7 +80,7 @@ TEST_SUITE("test_operator_link") {
   }
 
   TEST_CASE("sim: START goes as a CCL frame through the modem; the Captain acts after the physics' delay") {
-    HeadlessOptions o = defaultMission();
+    HeadlessOptions o = test::defaultMission();
     o.max_time_s = 60;
     Diagnostics d;
     const auto r = runHeadless(o, d);
@@ -106,7 +99,7 @@ TEST_SUITE("test_operator_link") {
   }
 
   TEST_CASE("sim over a link losing 30 % of frames: started, then aborted to the start, each command acted on once") {
-    HeadlessOptions o = defaultMission();
+    HeadlessOptions o = test::defaultMission();
     o.modems.channel.range_table = {{0, 0.3}, {1e5, 0.3}};
     TimedCommand abort;
     abort.at = 300 * kS;
@@ -131,7 +124,7 @@ TEST_SUITE("test_operator_link") {
   }
 
   TEST_CASE("sim with --link ideal: the same commands, lossless and instant") {
-    HeadlessOptions o = defaultMission();
+    HeadlessOptions o = test::defaultMission();
     o.modems.link = sim::AcousticModems::Link::Ideal;
     o.max_time_s = 30;
     Diagnostics d;

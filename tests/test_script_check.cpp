@@ -115,10 +115,7 @@ TEST_SUITE("test_script_check") {
 
   TEST_CASE("sim: the mothership hears the script report of missions/default.xml after the START's echo") {
     const test::TempDir dir("script-check");
-    HeadlessOptions o;
-    o.mission_file = test::sourcePath("missions/default.xml");
-    o.config_file = test::sourcePath("vehicle/config/starfish.xml");
-    o.chart_file = test::sourcePath("missions/charts/terrain-15m.grid");
+    HeadlessOptions o = test::defaultMission();
     o.max_time_s = 60;
     o.log_file = dir.file("run.lcm");
     Diagnostics d;

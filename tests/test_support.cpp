@@ -76,4 +76,12 @@ TempDir::~TempDir() {
   std::filesystem::remove_all(path_, ignored);
 }
 
+HeadlessOptions defaultMission() {
+  HeadlessOptions o;
+  o.mission_file = sourcePath("missions/default.xml");
+  o.config_file = sourcePath("vehicle/config/starfish.xml");
+  o.chart_file = sourcePath("missions/charts/terrain-15m.grid");
+  return o;
+}
+
 }  // namespace starfish::test

@@ -8,6 +8,7 @@
 #include "common/container.hpp"
 #include "common/diagnostics.hpp"
 #include "common/inbox.hpp"
+#include "tools/headless/headless_run.hpp"
 
 namespace starfish::test {
 
@@ -43,6 +44,9 @@ struct Scenario {
   nlohmann::json summary;
 };
 Scenario runScenario(const std::string& name, const std::string& extra = "");
+
+// `starfish sim missions/default.xml --mission 1 --chart missions/charts/terrain-15m.grid`.
+HeadlessOptions defaultMission();
 
 // The whole text of a file ("" when it cannot be read).
 std::string fileText(const std::string& path);

@@ -53,7 +53,7 @@ ConsoleWindow::ConsoleWindow(std::unique_ptr<ConsoleSession> session, Settings s
   whole->addWidget(top);
   whole->addWidget(tabs);
   whole->setStretchFactor(0, 3);
-  whole->setSizes({620, 300});
+  whole->setSizes({560, 380});
   setCentralWidget(whole);
   cursor_ = new QLabel;
   clock_ = new QLabel;
@@ -89,7 +89,7 @@ ConsoleWindow::ConsoleWindow(std::unique_ptr<ConsoleSession> session, Settings s
   });
   connect(&ages_, &QTimer::timeout, this, &ConsoleWindow::refresh);
   ages_.start(1000);
-  resize(1400, 900);
+  resize(1500, 950);
   refresh();
 }
 

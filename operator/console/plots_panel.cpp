@@ -34,7 +34,8 @@ PlotsPanel::PlotsPanel(QWidget* parent) : QWidget(parent) {
   for (QtCharts::QChartView** view : {&depth_, &bearing_}) {
     *view = new QtCharts::QChartView(new QtCharts::QChart);
     (*view)->setRenderHint(QPainter::Antialiasing);
-    (*view)->setMinimumHeight(260);
+    (*view)->setMinimumHeight(300);
+    (*view)->chart()->setMargins(QMargins(2, 2, 2, 2));
     layout->addWidget(*view);
   }
   fillChart(*depth_->chart(), depthPlot({}));

@@ -1,6 +1,7 @@
 #include "status_panel.hpp"
 
-#include <QFormLayout>
+#include <QGridLayout>
+#include <iterator>
 #include <cmath>
 
 #include "ccl/state.hpp"
@@ -31,15 +32,24 @@ Staleness stalenessOf(double age_s, double frame_period_s) {
 }
 
 StatusPanel::StatusPanel(double frame_period_s, QWidget* parent) : QWidget(parent), frame_period_s_(frame_period_s) {
-  auto* form = new QFormLayout(this);
-  form->setLabelAlignment(Qt::AlignRight);
-  for (const Field& f : kFields) {
+  // Two columns of name and value, so the panel leaves the plots their height.
+  auto* grid = new QGridLayout(this);
+  grid->setVerticalSpacing(2);
+  const int rows = (static_cast<int>(std::size(kFields)) + 1) / 2;
+  for (int i = 0; i < static_cast<int>(std::size(kFields)); ++i) {
+    const Field& f = kFields[i];
     auto* value = new QLabel("-");
     value->setObjectName(QString("status_") + f.key);
     value->setTextInteractionFlags(Qt::TextSelectableByMouse);
-    form->addRow(QString(f.label) + ":", value);
+    auto* name = new QLabel(QString(f.label) + ":");
+    name->setAlignment(Qt::AlignRight | Qt::AlignVCenter);
+    const int column = i / rows * 2;
+    grid->addWidget(name, i % rows, column);
+    grid->addWidget(value, i % rows, column + 1);
     values_[f.key] = value;
   }
+  grid->setColumnStretch(1, 1);
+  grid->setColumnStretch(3, 1);
   values_["mode"]->setStyleSheet("font-weight: bold");
 }
 

@@ -36,13 +36,13 @@ QValueAxis* axis(const QString& title, std::pair<double, double> range, bool rev
   a->setRange(range.first, range.second);
   a->setReverse(reversed);
   a->setLabelFormat("%.4g");
-  // Round ticks (0, 500, 1000 s rather than 616.8) on the data's own range: about six of them,
+  // Round ticks (0, 500, 1000 s rather than 616.8) on the data's own range: at most six of them,
   // 1, 2 or 5 times a power of ten apart.
   const double span = std::max(range.second - range.first, 1e-9);
   const double power = std::pow(10.0, std::floor(std::log10(span / 6)));
   double step = power;
   for (double m : {1.0, 2.0, 5.0, 10.0})
-    if (span / (m * power) <= 8) {
+    if (span / (m * power) <= 6) {
       step = m * power;
       break;
     }

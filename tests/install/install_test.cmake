@@ -14,7 +14,7 @@ if(NOT rc EQUAL 0)
   message(FATAL_ERROR "cmake --install failed")
 endif()
 
-foreach(f bin/starfish share/starfish/vehicle/config/starfish.xml share/starfish/vehicle/config/starfish-sim.xml
+foreach(f bin/starfish bin/starfish-console share/starfish/vehicle/config/starfish.xml share/starfish/vehicle/config/starfish-sim.xml
     share/starfish/missions/default.xml share/starfish/missions/thesis-table-3-1.xml
     share/starfish/missions/scenarios/coastal.xml share/starfish/missions/charts/terrain-15m.grid
     share/starfish/lcmtypes/nav_state_t.lcm include/starfish/nav_state_t.hpp share/doc/starfish-c2/README.md)

@@ -19,13 +19,13 @@ if(NOT n EQUAL 1)
 endif()
 starfish_run(rc fields ${OUT} ${DPKG_DEB} --field ${debs} Package Version Architecture Maintainer Depends Description)
 foreach(expected "Package: starfish-c2" "Version: [0-9]" "Maintainer: .+@" "Depends: .*liblcm1" "Depends: .*libode8"
-    "Depends: .*libtinyxml2-9" "Depends: .*libspdlog" "Depends: .*libgeographiclib23" "Depends: .*zlib1g" "Description: command and control")
+    "Depends: .*libtinyxml2-9" "Depends: .*libspdlog" "Depends: .*libgeographiclib23" "Depends: .*zlib1g" "Depends: .*libqt5charts5" "Depends: .*libqt5widgets5" "Description: command and control")
   if(NOT fields MATCHES "${expected}")
     message(FATAL_ERROR "control fields do not match '${expected}'")
   endif()
 endforeach()
 starfish_run(rc contents ${OUT} ${DPKG_DEB} --contents ${debs})
-foreach(f usr/bin/starfish usr/share/starfish/vehicle/config/starfish.xml usr/share/starfish/missions/default.xml
+foreach(f usr/bin/starfish usr/bin/starfish-console usr/share/starfish/vehicle/config/starfish.xml usr/share/starfish/missions/default.xml
     usr/share/starfish/missions/charts/terrain-15m.grid usr/include/starfish/nav_state_t.hpp
     usr/share/starfish/lcmtypes/nav_state_t.lcm)
   if(NOT contents MATCHES "\\./${f}\n")
