@@ -47,6 +47,7 @@ ConsoleWindow::ConsoleWindow(std::unique_ptr<ConsoleSession> session, Settings s
   top->addWidget(side);
   top->setStretchFactor(0, 3);
   auto* tabs = new QTabWidget;
+  tabs->setObjectName("tabs");
   tabs->addTab(plots_, "Plots");
   tabs->addTab(link_, "Acoustic link");
   auto* whole = new QSplitter(Qt::Vertical);

@@ -1,5 +1,7 @@
 #include "link_panel.hpp"
 
+#include <QFontDatabase>
+#include <QFontMetrics>
 #include <QHeaderView>
 #include <QLabel>
 #include <QSplitter>
@@ -44,9 +46,15 @@ LinkPanel::LinkPanel(QWidget* parent) : QWidget(parent) {
   commands_->setObjectName("link_commands");
   statistics_ = new QLabel("no modem statistics yet");
   statistics_->setObjectName("link_statistics");
+  // A frame's 32 bytes in full, in a fixed-width font, so frames line up byte by byte.
+  frames_->setColumnWidth(0, 80);
+  frames_->setColumnWidth(1, 70);
+  frames_->setColumnWidth(2, QFontMetrics(QFontDatabase::systemFont(QFontDatabase::FixedFont)).horizontalAdvance(QString(64, '0')) + 16);
   auto* splitter = new QSplitter(Qt::Vertical);
   splitter->addWidget(frames_);
   splitter->addWidget(commands_);
+  splitter->setStretchFactor(0, 3);
+  splitter->setStretchFactor(1, 1);
   auto* layout = new QVBoxLayout(this);
   layout->addWidget(statistics_);
   layout->addWidget(splitter);
@@ -61,6 +69,7 @@ void LinkPanel::refresh(const OperatorLink& link, const ConsoleHistory& history)
     for (auto f = frames.rbegin(); f != frames.rend(); ++f, ++row) {
       setRow(*frames_, row, {QString::number(toSeconds(f->at), 'f', 1), f->received ? "⟵ in" : "⟶ out",
                              QString::fromStdString(ccl::toHex(f->data)), decoded(*f)});
+      frames_->item(row, 2)->setFont(QFontDatabase::systemFont(QFontDatabase::FixedFont));
       if (!f->problem.empty()) frames_->item(row, 3)->setForeground(Qt::red);
     }
     frames_shown_ = history.framesSeen();

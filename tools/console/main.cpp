@@ -1,6 +1,7 @@
 // starfish-console: the operator's console on the mothership (thesis 3.6.1, docs/console.md).
 #include <CLI/CLI.hpp>
 #include <QApplication>
+#include <QTabWidget>
 #include <QTimer>
 #include <cstdlib>
 #include <iostream>
@@ -16,7 +17,7 @@ namespace {
 constexpr int kExitBadInput = 2;
 
 struct ConsoleOptions {
-  std::string config, mission, chart, lcm_url, truth_url, truth_prefix, screenshot;
+  std::string config, mission, chart, lcm_url, truth_url, truth_prefix, screenshot, tab = "plots";
   double after_s = 5;
 };
 
@@ -73,6 +74,7 @@ int run(int argc, char** argv, const ConsoleOptions& o) {
     return kExitBadInput;
   }
   ConsoleWindow console(std::move(link), std::move(window));
+  console.findChild<QTabWidget*>("tabs")->setCurrentIndex(o.tab == "link" ? 1 : 0);
   console.show();
   int code = 0;
   if (!o.screenshot.empty())
@@ -101,6 +103,7 @@ int main(int argc, char** argv) {
   cli.add_option("--truth-url", o.truth_url, "the SIMULATOR's vehicle network: draw its truth, marked as such (off by default)");
   cli.add_option("--truth-prefix", o.truth_prefix, "the vehicle's channel prefix on --truth-url (default none)");
   cli.add_option("--screenshot", o.screenshot, "write the window to this PNG after --after seconds, then quit");
+  cli.add_option("--tab", o.tab, "the tab shown under the map: plots (default) or link")->check(CLI::IsMember({"plots", "link"}));
   cli.add_option("--after", o.after_s, "seconds before the screenshot (default 5)")->check(starfish::cli::FiniteRange(0.0, 86400.0));
   try {
     cli.parse(argc, argv);
