@@ -192,7 +192,8 @@ void ConsoleTest::aMissionStartedAndAbortedFromTheConsoleThenReplayed() {
   QCOMPARE(live->status().valueOf("abort"), QString("start"));
   QTRY_COMPARE_WITH_TIMEOUT(live->status().valueOf("mode"), QString("SURFACED"), 60000);
   // The run ends a few seconds after the surfacing; the live console has heard its last frame.
-  QVERIFY(sim.waitForFinished(60000));
+  // (waitForFinished is false for a process already finished, which the event loop may have seen.)
+  QVERIFY(sim.state() == QProcess::NotRunning || sim.waitForFinished(60000));
   QTest::qWait(500);
   const auto final_live = statusFields(*live);
   const auto track_live = live->mapContent().track.size();
@@ -203,7 +204,7 @@ void ConsoleTest::aMissionStartedAndAbortedFromTheConsoleThenReplayed() {
   // The mothership network alone: what the console hears at sea.
   player.start("lcm-logplayer", {"-s", "50", "-e", "MOTHERSHIP_.*", "--lcm-url", QString::fromStdString(kReplayUrl), log});
   QVERIFY(player.waitForStarted());
-  QVERIFY(player.waitForFinished(120000));
+  QVERIFY(player.state() == QProcess::NotRunning || player.waitForFinished(120000));
   QTest::qWait(500);
   QCOMPARE(statusFields(*replayed), final_live);
   QCOMPARE(replayed->mapContent().track.size(), track_live);
