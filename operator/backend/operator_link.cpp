@@ -6,6 +6,15 @@
 #include "common/modem_frame.hpp"
 
 namespace starfish {
+OperatorLink::Settings OperatorLink::from(const OperatorConfig& config) {
+  Settings settings;
+  settings.address = config.modem_address;
+  settings.vehicle_address = config.vehicle_address;
+  settings.x_m = config.x;
+  settings.y_m = config.y;
+  return settings;
+}
+
 OperatorLink::OperatorLink(MessageBus& bus, Settings settings)
     : bus_(bus),
       settings_(settings),

@@ -8,6 +8,7 @@
 #include "common/container.hpp"
 #include "common/geodesy.hpp"
 #include "common/inbox.hpp"
+#include "common/operator_config.hpp"
 #include "common/slot_clock.hpp"
 #include "vehicle_picture.hpp"
 
@@ -37,6 +38,8 @@ class OperatorLink final : public Tickable {
     std::string problem;   // why a received frame was refused; "" when it decoded
   };
 
+  // The mothership configuration's part of the settings: both addresses and the ship's position.
+  static Settings from(const OperatorConfig& config);
   OperatorLink(MessageBus& bus, Settings settings);
   // Queues a command; returns its message ID.
   int send(const ccl::Command& command, TimeUs now) { return queue_.add(command, now); }

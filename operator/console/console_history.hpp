@@ -17,7 +17,7 @@ class ConsoleHistory {
     std::optional<double> altitude;  // none: no bottom lock
   };
   struct TruthSample {
-    double t_s = 0, x = 0, y = 0, depth = 0, yaw_deg = 0;
+    double t_s = 0, x = 0, y = 0;
   };
   // Bounds, so a console left open for days keeps its memory: a status every 14 s fills the
   // samples in about 8 days; the frames shown are the newest thousand.

@@ -1,6 +1,5 @@
 #include "console_session.hpp"
 
-#include <cmath>
 #include <stdexcept>
 
 #include "common/channels.hpp"
@@ -28,7 +27,7 @@ ConsoleSession::ConsoleSession(const Settings& settings, QObject* parent) : QObj
     truth_bus_ = openBus(settings.truth_url, "--truth-url");
     truth_inbox_ = std::make_unique<Inbox>(*truth_bus_);
     truth_inbox_->on(Channels(settings.truth_prefix), channel::kGroundTruth, [this](const ground_truth_t& m) {
-      history_.onTruth({toSeconds(m.utime), m.position_m[0], m.position_m[1], -m.position_m[2], m.euler_rad[2] * 180 / M_PI});
+      history_.onTruth({toSeconds(m.utime), m.position_m[0], m.position_m[1]});
       heard_ = true;
     });
     truth_bus_->start();

@@ -57,10 +57,7 @@ int run(int argc, char** argv, const ConsoleOptions& o) {
   session.lcm_url = o.lcm_url.empty() ? config.lcm_url : o.lcm_url;
   session.truth_url = o.truth_url;
   session.truth_prefix = o.truth_prefix;
-  session.link.address = config.modem_address;
-  session.link.vehicle_address = config.vehicle_address;
-  session.link.x_m = config.x;
-  session.link.y_m = config.y;
+  session.link = OperatorLink::from(config);
   if (window.chart) {
     session.link.datum_lat_deg = window.chart->datumLatitude();
     session.link.datum_lon_deg = window.chart->datumLongitude();

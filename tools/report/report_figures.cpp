@@ -2,16 +2,17 @@
 
 #include <QPainter>
 #include <cmath>
+#include <numbers>
 
 #include "common/channels.hpp"
+#include "common/numbers.hpp"
 #include "common/time.hpp"
 #include "operator/console/time_chart.hpp"
 
 namespace starfish {
 namespace {
-constexpr double kPi = 3.14159265358979323846;
 constexpr double kSampleS = 1;  // the figures' resolution: one truth sample and set-point a second
-double degrees360(double rad) { return std::fmod(std::fmod(rad * 180 / kPi, 360) + 360, 360); }
+double degrees360(double radians) { return wrapTwoPi(radians) * 180 / std::numbers::pi; }
 const QSize kPlotSize(1400, 600);
 }  // namespace
 

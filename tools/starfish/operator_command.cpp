@@ -136,11 +136,7 @@ int runOperator(const OperatorOptions& o) {
   }
   const std::string lcm_url = o.lcm_url.empty() ? config.lcm_url : o.lcm_url;
   const std::string chart_file = o.chart.empty() ? config.chart : o.chart;
-  OperatorLink::Settings settings;
-  settings.address = config.modem_address;
-  settings.vehicle_address = config.vehicle_address;
-  settings.x_m = config.x;
-  settings.y_m = config.y;
+  OperatorLink::Settings settings = OperatorLink::from(config);
   settings.retries = {o.retry_s, o.retries + 1};
   if (!chart_file.empty()) {
     Diagnostics d;
