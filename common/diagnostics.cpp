@@ -5,9 +5,15 @@
 namespace starfish {
 
 std::string Diagnostic::str() const {
-  std::string text = file + ":" + std::to_string(line) + ": ";
+  std::string text = file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
   if (level == Level::Warning) text += "warning: ";
   return text + message;
+}
+
+std::string quotedValue(std::string_view text) {
+  constexpr std::size_t kShown = 40;
+  if (text.size() <= kShown) return "'" + std::string(text) + "'";
+  return "'" + std::string(text.substr(0, kShown)) + "...' (" + std::to_string(text.size()) + " characters)";
 }
 
 void Diagnostics::error(const std::string& file, int line, std::string message) {

@@ -1,10 +1,12 @@
 #pragma once
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace starfish {
 
-// One finding about an input file, printed as `FILE:LINE: message`.
+// One finding about an input file, printed as `FILE:LINE: message`, or `FILE: message` when it
+// concerns the whole file (line 0: it cannot be opened, it is empty, an option names it).
 struct Diagnostic {
   enum class Level { Warning, Error };
   std::string file;
@@ -13,6 +15,10 @@ struct Diagnostic {
   Level level = Level::Error;
   std::string str() const;
 };
+
+// A value from the input, quoted for a message: 'text', or its first 40 characters with a count
+// when longer, so that a megabyte attribute cannot become a megabyte error line.
+std::string quotedValue(std::string_view text);
 
 class Diagnostics {
  public:

@@ -44,6 +44,7 @@ std::optional<std::int64_t> parseInteger(std::string_view text) {
 }
 
 std::string formatNumber(double value) {
+  if (value == 0) value = 0;  // -0 (a rounded small negative) reads as 0 in a message
   char buffer[32];
   const auto [end, error] = std::to_chars(buffer, buffer + sizeof buffer, value);
   return error == std::errc() ? std::string(buffer, end) : std::string("?");

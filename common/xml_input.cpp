@@ -80,8 +80,8 @@ std::optional<double> XmlElementReader::number(const char* name, bool required) 
   bool not_finite = false;
   const auto parsed = parseReal(value, &not_finite);
   if (!parsed)
-    error(std::string("attribute '") + name + (not_finite ? "' is not a finite number: '" : "' is not a number: '") +
-          value + "'");
+    error(std::string("attribute '") + name + (not_finite ? "' is not a finite number: " : "' is not a number: ") +
+          quotedValue(value));
   return parsed;
 }
 
@@ -89,7 +89,7 @@ std::optional<long> XmlElementReader::integer(const char* name, bool required) {
   const char* value = raw(name, required);
   if (value == nullptr) return std::nullopt;
   const auto parsed = parseInteger(value);
-  if (!parsed) error(std::string("attribute '") + name + "' is not an integer: '" + value + "'");
+  if (!parsed) error(std::string("attribute '") + name + "' is not an integer: " + quotedValue(value));
   return parsed;
 }
 

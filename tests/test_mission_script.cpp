@@ -349,7 +349,7 @@ TEST_SUITE("test_mission_script") {
 
     auto no_file = test::runCommand(test::starfishBinary() + " mission check /nonexistent.xml");
     CHECK(no_file.exit_code == 2);
-    CHECK(no_file.output.find("/nonexistent.xml:0: cannot open file") != std::string::npos);
+    CHECK(no_file.output.find("/nonexistent.xml: cannot open file") != std::string::npos);
 
     auto bad_arg = test::runCommand(test::starfishBinary() + " mission check --mission abc x.xml");
     CHECK(bad_arg.exit_code == 2);

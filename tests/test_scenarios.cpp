@@ -508,8 +508,8 @@ TEST_SUITE("test_scenarios") {
         {" --obstacle 1,2", "starfish sim: obstacle '1,2': expected X,Y,RADIUS,HEIGHT"},
         {" --command dance@3", "starfish sim: command 'dance@3': unknown command 'dance'"},
         {" --fault meltdown@3", "starfish sim: fault 'meltdown@3': expected KIND"},
-        {" --mission 9", "default.xml:0: no mission number 9 in the script"},
-        {" --chart /nonexistent.grid", "/nonexistent.grid:0: cannot open file"},
+        {" --mission 9", "default.xml: no mission number 9 in the script"},
+        {" --chart /nonexistent.grid", "/nonexistent.grid: cannot open file"},
         {" --nav sideways", "starfish: --nav: sideways not in {path,waypoint}"},
         {" --command modify_path:2@5", "starfish sim: command 'modify_path:2@5': expected modify_path:INDEX:X,Y,DEPTH[;X,Y,DEPTH]...@SECONDS"},
         {" --command modify_path:1:5,5@5", "starfish sim: command 'modify_path:1:5,5@5': point '5,5' is not X,Y,DEPTH"},
@@ -518,14 +518,14 @@ TEST_SUITE("test_scenarios") {
         {" --limit maximum_depth_m=nan", "starfish sim: limit 'maximum_depth_m=nan': maximum_depth_m must be a number from 1 to 11000"},
         {" --limit maximum_pitch_deg=200", "starfish sim: limit 'maximum_pitch_deg=200': maximum_pitch_deg must be a number from 1 to 90"},
         {" --limit maximum_pitch_deg", "starfish sim: limit 'maximum_pitch_deg': expected NAME=VALUE"},
-        {" --fault kill:Nobody@10", "--fault:0: fault 'kill:Nobody@10': no component 'Nobody' in the vehicle configuration"},
-        {" --fault kill:Simulator@10", "--fault:0: fault 'kill:Simulator@10': the Simulator is the world, not a component of the vehicle"},
+        {" --fault kill:Nobody@10", "--fault: fault 'kill:Nobody@10': no component 'Nobody' in the vehicle configuration"},
+        {" --fault kill:Simulator@10", "--fault: fault 'kill:Simulator@10': the Simulator is the world, not a component of the vehicle"},
         {" --fault kill:Captain,3@10", "starfish sim: fault 'kill:Captain,3@10': kill takes no FACTOR or DURATION"},
         {" --fault hang:Captain@10+5", "starfish sim: fault 'hang:Captain@10+5': hang takes no FACTOR or DURATION"},
         {" --target 1,nan", "starfish sim: target '1,nan': 'nan' is not a finite number (expected X,Y)"},
         {" --target 1", "starfish sim: target '1': expected X,Y"},
         {" --target 1e6,0", "starfish sim: target '1e6,0': X and Y must be within 100000 m of the origin"},
-        {" --target 5000,0", "--target:0: target 5000,0 is off the chart (x -3000..3000, y -3000..3000)"},
+        {" --target 5000,0", "--target: target 5000,0 is off the chart (x -3000..3000, y -3000..3000)"},
     };
     for (const auto& [args, expected] : cases) {
       CAPTURE(args);

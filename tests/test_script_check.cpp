@@ -53,7 +53,7 @@ TEST_SUITE("test_script_check") {
     Diagnostics d;
     CHECK(fileCrc32(file, d) == 0xcbf43926u);
     CHECK(!fileCrc32(dir.file("missing.xml"), d));
-    CHECK(test::linesOf(d) == std::vector<std::string>{dir.file("missing.xml") + ":0: cannot open file"});
+    CHECK(test::linesOf(d) == std::vector<std::string>{dir.file("missing.xml") + ": cannot open file"});
   }
 
   TEST_CASE("the script report's text: its exact form, read back, within MDAT_ERROR's 31 characters") {
@@ -110,7 +110,7 @@ TEST_SUITE("test_script_check") {
     CHECK(checkScript(picture, 0x1a2b3c4du, 1, 31 * kS).result == ScriptCheck::Result::NotReported);  // an earlier start's report
     Diagnostics d;
     CHECK(!checkScriptFile(picture, "/no/such/script.xml", 1, 0, d));
-    CHECK(test::linesOf(d) == std::vector<std::string>{"/no/such/script.xml:0: cannot open file"});
+    CHECK(test::linesOf(d) == std::vector<std::string>{"/no/such/script.xml: cannot open file"});
   }
 
   TEST_CASE("sim: the mothership hears the script report of missions/default.xml after the START's echo") {
@@ -143,7 +143,7 @@ TEST_SUITE("test_script_check") {
     const std::string script = test::sourcePath("missions/default.xml");
     const auto missing = test::runCommand(op + "start 1 --mission " + dir.file("missing.xml") + " 2>&1");
     CHECK(missing.exit_code == 2);
-    CHECK(missing.output == dir.file("missing.xml") + ":0: cannot open file\n");
+    CHECK(missing.output == dir.file("missing.xml") + ": cannot open file\n");
     const auto no_mission = test::runCommand(op + "start 9 --mission " + script + " 2>&1");
     CHECK(no_mission.exit_code == 2);
     CHECK(no_mission.output == script + ": no mission number 9\n");

@@ -57,9 +57,9 @@ TEST_SUITE("test_sim_outside_operator") {
   TEST_CASE("--mothership-url refuses --command, and a run too fast to follow, in one line each") {
     auto r = test::runCommand(defaultMission() + " --warp 50 --mothership-url " + kUrl + " --command stop@5");
     CHECK(r.exit_code == 2);
-    CHECK(r.output == "--command:0: not with --mothership-url: the operator on that network sends the commands\n");
+    CHECK(r.output == "--command: not with --mothership-url: the operator on that network sends the commands\n");
     r = test::runCommand(defaultMission() + " --mothership-url " + kUrl);
     CHECK(r.exit_code == 2);
-    CHECK(r.output == "--mothership-url:0: needs --warp X or --realtime, so that an operator can follow the run\n");
+    CHECK(r.output == "--mothership-url: needs --warp X or --realtime, so that an operator can follow the run\n");
   }
 }

@@ -161,7 +161,7 @@ TEST_SUITE("test_vehicle_config") {
     buildAll(*config, d);
     const auto lines = test::linesOf(d);
     REQUIRE(lines.size() == 2);
-    CHECK(lines[0] == "v.xml:3: Simulator: chart: /nonexistent.grid:0: cannot open file");
+    CHECK(lines[0] == "v.xml:3: Simulator: chart: /nonexistent.grid: cannot open file");
     CHECK(lines[1].rfind("v.xml:3: Simulator: current 'fast@north': expected KNOTS@BEARING", 0) == 0);
   }
 
