@@ -20,7 +20,7 @@ starfish_add_component(starfish_obstacle_detector vehicle/obstacle_detector
   LINKS Eigen3::Eigen)
 starfish_add_component(starfish_path_executor vehicle/path_executor
   path_executor/control.cpp path_executor/obstacle_avoidance.cpp path_executor/path_executor.cpp path_executor/path_executor_component.cpp
-  path_executor/station_keeping.cpp path_executor/wheel_over.cpp
+  path_executor/station_keeping.cpp path_executor/wheel_over.cpp path_executor/no_progress.cpp
   LINKS Eigen3::Eigen)
 starfish_add_component(starfish_safety_officer vehicle/safety_officer
   safety_officer/safety_officer.cpp safety_officer/safety_officer_component.cpp)

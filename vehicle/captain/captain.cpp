@@ -452,8 +452,10 @@ Captain::Orders Captain::tick(TimeUs now) {
       // IF ObstacleAvoidance has no safe manoeuvre THEN abort where the vehicle is (its thruster is stopped).
       abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_OBSTACLE, progress_->blocked_reason);
     } else if (progress_->no_progress) {
+      // The Path_Executor names the cause from what it measured (docs/captain.md): never a guess.
+      const std::string why = progress_->no_progress_reason.empty() ? "" : ": " + progress_->no_progress_reason;
       abort(mission_state_t::ABORT_IMMEDIATE, mission_state_t::CAUSE_NO_PROGRESS,
-            "no progress towards waypoint " + std::to_string(progress_->waypoint) + " (current stronger than the vehicle?)");
+            "no progress towards waypoint " + std::to_string(progress_->waypoint) + why);
     } else if (progress_->behaviour == leg_progress_t::STATIONKEEPING) {
       transition(MissionEvent::KeepingBegan, state_.cause, state_.reason);
     } else {

@@ -12,6 +12,14 @@ constexpr double kGpsWeight = 0.3;          // each fix pulls the estimate this 
 constexpr double kDriftPerMetre = 0.01;     // dead-reckoning error growth, 1 % of distance
 constexpr TimeUs kStaleAfter = 2 * kMicrosPerSecond;  // a sensor silent for longer gives no value
 constexpr double kCompassFilterS = 5.0;     // the compass's weight against the gyro
+// Without bottom lock (docs/navigation.md, "DVL loss"): the error grows with the distance run, as
+// with bottom track but faster, plus with time, since the current measured last may have changed.
+constexpr double kWaterTrackDriftPerMetre = 0.03, kWaterTrackDriftM_s = 0.02;
+constexpr double kThrustModelDriftPerMetre = 0.10, kThrustModelDriftM_s = 0.05;
+constexpr double kCurrentFilterS = 30.0;    // the current as eq. 3.5.7 measures it, low-passed
+constexpr double kHullSpeedLagS = 5.0;      // the hull's speed follows the shaft with this lag
+constexpr double kCalibrationFilterS = 60.0;  // the thrust model's gain, learnt from the water track
+constexpr double kCalibrationMinPercent = 20; // below this shaft speed the ratio is mostly noise
 // A corrupt sample (NaN or infinity in any axis) is no sample: it would poison the estimate for good.
 bool allFinite(const double v[3]) { return std::isfinite(v[0]) && std::isfinite(v[1]) && std::isfinite(v[2]); }
 }  // namespace
@@ -66,8 +74,32 @@ void Navigator::onWaterTrack(TimeUs t, const double v[3]) {
   if (!allFinite(v)) return;
   const Eigen::Vector3d local = bodyToLocal(v);
   if (last_velocity_ != t) depth_fallback_.onDownSpeed(t, -local.z());  // no bottom lock in this sample
+  const TimeUs previous = last_water_velocity_;
   water_velocity_ = local.head<2>();
   last_water_velocity_ = t;
+  if (last_velocity_ == t) learnCurrentAndSpeed(t, previous);
+}
+
+// Bottom and water track in one sample: the current is their difference (eq. 3.5.7), and the water
+// speed along the heading calibrates the thrust model, once the hull's speed has settled.
+void Navigator::learnCurrentAndSpeed(TimeUs t, TimeUs previous) {
+  const double dt = previous >= 0 ? toSeconds(t - previous) : 0;
+  const Eigen::Vector2d sample = Eigen::Vector2d(vx_, vy_) - water_velocity_;
+  current_ = have_current_ ? Eigen::Vector2d(current_ + std::min(1.0, dt / kCurrentFilterS) * (sample - current_)) : sample;
+  have_current_ = true;
+  if (!fresh(last_shaft_, t) || shaft_percent_ < kCalibrationMinPercent) return;
+  const double settled_speed = speed_at_full_shaft_ * shaft_percent_ / 100;
+  if (std::abs(model_speed_ - settled_speed) > 0.05 * settled_speed) return;
+  const double along = water_velocity_.dot(Eigen::Vector2d(std::cos(heading_), std::sin(heading_)));
+  speed_at_full_shaft_ += std::min(1.0, dt / kCalibrationFilterS) * (along * 100 / shaft_percent_ - speed_at_full_shaft_);
+}
+
+void Navigator::onShaftSpeed(TimeUs t, double percent) {
+  if (!std::isfinite(percent)) return;
+  shaft_percent_ = std::clamp(percent, -100.0, 100.0);
+  const double dt = last_shaft_ >= 0 ? toSeconds(t - last_shaft_) : 0;
+  model_speed_ += std::min(1.0, dt / kHullSpeedLagS) * (speed_at_full_shaft_ * shaft_percent_ / 100 - model_speed_);
+  last_shaft_ = t;
 }
 
 void Navigator::onGpsFix(double x_m, double y_m) {
@@ -90,17 +122,47 @@ void Navigator::setInitialPosition(double x_m, double y_m, double error_m) {
   have_position_ = true;
 }
 
+bool Navigator::fresh(TimeUs last, TimeUs now) const { return last >= 0 && now - last <= kStaleAfter; }
+
+std::int8_t Navigator::chooseVelocity(TimeUs now, Eigen::Vector2d& velocity, double& drift_per_metre, double& drift_m_s) const {
+  if (velocity_valid_ && fresh(last_velocity_, now)) {
+    velocity = {vx_, vy_};
+    drift_per_metre = kDriftPerMetre;
+    drift_m_s = 0;
+    return nav_state_t::VELOCITY_BOTTOM_TRACK;
+  }
+  if (fresh(last_water_velocity_, now)) {
+    velocity = water_velocity_ + current_;
+    drift_per_metre = kWaterTrackDriftPerMetre;
+    drift_m_s = kWaterTrackDriftM_s;
+    return nav_state_t::VELOCITY_WATER_TRACK;
+  }
+  if (fresh(last_shaft_, now) && fresh(last_compass_, now)) {
+    velocity = model_speed_ * Eigen::Vector2d(std::cos(heading_), std::sin(heading_)) + current_;
+    drift_per_metre = kThrustModelDriftPerMetre;
+    drift_m_s = kThrustModelDriftM_s;
+    return nav_state_t::VELOCITY_THRUST_MODEL;
+  }
+  velocity = Eigen::Vector2d::Zero();
+  drift_per_metre = 0;
+  drift_m_s = 0.5;  // no velocity: the error grows with the vehicle's possible drift
+  return nav_state_t::VELOCITY_NONE;
+}
+
 bool Navigator::propagate(TimeUs now) {
+  Eigen::Vector2d velocity;
+  double drift_per_metre = 0, drift_m_s = 0;
+  source_ = chooseVelocity(now, velocity, drift_per_metre, drift_m_s);
+  if (source_ != nav_state_t::VELOCITY_BOTTOM_TRACK) {
+    velocity_valid_ = false;
+    vx_ = velocity.x();
+    vy_ = velocity.y();
+  }
   if (last_propagated_ >= 0 && have_position_) {
     const double dt = toSeconds(now - last_propagated_);
-    if (velocity_valid_ && now - last_velocity_ <= kStaleAfter) {
-      x_ += vx_ * dt;
-      y_ += vy_ * dt;
-      error_m_ += kDriftPerMetre * std::hypot(vx_, vy_) * dt;
-    } else {
-      velocity_valid_ = false;
-      error_m_ += 0.5 * dt;  // no velocity: the error grows with the vehicle's possible drift
-    }
+    x_ += velocity.x() * dt;
+    y_ += velocity.y() * dt;
+    error_m_ += (drift_per_metre * velocity.norm() + drift_m_s) * dt;
   }
   last_propagated_ = now;
   return have_position_;
@@ -127,6 +189,7 @@ nav_state_t Navigator::state(TimeUs now) const {
   s.depth_m = depth;
   s.velocity_valid = velocity_valid_;
   s.position_error_m = error_m_;
+  s.velocity_source = source_;
   return s;
 }
 

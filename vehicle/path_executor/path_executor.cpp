@@ -1,5 +1,6 @@
 #include "path_executor.hpp"
 
+#include "no_progress.hpp"
 #include "wheel_over.hpp"
 
 #include <algorithm>
@@ -386,12 +387,19 @@ double PathExecutor::holdGround(const VehicleEstimate& v) const {
   return std::clamp(100 * water_speed / settings_.hull.top_speed_m_s, -kHoldMostPercent, kHoldMostPercent);
 }
 
-void PathExecutor::watchProgress(TimeUs now, double distance) {
+void PathExecutor::watchProgress(TimeUs now, double distance, const Eigen::Vector2d& target, const VehicleEstimate& v) {
   if (distance < best_distance_ - kHeadwayM) {
     best_distance_ = distance;
     best_time_ = now;
   }
   progress_.no_progress = toSeconds(now - best_time_) > settings_.no_progress_window_s;
+  progress_.no_progress_reason.clear();
+  if (!progress_.no_progress) return;
+  const Eigen::Vector2d to_waypoint = target - v.position;
+  progress_.no_progress_reason = noProgressReason(
+      {last_thrust_, v.thruster_answers, v.shaft_percent, v.battery_valid, v.battery_remaining_wh, v.velocity_source,
+       waterSpeed(v), v.water_velocity_valid, current_.current(),
+       to_waypoint.norm() > 0 ? Eigen::Vector2d(to_waypoint.normalized()) : Eigen::Vector2d::UnitX()});
 }
 
 // The DVL's water track when it has one, else the thrust model's.
@@ -468,13 +476,14 @@ ActuatorCommand PathExecutor::step(TimeUs now, double dt, const VehicleEstimate&
     // Stopped to rise over an obstacle, or waiting for a new path, the vehicle is not failing to make headway.
     if (!order.stop_to_rise) rise_point_.reset();
     if (order.stop_to_rise || order.kind == Kind::Replan) best_time_ = now;
-    watchProgress(now, distance);
+    watchProgress(now, distance, target, v);
     if (avoidance_.avoiding()) last_avoiding_ = now;
     const bool obstacles_in_the_way = !threats_.empty() || (last_avoiding_ >= 0 &&
                                       toSeconds(now - last_avoiding_) <= settings_.no_progress_window_s);
     if (progress_.no_progress && obstacles_in_the_way) {
       // Blocked by obstacles on the path: a new path, not the Captain's no-progress abort.
       progress_.no_progress = false;
+      progress_.no_progress_reason.clear();
       avoidance_.pathChanged();
       notes_.push_back("asking for a new path: no progress past the obstacles on the path");
       replan_request_ = "no progress past the obstacles on the path";

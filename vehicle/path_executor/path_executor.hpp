@@ -28,6 +28,9 @@ struct VehicleEstimate {
   bool water_velocity_valid = false;
   double battery_remaining_wh = 0, power_w = 0;  // from the battery gauge
   bool battery_valid = false;
+  std::int8_t velocity_source = 0;  // nav_state_t::VELOCITY_*: what moves the position
+  double shaft_percent = 0;         // the thruster's measured shaft speed (ACTUATORS)
+  bool thruster_answers = true;     // false while its driver reports no power
 };
 
 struct ActuatorCommand {
@@ -114,7 +117,7 @@ class PathExecutor {
   double holdGround(const VehicleEstimate& v) const;
   std::optional<Eigen::Vector2d> obstacleAhead(const VehicleEstimate& v) const;
   void advance(TimeUs now);
-  void watchProgress(TimeUs now, double distance);
+  void watchProgress(TimeUs now, double distance, const Eigen::Vector2d& target, const VehicleEstimate& v);
 
   Settings settings_;
   HeadingController heading_;

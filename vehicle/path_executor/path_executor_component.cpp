@@ -7,7 +7,7 @@
 namespace starfish {
 namespace {
 
-// Wiring only: NAV_STATE, IMU, BATTERY, MISSION_TASKS/PATH and the Captain's MISSION_COMMAND in;
+// Wiring only: NAV_STATE, IMU, ACTUATORS (the thruster), BATTERY, MISSION_TASKS/PATH and the Captain's MISSION_COMMAND in;
 // THRUSTER_CMD, FIN_CMD, LEG_PROGRESS and events out.
 class PathExecutorComponent final : public C2Component {
  public:
@@ -23,12 +23,18 @@ class PathExecutorComponent final : public C2Component {
       vehicle_.velocity_valid = m.velocity_valid;
       vehicle_.water_velocity = {m.water_velocity_m_s[0], m.water_velocity_m_s[1]};
       vehicle_.water_velocity_valid = m.water_velocity_valid;
+      vehicle_.velocity_source = m.velocity_source;
       have_nav_ = true;
     });
     subscribe(channel::kImu, [this](const imu_t& m) {
       if (!m.valid) return;
       vehicle_.pitch_rate = m.rate_rad_s[1];
       vehicle_.yaw_rate = m.rate_rad_s[2];
+    });
+    subscribe(channel::kActuators, [this](const actuator_status_t& m) {
+      if (m.device != "thruster") return;
+      vehicle_.thruster_answers = m.valid;
+      vehicle_.shaft_percent = m.measured;
     });
     subscribe(channel::kBattery, [this](const battery_t& m) {
       vehicle_.battery_valid = m.valid;
