@@ -1,6 +1,8 @@
 #pragma once
+#include <cstddef>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "common/diagnostics.hpp"
@@ -19,11 +21,26 @@ struct ForbiddenZone {
 // no data (unknown water: never plan or fly through it). File format: docs/charts.md.
 class Chart {
  public:
+  // What a chart file may hold (docs/robustness.md, Charts). The largest shared survey is 606 x 382
+  // cells of 1 m; 1e7 cells (40 MB of depths) hold a 3 km square at 1 m. The local frame spans
+  // +-1e7 m, a quarter of the Earth's circumference, beyond which its flat tangent plane is no map.
+  static constexpr double kMinCellM = 0.01, kMaxCellM = 10'000;
+  static constexpr long kMaxSideCells = 100'000;  // rows or cols
+  static constexpr long kMaxCells = 10'000'000;   // rows * cols
+  static constexpr double kMaxFrameM = 1e7;       // |x|, |y| of every grid node and zone vertex
+  static constexpr double kMinDepthM = -1000, kMaxDepthM = 12'000;
+  static constexpr std::size_t kMaxZoneVertices = 10'000;  // all forbidden zones together
+  // load's bound on a file: 1e7 cells of "-1000.00 " and their newlines are 91 MB.
+  static constexpr std::size_t kMaxFileBytes = 128u << 20;
+  // raySeabed's bound on its looks at the chart (steps of at least 1/20 cell each).
+  static constexpr int kMaxRayLooks = 1'000'000;
+
   // Parses a file once per process: a later load of the same unchanged file (same modification
   // time and size) copies the chart parsed the first time.
   static std::optional<Chart> load(const std::string& path, Diagnostics& out);
   static std::optional<Chart> parse(const std::string& text, const std::string& file, Diagnostics& out);
-  // A flat seabed of `depth` over a square of side 2*half_extent centred on x = y = 0.
+  // A flat seabed of `depth` over a square of side 2*half_extent centred on x = y = 0. Throws
+  // std::invalid_argument when the square or the depth is outside the bounds above.
   static Chart flat(double depth, double half_extent = 3000, double cell = 10);
   Chart(int rows, int cols, double cell, double origin_x, double origin_y, std::vector<float> depths);
 
@@ -36,7 +53,10 @@ class Chart {
   enum class RayMarch { SkipDeepBlocks, Plain };
   // First intersection of a ray with the seabed, marching the grid with a step bounded by the
   // chart's steepest slope (no seabed can be skipped). Origin and direction: x north, y east, z up.
-  // Unknown cells count as water. Returns the range in metres, or nullopt within max_range.
+  // Unknown cells count as water, and so does all off the grid: the march covers only the part of
+  // the ray over the grid. Returns the range in metres, or nullopt within max_range; nullopt too
+  // for a non-finite origin or direction, and after kMaxRayLooks looks (a 1 km ray over 1 m cells
+  // takes at most 2e4).
   std::optional<double> raySeabed(const double origin[3], const double direction[3], double max_range,
                                   RayMarch march = RayMarch::SkipDeepBlocks) const;
 
@@ -73,8 +93,11 @@ class Chart {
   // the gaps there; NaN for gap_above when the march did not look at the depth there.
   double refineCrossing(const double origin[3], const double direction[3], double above, double gap_above,
                         double below, double gap_below) const;
+  // The part [enter, leave] of the ray up to max_range that is over the grid; nullopt if none.
+  std::optional<std::pair<double, double>> rayOverGrid(const double origin[3], const double direction[3],
+                                                       double max_range) const;
   // The march's step from grid coordinates (fr, fc), where the depth is unknown: to the next
-  // cell, or a cell outside.
+  // cell; 0 (the least step) off the grid, where only rounding at the grid's edge puts a look.
   double unknownCellStep(double fr, double fc, const double cells_per_metre[2]) const;
 
   int rows_ = 0, cols_ = 0;

@@ -2,7 +2,7 @@ add_executable(starfish_tests
   test_main.cpp test_support.cpp test_state_machine.cpp test_bus.cpp test_container.cpp test_request_reply.cpp
   test_mission_script.cpp test_vehicle_config.cpp test_lcm.cpp test_health_monitor.cpp
   test_sim_dynamics.cpp test_hull_model.cpp test_sim_sensors.cpp test_sonar_clutter.cpp test_chart.cpp
-  test_chart_ray.cpp test_scenarios.cpp test_navigation.cpp test_obstacle_detector.cpp test_planners.cpp test_path_modification.cpp
+  test_chart_ray.cpp test_chart_input.cpp test_scenarios.cpp test_navigation.cpp test_obstacle_detector.cpp test_planners.cpp test_path_modification.cpp
   test_captain.cpp test_chart_checker.cpp test_obstacle_avoidance.cpp test_safety_officer.cpp test_shared_data.cpp test_mission_mode.cpp
   test_actuator_arbiter.cpp test_framework.cpp test_describe.cpp test_wiring.cpp test_launch.cpp
   test_message_set.cpp test_mission_evaluator.cpp test_chief_scientist.cpp test_side_scan.cpp test_emergency_beacon.cpp test_ccl_fields.cpp test_ccl_command.cpp test_ccl_text_and_path.cpp test_ccl_status.cpp test_ccl_reports.cpp test_ccl_state.cpp test_ccl_json.cpp

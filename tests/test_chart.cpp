@@ -49,21 +49,6 @@ TEST_SUITE("test_chart") {
     CHECK_FALSE(chart.raySeabed(origin, up, 100));
   }
 
-  TEST_CASE("malformed charts name the line") {
-    Diagnostics d;
-    CHECK_FALSE(Chart::parse("# cell_m 10 rows 2 cols 2\n1 2\n3\n", "c.grid", d));
-    CHECK(d.all().back().str() == "c.grid:3: row 1 has 1 values, expected 2");
-    Diagnostics e;
-    CHECK_FALSE(Chart::parse("1 2\n", "c.grid", e));
-    CHECK(e.all().back().line == 1);
-    Diagnostics f;
-    CHECK_FALSE(Chart::parse("# cell_m 10 rows 2 cols 2\n1 x\n3 4\n", "c.grid", f));
-    CHECK(f.all().back().message.find("bad depth 'x'") != std::string::npos);
-    Diagnostics g;
-    CHECK_FALSE(Chart::parse("# cell_m 10 rows 2 cols 2\n# forbidden z 0,0 1,1\n1 1\n1 1\n", "c.grid", g));
-    CHECK(g.all().back().message.find("at least 3 vertices") != std::string::npos);
-  }
-
   TEST_CASE("the shipped NAVO JD211 chart loads with its datum and no-data cells") {
     Diagnostics d;
     auto chart = Chart::load(test::sourcePath("missions/charts/navo_jd211_bering_4m.grid"), d);
