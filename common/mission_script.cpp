@@ -1,5 +1,7 @@
 #include "common/mission_script.hpp"
 
+#include <algorithm>
+#include <cmath>
 #include <map>
 
 #include "common/numbers.hpp"
@@ -20,6 +22,24 @@ using tinyxml2::XMLElement;
 
 constexpr long kMaxMissionNumber = 255;  // carried in one CCL byte
 
+// "attribute 'SafetyDistance' must be at most 1000 m, got 1e5" (the value as written, cut when long).
+std::string atMost(const char* name, double maximum, const char* unit, const char* written) {
+  std::string value = written ? written : "";
+  if (value.size() > 32) value = value.substr(0, 32) + "...";
+  return std::string("attribute '") + name + "' must be at most " + formatNumber(maximum) + " " + unit + ", got " + value;
+}
+
+// An optional duration in seconds, at most MissionRanges::kMaxDurationS; clears `ok` when bad.
+std::optional<double> readDuration(XmlElementReader& reader, const XMLElement& element, bool& ok) {
+  auto duration = reader.optionalNonNegative("duration", "seconds", ok);
+  if (duration && *duration > MissionRanges::kMaxDurationS) {
+    reader.error(atMost("duration", MissionRanges::kMaxDurationS, "s", element.Attribute("duration")));
+    ok = false;
+    duration.reset();
+  }
+  return duration;
+}
+
 void warnUnknownChildren(const XMLElement& parent, std::initializer_list<std::string_view> known,
                          const std::string& file, Diagnostics& out) {
   for (const XMLElement* child = parent.FirstChildElement(); child; child = child->NextSiblingElement()) {
@@ -39,7 +59,7 @@ std::optional<MissionParameters> readParameters(const XMLElement& element, const
   XmlElementReader reader(element, file, out);
   MissionParameters p = base ? *base : MissionParameters{};
   bool ok = true;
-  auto read = [&](const char* name, double& field, bool allow_zero) {
+  auto read = [&](const char* name, double& field, bool allow_zero, double maximum, const char* unit) {
     auto value = reader.number(name, base == nullptr);
     if (!value) {
       ok = ok && (base != nullptr && element.Attribute(name) == nullptr);
@@ -51,13 +71,18 @@ std::optional<MissionParameters> readParameters(const XMLElement& element, const
       ok = false;
       return;
     }
+    if (*value > maximum) {
+      reader.error(atMost(name, maximum, unit, element.Attribute(name)));
+      ok = false;
+      return;
+    }
     field = *value;
   };
-  read("CruisingSpeed", p.cruising_speed_m_s, false);
-  read("SafetyDistance", p.safety_distance_m, true);
-  read("WaypointRadius", p.waypoint_radius_m, false);
-  read("MaximumDepth", p.maximum_depth_m, false);
-  read("MinimumAltitude", p.minimum_altitude_m, true);
+  read("CruisingSpeed", p.cruising_speed_m_s, false, MissionRanges::kMaxCruisingSpeedMS, "m/s");
+  read("SafetyDistance", p.safety_distance_m, true, MissionRanges::kMaxSafetyDistanceM, "m");
+  read("WaypointRadius", p.waypoint_radius_m, false, MissionRanges::kMaxWaypointRadiusM, "m");
+  read("MaximumDepth", p.maximum_depth_m, false, MissionRanges::kMaxDepthM, "m");
+  read("MinimumAltitude", p.minimum_altitude_m, true, MissionRanges::kMaxMinimumAltitudeM, "m");
   if (auto mode = reader.text("AvoidanceMode", false)) {
     if (auto parsed = parseAvoidanceMode(*mode)) {
       p.avoidance = *parsed;
@@ -77,6 +102,12 @@ std::optional<MissionParameters> readParameters(const XMLElement& element, const
       ok = false;
     } else if (const std::string defect = polygonDefect(*polygon); !defect.empty()) {
       reader.error("attribute 'OperatingArea' " + defect);
+      ok = false;
+    } else if (std::ranges::any_of(*polygon, [](const Point2& v) {
+                 return std::abs(v.x) > MissionRanges::kMaxReachM || std::abs(v.y) > MissionRanges::kMaxReachM;
+               })) {
+      reader.error("attribute 'OperatingArea' has a vertex farther than " + formatNumber(MissionRanges::kMaxReachM) +
+                   " m from the origin in x or y");
       ok = false;
     } else {
       mission->operating_area = std::move(*polygon);
@@ -104,7 +135,7 @@ std::optional<Payload> readPayload(const XMLElement& element, const std::string&
   payload.line = element.GetLineNum();
   auto device = reader.text("device", true);
   bool ok = device.has_value();
-  auto duration = reader.optionalNonNegative("duration", "seconds", ok);
+  auto duration = readDuration(reader, element, ok);
   if (device && device->empty()) {
     reader.error("attribute 'device' is empty");
     ok = false;
@@ -140,6 +171,10 @@ std::optional<VerticalTarget> readVerticalTarget(const XMLElement& element, XmlE
     reader.error(std::string("attribute 'altitude' must be positive, got ") + element.Attribute("altitude"));
     return std::nullopt;
   }
+  if (*altitude > MissionRanges::kMaxDepthM) {
+    reader.error(atMost("altitude", MissionRanges::kMaxDepthM, "m", element.Attribute("altitude")));
+    return std::nullopt;
+  }
   return VerticalTarget{0, altitude};
 }
 
@@ -161,9 +196,15 @@ std::optional<Leg> readLeg(const XMLElement& element, const MissionParameters& d
     ok = false;
   }
   auto x = reader.number("x", true), y = reader.number("y", true);
+  for (const auto& [name, value] : {std::pair{"x", &x}, std::pair{"y", &y}})
+    if (*value && std::abs(**value) > MissionRanges::kMaxReachM) {
+      reader.error(std::string("attribute '") + name + "' must be within " + formatNumber(MissionRanges::kMaxReachM) +
+                   " m of the origin, got " + element.Attribute(name));
+      value->reset();
+    }
   auto vertical = readVerticalTarget(element, reader);
   ok = ok && x && y && vertical;
-  auto duration = reader.optionalNonNegative("duration", "seconds", ok);
+  auto duration = readDuration(reader, element, ok);
   if (duration && type && *type == "STEER") {
     reader.error("attribute 'duration' only applies to STATIONKEEPING legs");
     ok = false;
@@ -204,12 +245,12 @@ std::optional<Leg> readLeg(const XMLElement& element, const MissionParameters& d
     return std::nullopt;
   }
   if (leg.z > 0) {
-    reader.error("z = " + std::to_string(leg.z) + " is above the surface (z is up, z = -depth)");
+    reader.error("z = " + formatNumber(leg.z) + " is above the surface (z is up, z = -depth)");
     return std::nullopt;
   }
   if (-leg.z > leg.parameters.maximum_depth_m) {
-    reader.error("leg depth " + std::to_string(-leg.z) + " m is deeper than MaximumDepth " +
-                 std::to_string(leg.parameters.maximum_depth_m) + " m");
+    reader.error("leg depth " + formatNumber(-leg.z) + " m is deeper than MaximumDepth " +
+                 formatNumber(leg.parameters.maximum_depth_m) + " m");
     return std::nullopt;
   }
   if (-leg.z > leg.parameters.maximum_depth_m - kDepthKeepingMarginM) {
@@ -234,6 +275,9 @@ std::optional<Mission> readMission(const XMLElement& element, const std::string&
   }
   if (timeout && *timeout <= 0) {
     reader.error("attribute 'TimeOut' must be positive minutes");
+    ok = false;
+  } else if (timeout && *timeout > MissionRanges::kMaxTimeOutMin) {
+    reader.error(atMost("TimeOut", MissionRanges::kMaxTimeOutMin, "minutes", element.Attribute("TimeOut")));
     ok = false;
   }
   const XMLElement* parameters = element.FirstChildElement("parameters");
@@ -308,6 +352,25 @@ std::optional<MissionScript> loadMissionScript(const std::string& path, Diagnost
   auto text = readInputFile(path, out);
   if (!text) return std::nullopt;
   return parseMissionScript(*text, path, out);
+}
+
+void checkMissionWithin(const Mission& mission, const MissionSurroundings& around, const std::string& file, Diagnostics& out) {
+  const std::string mission_name = "mission " + std::to_string(mission.number);
+  for (std::size_t i = 0; i < mission.legs.size(); ++i) {
+    const Leg& leg = mission.legs[i];
+    const std::string where = mission_name + " leg " + std::to_string(i) + ": ";
+    if (around.maximum_speed_m_s && leg.parameters.cruising_speed_m_s > *around.maximum_speed_m_s)
+      out.error(file, leg.line, where + "CruisingSpeed " + formatNumber(leg.parameters.cruising_speed_m_s) +
+                                    " m/s is more than the vehicle's maximum speed " + formatNumber(*around.maximum_speed_m_s) + " m/s");
+    if (around.maximum_depth_m && !leg.altitude_m && -leg.z > *around.maximum_depth_m - kDepthKeepingMarginM)
+      out.error(file, leg.line, where + "depth " + formatNumber(-leg.z) + " m is within the " +
+                                    formatNumber(kDepthKeepingMarginM) + " m depth-keeping margin of the vehicle's maximum depth " +
+                                    formatNumber(*around.maximum_depth_m) + " m");
+    if (const auto& e = around.chart; e && (leg.x < e->min_x || leg.x > e->max_x || leg.y < e->min_y || leg.y > e->max_y))
+      out.error(file, leg.line, where + "x=" + formatNumber(leg.x) + " y=" + formatNumber(leg.y) + " is off " +
+                                    e->chart + " (x " + formatNumber(e->min_x) + ".." + formatNumber(e->max_x) + ", y " +
+                                    formatNumber(e->min_y) + ".." + formatNumber(e->max_y) + ")");
+  }
 }
 
 std::vector<MissionTask> toTaskSequence(const Mission& mission) {

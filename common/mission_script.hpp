@@ -20,6 +20,20 @@ std::optional<AvoidanceMode> parseAvoidanceMode(const std::string& name);
 // by up to 0.7 m (docs/navigation.md), and the altimeter reads 0.05 m noise over relief.
 inline constexpr double kDepthKeepingMarginM = 1.0;
 
+// The physical range of every number in a mission script (docs/robustness.md). Beyond them a
+// number is an input error at its FILE:LINE: no mission needs more, and larger ones would
+// overflow a time in microseconds or make the planner's work unbounded.
+struct MissionRanges {
+  static constexpr double kMaxCruisingSpeedMS = 10;    // m/s; a vehicle's own maximum is checked too
+  static constexpr double kMaxSafetyDistanceM = 1'000;
+  static constexpr double kMaxWaypointRadiusM = 1'000;
+  static constexpr double kMaxDepthM = 11'000;         // MaximumDepth, a leg's depth and altitude
+  static constexpr double kMaxMinimumAltitudeM = 1'000;
+  static constexpr double kMaxTimeOutMin = 100'000;    // about 69 days: far beyond any battery
+  static constexpr double kMaxDurationS = 1'000'000;   // a leg's or a payload's duration
+  static constexpr double kMaxReachM = 1'000'000;      // |x| and |y| of a leg or an OperatingArea vertex
+};
+
 struct MissionParameters {
   double cruising_speed_m_s = 0;
   double safety_distance_m = 0;
@@ -82,6 +96,20 @@ struct MissionTask {
   std::string device;
   MissionParameters parameters;
 };
+
+// What a mission is checked against beyond its own ranges, where the caller knows it: the
+// vehicle's limits (its maximum speed and depth) and the chart's extent. Every problem is an
+// error at the leg's (or the mission's) line in `file`.
+struct MissionSurroundings {
+  std::optional<double> maximum_speed_m_s, maximum_depth_m;
+  struct Extent {
+    double min_x, max_x, min_y, max_y;
+    std::string chart;  // named in the message
+  };
+  std::optional<Extent> chart;
+};
+void checkMissionWithin(const Mission& mission, const MissionSurroundings& surroundings, const std::string& file,
+                        Diagnostics& out);
 
 std::vector<MissionTask> toTaskSequence(const Mission& mission);
 const char* nameOf(MissionTask::Type type);

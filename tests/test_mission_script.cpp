@@ -314,6 +314,65 @@ TEST_SUITE("test_mission_script") {
     CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
   }
 
+  TEST_CASE("every number of a mission has a physical range; beyond it is an error at its line, word for word") {
+    const std::string p = R"(CruisingSpeed="1" SafetyDistance="2" WaypointRadius="10" MaximumDepth="50" MinimumAltitude="1")";
+    auto parameters = [&](const std::string& name, const std::string& value) {
+      std::string text = p;
+      const auto at = text.find(name + "=\"");
+      const auto end = text.find('"', at + name.size() + 2);
+      return "<parameters " + text.replace(at, end - at + 1, name + "=\"" + value + "\"") + "/>";
+    };
+    const std::string leg = "<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\"/>";
+    const std::vector<std::pair<std::string, std::string>> cases{
+        {wrap(leg, parameters("SafetyDistance", "1e5")), "m.xml:3: <parameters>: attribute 'SafetyDistance' must be at most 1000 m, got 1e5"},
+        {wrap(leg, parameters("CruisingSpeed", "11")), "m.xml:3: <parameters>: attribute 'CruisingSpeed' must be at most 10 m/s, got 11"},
+        {wrap(leg, parameters("WaypointRadius", "5000")), "m.xml:3: <parameters>: attribute 'WaypointRadius' must be at most 1000 m, got 5000"},
+        {wrap(leg, parameters("MaximumDepth", "20000")), "m.xml:3: <parameters>: attribute 'MaximumDepth' must be at most 11000 m, got 20000"},
+        {wrap(leg, parameters("MinimumAltitude", "1e300")),
+         "m.xml:3: <parameters>: attribute 'MinimumAltitude' must be at most 1000 m, got 1e300"},
+        {wrap(leg, parameters("SafetyDistance", "nan")), "m.xml:3: <parameters>: attribute 'SafetyDistance' is not a finite number: 'nan'"},
+        {wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\"><parameter SafetyDistance=\"1e6\"/></leg>"),
+         "m.xml:4: <parameter>: attribute 'SafetyDistance' must be at most 1000 m, got 1e6"},
+        {wrap("<leg type=\"STEER\" x=\"1e308\" y=\"2\" z=\"-3\"/>"), "m.xml:4: <leg>: attribute 'x' must be within 1e+06 m of the origin, got 1e308"},
+        {wrap("<leg type=\"STEER\" x=\"1\" y=\"-2e6\" z=\"-3\"/>"), "m.xml:4: <leg>: attribute 'y' must be within 1e+06 m of the origin, got -2e6"},
+        {wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" altitude=\"2e4\"/>"), "m.xml:4: <leg>: attribute 'altitude' must be at most 11000 m, got 2e4"},
+        {wrap("<leg type=\"STATIONKEEPING\" x=\"1\" y=\"2\" z=\"-3\" duration=\"1e308\"/>"),
+         "m.xml:4: <leg>: attribute 'duration' must be at most 1e+06 s, got 1e308"},
+        {wrap("<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\">\n<payload device=\"X\" duration=\"1e7\"/></leg>"),
+         "m.xml:5: <payload>: attribute 'duration' must be at most 1e+06 s, got 1e7"},
+        {"<missions>\n<mission no=\"1\" TimeOut=\"1e308\">\n<parameters " + p + "/>\n" + leg + "\n</mission>\n</missions>\n",
+         "m.xml:2: <mission>: attribute 'TimeOut' must be at most 1e+05 minutes, got 1e308"},
+        {wrap(leg, "<parameters " + p + " OperatingArea=\"0,0 2e6,0 0,10\"/>"),
+         "m.xml:3: <parameters>: attribute 'OperatingArea' has a vertex farther than 1e+06 m from the origin in x or y"},
+    };
+    for (const auto& [text, expected] : cases) {
+      CAPTURE(text);
+      CHECK(firstError(text).str() == expected);
+    }
+  }
+
+  TEST_CASE("a mission checked against the vehicle and the chart: speed, depth and extent at the leg's line") {
+    Diagnostics d;
+    const auto script = parseMissionScript(
+        wrap("<leg type=\"STEER\" x=\"100\" y=\"2\" z=\"-3\"><parameter CruisingSpeed=\"3\"/></leg>\n"
+             "<leg type=\"STEER\" x=\"5000\" y=\"2\" z=\"-45\"/>",
+             R"(<parameters CruisingSpeed="1" SafetyDistance="2" WaypointRadius="10" MaximumDepth="100" MinimumAltitude="1"/>)"),
+        "m.xml", d);
+    REQUIRE(script);
+    MissionSurroundings around;
+    around.maximum_speed_m_s = 2;
+    around.maximum_depth_m = 40;
+    around.chart = MissionSurroundings::Extent{-3000, 3000, -3000, 3000, "the chart c.grid"};
+    checkMissionWithin(script->missions[0], around, "m.xml", d);
+    CHECK(test::linesOf(d) == std::vector<std::string>{
+                                  "m.xml:4: mission 1 leg 0: CruisingSpeed 3 m/s is more than the vehicle's maximum speed 2 m/s",
+                                  "m.xml:5: mission 1 leg 1: depth 45 m is within the 1 m depth-keeping margin of the vehicle's maximum depth 40 m",
+                                  "m.xml:5: mission 1 leg 1: x=5000 y=2 is off the chart c.grid (x -3000..3000, y -3000..3000)"});
+    const auto r = test::runCommand(test::starfishBinary() + " mission check " + test::sourcePath("missions/default.xml") +
+                                    " --chart " + test::sourcePath("missions/charts/terrain-15m.grid"));
+    CHECK(r.exit_code == 0);
+  }
+
   TEST_CASE("starfish mission check: exit 0 and both sequences for the thesis file; FILE:LINE and exit 2 otherwise") {
     auto ok = test::runCommand(test::starfishBinary() + " mission check " + test::sourcePath("missions/thesis-table-3-1.xml"));
     CHECK(ok.exit_code == 0);

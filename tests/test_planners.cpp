@@ -2,6 +2,7 @@
 
 #include <Eigen/Core>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <random>
 
@@ -137,6 +138,70 @@ TEST_SUITE("test_planners") {
     CHECK(grid.blocked({-20, 50}));  // outside the chart
     const PlanningGrid shallow_leg(chart, {1, 2, 0});
     CHECK_FALSE(shallow_leg.blocked({100, 100}));  // 4 m of water is enough for 1 m depth + 2 m altitude
+  }
+
+  TEST_CASE("SafetyDistance grows blocked cells by exactly the disc of its radius, and costs the grid's size whatever it is") {
+    // Scattered shoals: every free cell centre within the radius of one of them is blocked, and no other.
+    std::mt19937 random(7);
+    std::vector<float> depths(60 * 70, 30.0f);
+    std::vector<std::pair<int, int>> shoals;
+    for (int k = 0; k < 12; ++k) {
+      const int r = static_cast<int>(random() % 60), c = static_cast<int>(random() % 70);
+      depths[static_cast<std::size_t>(r) * 70 + c] = 2.0f;
+      shoals.emplace_back(r, c);
+    }
+    const Chart chart(60, 70, 5, 0, 0, depths);
+    for (const double radius : {0.0, 4.9, 5.0, 12.5, 37.0}) {
+      CAPTURE(radius);
+      const PlanningGrid grid(chart, {5, 1, radius});
+      for (int r = 0; r < 60; ++r)
+        for (int c = 0; c < 70; ++c) {
+          const bool near = std::ranges::any_of(shoals, [&](const auto& s) {
+            const double dr = r - s.first, dc = c - s.second;
+            return (dr * dr + dc * dc) * 25 <= radius * radius;
+          });
+          CHECK(grid.blockedCell(r, c) == near);
+        }
+    }
+    // The largest SafetyDistance a script may give over a 601 x 601 chart: in time and memory a
+    // distance transform of the grid (it was a disc of (2 r / cell)^2 offsets: 4 GB at 1e5 m).
+    auto big = Chart::flat(40, 3000, 10);
+    std::vector<float> one_shoal(static_cast<std::size_t>(big.rows()) * big.cols(), 40.0f);
+    one_shoal[one_shoal.size() / 2] = 1.0f;
+    const Chart wide(big.rows(), big.cols(), 10, -3000, -3000, one_shoal);
+    const auto start = std::chrono::steady_clock::now();
+    const PlanningGrid grid(wide, {5, 1, MissionRanges::kMaxSafetyDistanceM});
+    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 2.0);
+    CHECK(grid.blocked({990, 0}));
+    CHECK_FALSE(grid.blocked({1010, 0}));
+  }
+
+  TEST_CASE("no position, however far or not finite, overflows a grid index") {
+    const PlanningGrid grid = wallWithGap();
+    int row = 0, col = 0;
+    for (const Point2 p : {Point2{1e308, 0}, Point2{-1e308, 5}, Point2{NAN, 0}, Point2{0, INFINITY}}) {
+      CHECK_FALSE(grid.toCell(p, row, col));
+      CHECK(grid.blocked(p));
+      CHECK_FALSE(grid.lineClear({10, 10}, p));
+      CHECK_FALSE(grid.lineClear(p, {10, 10}));
+    }
+  }
+
+  TEST_CASE("the Task_Planner's messages print positions as numbers, however large") {
+    auto chart = std::make_shared<Chart>(Chart::flat(40, 1000, 10));
+    TaskPlanner planner(chart, TaskPlanner::Algorithm::ThetaStar, {}, VehicleLimits{});
+    Mission mission;
+    mission.number = 1;
+    mission.timeout_min = 10;
+    mission.legs = {Leg{LegType::Steer, 1e6, 0, -10, {}, {}, MissionParameters{1.5, 2.5, 10, 50, 3}, {}, 1}};
+    const TaskPlanner::Plan refused = planner.plan(mission, 0, 0, 0, 1);
+    CHECK_FALSE(refused.ok);
+    CAPTURE(refused.reason);
+    CHECK(refused.reason.starts_with("leg 0 (x=1e+06 y=0): "));
+    Diagnostics out;
+    checkMissionWithin(mission, planner.surroundings(), "m.xml", out);
+    REQUIRE(out.size() == 1);
+    CHECK(out.all()[0].str() == "m.xml:1: mission 1 leg 0: x=1e+06 y=0 is off the vehicle's chart (x -1000..1000, y -1000..1000)");
   }
 
   TEST_CASE("the Task_Planner strings legs into one path with leg tags and depths, or names the failing leg") {

@@ -4,6 +4,7 @@
 #include <sstream>
 
 #include "commands.hpp"
+#include "common/chart.hpp"
 #include "common/numbers.hpp"
 #include "common/mission_script.hpp"
 #include "common/vehicle_config.hpp"
@@ -14,6 +15,7 @@ namespace {
 struct MissionCheckOptions {
   std::string file;
   std::string config;  // vehicle configuration whose payload sections the legs' payloads must name
+  std::string chart;   // chart whose extent every leg must lie in
   int mission = 0;
   bool json = false;
 };
@@ -96,19 +98,6 @@ void checkPayloads(const Mission& mission, const VehicleConfig& vehicle, const s
                       (carried.empty() ? "no payload" : carried) + ")");
 }
 
-// Every depth leg must keep the depth-keeping margin from the vehicle's own maximum depth too (a
-// leg's MaximumDepth may be looser than the vehicle's <limits>).
-void checkVehicleDepth(const Mission& mission, const VehicleConfig& vehicle, const std::string& file, Diagnostics& out) {
-  const double deepest = vehicle.limits.maximum_depth_m - kDepthKeepingMarginM;
-  for (std::size_t leg = 0; leg < mission.legs.size(); ++leg)
-    if (!mission.legs[leg].altitude_m && -mission.legs[leg].z > deepest)
-      out.error(file, mission.legs[leg].line,
-                "mission " + std::to_string(mission.number) + " leg " + std::to_string(leg) + ": depth " +
-                    formatNumber(-mission.legs[leg].z) + " m is within the " + formatNumber(kDepthKeepingMarginM) +
-                    " m depth-keeping margin of the maximum depth " + formatNumber(vehicle.limits.maximum_depth_m) +
-                    " m of the vehicle of " + vehicle.file);
-}
-
 int runMissionCheck(const MissionCheckOptions& options) {
   Diagnostics diagnostics;
   auto script = loadMissionScript(options.file, diagnostics);
@@ -121,12 +110,23 @@ int runMissionCheck(const MissionCheckOptions& options) {
       for (const Mission& m : script->missions) selected.push_back(&m);
     }
   }
+  // What the script cannot know alone: the vehicle's limits (every leg's speed and depth within
+  // them) and the chart (every leg on it).
+  MissionSurroundings surroundings;
+  std::optional<VehicleConfig> vehicle;
   if (!options.config.empty() && !diagnostics.hasErrors())
-    if (auto vehicle = loadVehicleConfig(options.config, diagnostics))
-      for (const Mission* m : selected) {
-        checkPayloads(*m, *vehicle, options.file, diagnostics);
-        checkVehicleDepth(*m, *vehicle, options.file, diagnostics);
-      }
+    if ((vehicle = loadVehicleConfig(options.config, diagnostics))) {
+      surroundings.maximum_speed_m_s = vehicle->limits.maximum_speed_m_s;
+      surroundings.maximum_depth_m = vehicle->limits.maximum_depth_m;
+    }
+  if (!options.chart.empty() && !diagnostics.hasErrors())
+    if (const auto chart = Chart::load(options.chart, diagnostics))
+      surroundings.chart = MissionSurroundings::Extent{chart->originX(), chart->maxX(), chart->originY(), chart->maxY(), "the chart " + options.chart};
+  if (!diagnostics.hasErrors())
+    for (const Mission* m : selected) {
+      if (vehicle) checkPayloads(*m, *vehicle, options.file, diagnostics);
+      checkMissionWithin(*m, surroundings, options.file, diagnostics);
+    }
   for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
   if (diagnostics.hasErrors()) return kExitBadInput;
   if (options.json) {
@@ -150,6 +150,7 @@ void addMissionCommand(CLI::App& app, Runner& run) {
   check->add_option("--mission", options->mission, "only this mission number")->check(CLI::Range(1, 255));
   check->add_option("--config", options->config, "vehicle configuration: every leg's payload must be attached to it, every leg within its limits")
       ->check(CLI::ExistingFile);
+  check->add_option("--chart", options->chart, "chart: every leg must lie on it")->check(CLI::ExistingFile);
   check->add_flag("--json", options->json, "print the task sequences as JSON");
   check->callback([&run, options] { run = [options] { return runMissionCheck(*options); }; });
 }

@@ -1,5 +1,6 @@
 #include "planning_grid.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -7,33 +8,66 @@ namespace starfish {
 
 namespace {
 
-// Cells are points at their centres; a free centre closer than the radius to a blocked one is blocked.
-void inflate(std::vector<std::uint8_t>& blocked, int rows, int cols, double cell, double radius_m) {
-  const int reach = static_cast<int>(std::floor(radius_m / cell));
-  if (reach <= 0) return;
-  std::vector<std::pair<int, int>> disc;
-  for (int dr = -reach; dr <= reach; ++dr)
-    for (int dc = -reach; dc <= reach; ++dc)
-      if ((dr * dr + dc * dc) * cell * cell <= radius_m * radius_m && (dr || dc)) disc.emplace_back(dr, dc);
-  auto blockedAt = [&](int r, int c) {
-    return r < 0 || c < 0 || r >= rows || c >= cols || blocked[static_cast<std::size_t>(r) * cols + c];
-  };
-  std::vector<std::uint8_t> grown = blocked;
-  for (int r = 0; r < rows; ++r) {
-    for (int c = 0; c < cols; ++c) {
-      if (!blocked[static_cast<std::size_t>(r) * cols + c]) continue;
-      // Interior cells grow nothing new; only cells with a free neighbour need the disc.
-      bool edge = false;
-      for (int dr = -1; dr <= 1 && !edge; ++dr)
-        for (int dc = -1; dc <= 1 && !edge; ++dc) edge = !blockedAt(r + dr, c + dc);
-      if (!edge) continue;
-      for (const auto& [dr, dc] : disc) {
-        const int rr = r + dr, cc = c + dc;
-        if (rr >= 0 && cc >= 0 && rr < rows && cc < cols) grown[static_cast<std::size_t>(rr) * cols + cc] = 1;
-      }
+// Felzenszwalb and Huttenlocher's 1-D squared distance transform (Theory of Computing 8, 2012):
+// d[q] = min over p of (q - p)^2 + f[p], by the lower envelope of the parabolas rooted at each p.
+// Exact in doubles for the integer squares of any grid that fits in memory.
+void squaredDistance1d(const std::vector<double>& f, std::vector<double>& d, std::vector<int>& roots,
+                       std::vector<double>& bounds) {
+  const int n = static_cast<int>(f.size());
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  roots.assign(n, 0);
+  bounds.assign(n + 1, 0);
+  d.assign(n, kInfinity);
+  int k = -1;
+  for (int q = 0; q < n; ++q) {
+    if (!std::isfinite(f[q])) continue;  // no blocked cell in this line here: no parabola
+    double s = -kInfinity;
+    while (k >= 0) {
+      const int p = roots[k];
+      s = ((f[q] + double(q) * q) - (f[p] + double(p) * p)) / (2.0 * (q - p));
+      if (s > bounds[k]) break;
+      --k;
     }
+    ++k;
+    roots[k] = q;
+    bounds[k] = k == 0 ? -kInfinity : s;
+    bounds[k + 1] = kInfinity;
   }
-  blocked.swap(grown);
+  if (k < 0) return;
+  for (int q = 0, j = 0; q < n; ++q) {
+    while (bounds[j + 1] < q) ++j;
+    d[q] = double(q - roots[j]) * (q - roots[j]) + f[roots[j]];
+  }
+}
+
+// Cells are points at their centres; a free centre within the radius of a blocked one is blocked.
+// An exact Euclidean distance transform: time and memory in proportion to the grid whatever the
+// radius, so a huge SafetyDistance costs no more than a small one.
+void inflate(std::vector<std::uint8_t>& blocked, int rows, int cols, double cell, double radius_m) {
+  if (radius_m < cell) return;  // no neighbouring centre is that close
+  constexpr double kInfinity = std::numeric_limits<double>::infinity();
+  std::vector<double> squared(blocked.size(), kInfinity), f, d, bounds;
+  std::vector<int> roots;
+  for (int r = 0; r < rows; ++r) {  // along each row: distance to the nearest blocked cell in it
+    f.assign(cols, kInfinity);
+    for (int c = 0; c < cols; ++c)
+      if (blocked[static_cast<std::size_t>(r) * cols + c]) f[c] = 0;
+    squaredDistance1d(f, d, roots, bounds);
+    for (int c = 0; c < cols; ++c) squared[static_cast<std::size_t>(r) * cols + c] = d[c];
+  }
+  for (int c = 0; c < cols; ++c) {  // then down each column over the rows' results
+    f.resize(rows);
+    for (int r = 0; r < rows; ++r) f[r] = squared[static_cast<std::size_t>(r) * cols + c];
+    squaredDistance1d(f, d, roots, bounds);
+    for (int r = 0; r < rows; ++r)
+      if (d[r] * cell * cell <= radius_m * radius_m) blocked[static_cast<std::size_t>(r) * cols + c] = 1;
+  }
+}
+
+// The index of the cell a coordinate in cells falls in, clamped to one beyond the grid (which
+// blockedCell() refuses) so that no position, however far, overflows an int.
+int cellIndex(double cells, int size) {
+  return static_cast<int>(std::clamp(cells, -1.0, static_cast<double>(size)));
 }
 
 }  // namespace
@@ -79,8 +113,9 @@ bool PlanningGrid::blockedCell(int row, int col) const {
 }
 
 bool PlanningGrid::toCell(Point2 p, int& row, int& col) const {
-  row = static_cast<int>(std::lround((p.x - origin_x_) / cell_));
-  col = static_cast<int>(std::lround((p.y - origin_y_) / cell_));
+  if (!std::isfinite(p.x) || !std::isfinite(p.y)) return false;
+  row = cellIndex(std::round((p.x - origin_x_) / cell_), rows_);
+  col = cellIndex(std::round((p.y - origin_y_) / cell_), cols_);
   return row >= 0 && col >= 0 && row < rows_ && col < cols_;
 }
 
@@ -94,8 +129,9 @@ bool PlanningGrid::blocked(Point2 p) const {
 bool PlanningGrid::lineClear(Point2 a, Point2 b) const {
   const double u0 = (a.x - origin_x_) / cell_ + 0.5, v0 = (a.y - origin_y_) / cell_ + 0.5;
   const double u1 = (b.x - origin_x_) / cell_ + 0.5, v1 = (b.y - origin_y_) / cell_ + 0.5;
-  int i = static_cast<int>(std::floor(u0)), j = static_cast<int>(std::floor(v0));
-  const int i_end = static_cast<int>(std::floor(u1)), j_end = static_cast<int>(std::floor(v1));
+  if (!std::isfinite(u0) || !std::isfinite(v0) || !std::isfinite(u1) || !std::isfinite(v1)) return false;
+  int i = cellIndex(std::floor(u0), rows_), j = cellIndex(std::floor(v0), cols_);
+  const int i_end = cellIndex(std::floor(u1), rows_), j_end = cellIndex(std::floor(v1), cols_);
   if (blockedCell(i, j)) return false;
   const double du = u1 - u0, dv = v1 - v0;
   const int si = du > 0 ? 1 : (du < 0 ? -1 : 0), sj = dv > 0 ? 1 : (dv < 0 ? -1 : 0);

@@ -108,6 +108,14 @@ double TaskPlanner::chartZ(Point2 p, double altitude_m, double maximum_depth_m) 
   return -std::clamp(depth, 0.0, std::max(std::min(maximum_depth_m, limits_.maximum_depth_m) - kDepthKeepingMarginM, 0.0));
 }
 
+MissionSurroundings TaskPlanner::surroundings() const {
+  MissionSurroundings around;
+  around.maximum_speed_m_s = limits_.maximum_speed_m_s;
+  around.chart = MissionSurroundings::Extent{known_chart_->originX(), known_chart_->maxX(), known_chart_->originY(),
+                                             known_chart_->maxY(), "the vehicle's chart"};
+  return around;
+}
+
 const PlanningGrid& TaskPlanner::gridFor(const PlanningGrid::Constraints& k) {
   auto& grid = grids_[{k.depth_m, k.minimum_altitude_m, k.safety_distance_m}];
   if (!grid) grid = std::make_unique<PlanningGrid>(*chart_, k);
@@ -141,8 +149,7 @@ TaskPlanner::Plan TaskPlanner::plan(const Mission& mission, double x, double y, 
   double from_z = std::min(z, 0.0);
   for (std::size_t i = first_leg; i < mission.legs.size(); ++i) {
     const Leg& leg = mission.legs[i];
-    const std::string where = "leg " + std::to_string(i) + " (x=" + std::to_string(static_cast<long>(leg.x)) +
-                              " y=" + std::to_string(static_cast<long>(leg.y)) + ")";
+    const std::string where = "leg " + std::to_string(i) + " (x=" + formatRounded(leg.x, 0) + " y=" + formatRounded(leg.y, 0) + ")";
     // An altitude leg may run anywhere from the surface down: only its MinimumAltitude limits it.
     const double depth = leg.altitude_m ? 0.0 : std::max(-leg.z, -from_z);
     if (depth > limits_.maximum_depth_m - kDepthKeepingMarginM) {

@@ -36,6 +36,9 @@ class TaskPlanner {
   // The Chart Room's obstacle layer: every later plan goes round (or, where a leg is deep enough,
   // over) them, as shoals of their top-bound depth on the chart.
   void setObstacles(const chart_room_t& layer);
+  // What a mission must fit besides its own ranges: the vehicle's speed and the chart's extent
+  // (the depth is plan()'s to check, from wherever the vehicle is).
+  MissionSurroundings surroundings() const;
 
  private:
   const PlanningGrid& gridFor(const PlanningGrid::Constraints& constraints);

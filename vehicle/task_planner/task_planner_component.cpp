@@ -6,6 +6,7 @@
 
 #include "common/chart_setting.hpp"
 #include "common/file_checksum.hpp"
+#include "common/numbers.hpp"
 #include "common/xml_input.hpp"
 #include "path_modification.hpp"
 #include "task_planner.hpp"
@@ -45,8 +46,8 @@ class TaskPlannerComponent final : public C2Component {
     }
     // A replan answers a request about the path it published last, once.
     if (replan_ && replan_->path_revision == revision_ && replan_->mission == commandArgument()) {
-      event("replanning from x=" + std::to_string(static_cast<long>(replan_->x_m)) + " y=" +
-            std::to_string(static_cast<long>(replan_->y_m)) + ": " + replan_->reason);
+      event("replanning from x=" + formatRounded(replan_->x_m, 0) + " y=" + formatRounded(replan_->y_m, 0) + ": " +
+            replan_->reason);
       plan(replan_->mission, *replan_);
     }
     replan_.reset();
@@ -75,7 +76,11 @@ class TaskPlannerComponent final : public C2Component {
     const auto script = text ? parseMissionScript(*text, script_, diagnostics) : std::nullopt;
     if (!script) return diagnostics.all().empty() ? "cannot read the mission script" : diagnostics.all().front().str();
     script_crc32_ = crc32Of(*text);
-    if (const Mission* mission = script->find(number)) return *mission;
+    if (const Mission* mission = script->find(number)) {
+      checkMissionWithin(*mission, planner_->surroundings(), script_, diagnostics);
+      if (diagnostics.hasErrors()) return diagnostics.all().front().str();
+      return *mission;
+    }
     return script_ + ": no mission number " + std::to_string(number);
   }
 
@@ -85,7 +90,7 @@ class TaskPlannerComponent final : public C2Component {
     TaskPlanner::Plan plan = planner_->plan(mission, from[0], from[1], from[2], revision_ + 1, first_leg);
     status.planning_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
     status.ok = plan.ok;
-    status.reason = plan.ok ? std::to_string(plan.path.count) + " waypoints, " + std::to_string(static_cast<long>(plan.length_m)) + " m"
+    status.reason = plan.ok ? std::to_string(plan.path.count) + " waypoints, " + formatRounded(plan.length_m, 0) + " m"
                             : plan.reason;
     if (plan.ok) {
       revision_ = plan.path.revision;
