@@ -79,14 +79,15 @@ std::optional<RayHit> Environment::castRay(const Eigen::Vector3d& origin, const 
 
 double Environment::obstacleDistance(const Eigen::Vector3d& p) const {
   double best = 1e9;
-  for (const Obstacle& o : obstacles_) {
-    const double radial = std::hypot(p.x() - o.x, p.y() - o.y) - o.radius;
-    const double z_top = obstacleBase(o) + o.height;
-    const double above = p.z() - z_top;
-    const double d = above > 0 ? (radial > 0 ? std::hypot(radial, above) : above) : std::max(radial, 0.0);
-    best = std::min(best, d);
-  }
+  for (const Obstacle& o : obstacles_) best = std::min(best, obstacleDistance(o, p));
   return best;
+}
+
+double Environment::obstacleDistance(const Obstacle& o, const Eigen::Vector3d& p) const {
+  const double radial = std::hypot(p.x() - o.x, p.y() - o.y) - o.radius;
+  const double z_top = obstacleBase(o) + o.height;
+  const double above = p.z() - z_top;
+  return above > 0 ? (radial > 0 ? std::hypot(radial, above) : above) : std::max(radial, 0.0);
 }
 
 }  // namespace starfish::sim

@@ -57,6 +57,7 @@ class Environment {
   double seabedDepth(double x, double y) const;
   // Smallest distance from a point to any obstacle surface (metres; large when there are none).
   double obstacleDistance(const Eigen::Vector3d& point) const;
+  double obstacleDistance(const Obstacle& obstacle, const Eigen::Vector3d& point) const;  // to that one
   const Chart& chart() const { return chart_; }
   const std::vector<Obstacle>& obstacles() const { return obstacles_; }
   const std::vector<SeabedTarget>& targets() const { return targets_; }

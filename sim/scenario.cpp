@@ -64,6 +64,13 @@ std::optional<Obstacle> parseObstacle(const std::string& text, std::string& erro
     error = "obstacle '" + text + "': RADIUS and HEIGHT must be positive";
     return std::nullopt;
   }
+  if (std::abs((*v)[0]) > kMaxScenarioReachM || std::abs((*v)[1]) > kMaxScenarioReachM ||
+      (*v)[2] > kMaxObstacleRadiusM || (*v)[3] > kMaxScenarioDepthM) {
+    error = "obstacle '" + text + "': X and Y must be within " + formatNumber(kMaxScenarioReachM) +
+            " m of the origin, RADIUS at most " + formatNumber(kMaxObstacleRadiusM) + " m and HEIGHT at most " +
+            formatNumber(kMaxScenarioDepthM) + " m";
+    return std::nullopt;
+  }
   return Obstacle{(*v)[0], (*v)[1], (*v)[2], (*v)[3]};
 }
 
@@ -85,6 +92,12 @@ std::optional<StartPose> parseStartPose(const std::string& text, std::string& er
     error = "start '" + text + "': Z must be <= 0 (z is up)";
     return std::nullopt;
   }
+  if (std::abs((*v)[0]) > kMaxScenarioReachM || std::abs((*v)[1]) > kMaxScenarioReachM ||
+      -(*v)[2] > kMaxScenarioDepthM || std::abs((*v)[3]) > 360) {
+    error = "start '" + text + "': X and Y must be within " + formatNumber(kMaxScenarioReachM) +
+            " m of the origin, Z at least -" + formatNumber(kMaxScenarioDepthM) + " m and HEADING -360..360 degrees";
+    return std::nullopt;
+  }
   return StartPose{(*v)[0], (*v)[1], (*v)[2], std::fmod((*v)[3] + 360.0, 360.0)};
 }
 
@@ -101,9 +114,11 @@ std::optional<Fault> parseFault(const std::string& text, std::string& error) {
   std::string head = text.substr(0, at), when = text.substr(at + 1);
   double t = 0, duration = -1;
   const auto plus = when.find('+');
-  if (!parseReal(when.substr(0, plus), t) || t < 0 ||
-      (plus != std::string::npos && (!parseReal(when.substr(plus + 1), duration) || duration <= 0))) {
-    error = "fault '" + text + "': TIME and DURATION must be non-negative seconds";
+  if (!parseReal(when.substr(0, plus), t) || t < 0 || t > kMaxScenarioTimeS ||
+      (plus != std::string::npos &&
+       (!parseReal(when.substr(plus + 1), duration) || duration <= 0 || duration > kMaxScenarioTimeS))) {
+    error = "fault '" + text + "': TIME must be 0 to " + formatNumber(kMaxScenarioTimeS) + " seconds and DURATION more than 0 to " +
+            formatNumber(kMaxScenarioTimeS);
     return std::nullopt;
   }
   f.at = fromSeconds(t);
@@ -113,8 +128,8 @@ std::optional<Fault> parseFault(const std::string& text, std::string& error) {
   std::string arg = colon == std::string::npos ? "" : head.substr(colon + 1);
   const auto comma = arg.find(',');
   if (comma != std::string::npos) {
-    if (!parseReal(arg.substr(comma + 1), f.factor) || f.factor <= 0) {
-      error = "fault '" + text + "': FACTOR must be a positive number";
+    if (!parseReal(arg.substr(comma + 1), f.factor) || f.factor <= 0 || f.factor > kMaxFaultFactor) {
+      error = "fault '" + text + "': FACTOR must be a positive number up to " + formatNumber(kMaxFaultFactor);
       return std::nullopt;
     }
     arg = arg.substr(0, comma);
@@ -135,8 +150,9 @@ std::optional<Fault> parseFault(const std::string& text, std::string& error) {
     return std::nullopt;
   }
   if (f.kind == Fault::Kind::BatteryDrain && !arg.empty() && comma == std::string::npos) {
-    if (!parseReal(arg, f.factor) || f.factor <= 0) {
-      error = "fault '" + text + "': battery_drain takes a positive FACTOR, e.g. battery_drain:20@60";
+    if (!parseReal(arg, f.factor) || f.factor <= 0 || f.factor > kMaxFaultFactor) {
+      error = "fault '" + text + "': battery_drain takes a positive FACTOR up to " + formatNumber(kMaxFaultFactor) +
+              ", e.g. battery_drain:20@60";
       return std::nullopt;
     }
     f.target.clear();

@@ -23,6 +23,15 @@ struct StartPose {
   double x = 0, y = 0, z = 0, heading_deg = 0;
 };
 
+// The ranges every scenario number is checked against before it becomes an integer time or a
+// position (docs/robustness.md): beyond them a time would overflow TimeUs or a position lose
+// the float precision of the chart and sensors.
+constexpr double kMaxScenarioTimeS = 1e7;      // the longest --max-time
+constexpr double kMaxScenarioReachM = 1e6;     // |X| and |Y| of a start, an obstacle
+constexpr double kMaxScenarioDepthM = 11'000;  // the deepest sea; also an obstacle's height
+constexpr double kMaxObstacleRadiusM = 10'000;
+constexpr double kMaxFaultFactor = 1'000;      // noisy's noise and battery_drain's consumption multiplier
+
 // Each parser returns the value or sets `error` to a one-line reason naming the field.
 std::optional<CurrentSettings> parseCurrent(const std::string& text, std::string& error);       // KNOTS@BEARING
 std::optional<Obstacle> parseObstacle(const std::string& text, std::string& error);             // X,Y,RADIUS,HEIGHT

@@ -9,6 +9,7 @@
 #include "ccl/state.hpp"
 #include "common/channels.hpp"
 #include "common/modem_frame.hpp"
+#include "common/numbers.hpp"
 
 namespace starfish::sim {
 namespace {
@@ -32,13 +33,37 @@ constexpr double kBusVoltage = 48;
 double approach(double value, double target, double max_change) {
   return value + std::clamp(target - value, -max_change, max_change);
 }
+
+std::string startProblem(const Environment& environment, const StartPose& start) {
+  const HullCoefficients hull = HullCoefficients::starfish();
+  const auto problem = openWaterProblem(environment, {start.x, start.y, start.z}, start.heading_deg * kDeg, hull.length_m,
+                                        hull.diameter_m / 2);
+  if (!problem) return "";
+  const std::string pose = formatNumber(start.x) + "," + formatNumber(start.y) + "," + formatNumber(start.z) + "," +
+                           formatNumber(start.heading_deg);
+  // Inside an obstacle, the obstacle is what is misplaced: the start alone is open water.
+  if (const auto& o = problem->obstacle)
+    return "obstacle " + formatNumber(o->x) + "," + formatNumber(o->y) + "," + formatNumber(o->radius) + "," +
+           formatNumber(o->height) + " overlaps the start " + pose + ": " + problem->text;
+  return "start " + pose + " is not in open water: " + problem->text;
+}
+
+const StartPose& checkedStart(const Environment& environment, const StartPose& start) {
+  if (const std::string problem = startProblem(environment, start); !problem.empty()) throw std::invalid_argument(problem);
+  return start;
+}
 }  // namespace
+
+std::string startPoseProblem(const SimSettings& settings) {
+  return startProblem(Environment(settings.chart, settings.obstacles), settings.start);
+}
 
 SimWorld::SimWorld(SimSettings settings)
     : settings_(std::move(settings)),
       environment_(settings_.chart, settings_.obstacles, settings_.targets),
       frame_(environment_.chart().datumLatitude(), environment_.chart().datumLongitude()),
-      body_(HullCoefficients::starfish(), environment_, {settings_.start.x, settings_.start.y, settings_.start.z},
+      body_(HullCoefficients::starfish(), environment_,
+            {checkedStart(environment_, settings_.start).x, settings_.start.y, settings_.start.z},
             settings_.start.heading_deg * kDeg),
       current_(settings_.current, settings_.seed ^ 0x5eaULL),
       sensors_(settings_.seed, frame_, settings_.sonar, settings_.payloads),

@@ -42,6 +42,11 @@ struct SimSettings {
   PayloadSensors payloads;             // from the vehicle config's payload sections
 };
 
+// Why the settings' start pose (with its obstacles) is not in open water: "" when it is, else one
+// line naming the option at fault ("--start ..." or "--obstacle ..."). SimWorld refuses such a
+// start with std::invalid_argument: ODE must never begin with the hull inside something.
+std::string startPoseProblem(const SimSettings& settings);
+
 // The sensors the vehicle config's payload sections bring (docs/payloads.md).
 PayloadSensors payloadSensorsOf(const VehicleConfig& config);
 

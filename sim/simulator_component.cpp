@@ -86,16 +86,29 @@ class SimulatorComponent final : public C2Component {
   void run(TimeUs now) override { simulate(now); }
   void suspended(TimeUs now) override { simulate(now); }
   void failed(TimeUs now) override { simulate(now); }
+
+ public:
+  const std::string& physicsError() const { return physics_error_; }
+
+ private:
   void aborting(TimeUs now) override { simulate(now); }
   // RESET keeps the world: the sea and the vehicle in it are not the simulator's own data.
   // RESTART rebuilds it from its settings, which starts a new run (docs/component-model.md).
 
  private:
   void simulate(TimeUs now) {
+    if (!physics_error_.empty()) return;  // the world is past simulating: it stays where it failed
     auto& ctx = context();
-    world_.advanceTo(now, [&ctx](std::string_view channel, std::shared_ptr<const AnyMessage> message) {
-      ctx.bus.publish(ctx.channels.prefix() + std::string(channel), std::move(message));
-    });
+    try {
+      world_.advanceTo(now, [&ctx](std::string_view channel, std::shared_ptr<const AnyMessage> message) {
+        ctx.bus.publish(ctx.channels.prefix() + std::string(channel), std::move(message));
+      });
+    } catch (const PhysicsError& e) {
+      physics_error_ = std::string("physics engine error: ") + e.what();
+      event(physics_error_);
+      apply(Event::Fail, physics_error_);
+      return;
+    }
     if (clock_grid_.due(world_.now())) {
       sim_clock_t clock{};
       clock.warp = warp_;
@@ -134,6 +147,7 @@ class SimulatorComponent final : public C2Component {
   }
 
   std::vector<SeabedTarget> targets_;
+  std::string physics_error_;  // why the simulation stopped; empty while it runs
   SimWorld world_;
   ActuatorArbiter arbiter_;
   double warp_;
@@ -205,6 +219,7 @@ SimSettings settingsFrom(const ComponentSettings& s, const VehicleConfig& config
   settings.max_fin_deg = config.limits.maximum_fin_deg;
   settings.sonar.clutter = clutterFrom(s, settings.sonar);
   settings.payloads = payloadSensorsOf(config);
+  if (const std::string problem = startPoseProblem(settings); !problem.empty()) s.invalid(problem);
   return settings;
 }
 
@@ -215,6 +230,11 @@ std::unique_ptr<C2Component> makeSimulatorComponent(const std::string& name, Com
   return std::make_unique<SimulatorComponent>(name, context, std::move(settings), warp, clock_period);
 }
 
+
+const std::string* physicsErrorOf(const C2Component& simulator) {
+  const auto* component = dynamic_cast<const SimulatorComponent*>(&simulator);
+  return component && !component->physicsError().empty() ? &component->physicsError() : nullptr;
+}
 
 void registerSimComponents(ComponentRegistry& registry) {
   registry.add("Simulator",

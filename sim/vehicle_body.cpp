@@ -4,9 +4,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdarg>
+#include <cstdio>
 #include <mutex>
 #include <numbers>
 #include <vector>
+
+#include "common/numbers.hpp"
 
 namespace starfish::sim {
 namespace {
@@ -17,6 +21,21 @@ constexpr double kRollDamping = 0.5;       // N m s: fin roll damping Prestero's
 constexpr double kSurfaceHeaveDamping = 40; // N s/m: wave-making damping of a hull in the surface
 
 std::once_flag ode_init;
+
+// ODE's handlers take printf arguments; the message goes into the exception.
+[[noreturn]] void throwPhysicsError(const char* kind, int number, const char* format, va_list arguments) {
+  char text[512];
+  std::vsnprintf(text, sizeof text, format, arguments);
+  throw PhysicsError(std::string(kind) + " " + std::to_string(number) + ": " + text);
+}
+void odeError(int number, const char* format, va_list arguments) { throwPhysicsError("ODE error", number, format, arguments); }
+void odeDebug(int number, const char* format, va_list arguments) { throwPhysicsError("ODE assertion", number, format, arguments); }
+// Messages are warnings ODE carries on after (e.g. an LCP it solved less well): not an error.
+void odeMessage(int, const char*, va_list) {}
+
+bool finite(const dReal* values, int count) {
+  return std::all_of(values, values + count, [](dReal v) { return std::isfinite(v); });
+}
 
 Eigen::Matrix3d fromOde(const dReal* r) {
   Eigen::Matrix3d m;
@@ -35,6 +54,40 @@ double submergedFraction(double depth, double radius) {
 
 }  // namespace
 
+void installOdeHandlers() {
+  std::call_once(ode_init, [] {
+    dSetErrorHandler(odeError);
+    dSetDebugHandler(odeDebug);
+    dSetMessageHandler(odeMessage);
+    dInitODE2(0);
+  });
+}
+
+std::optional<OpenWaterProblem> openWaterProblem(const Environment& environment, const Eigen::Vector3d& position,
+                                                 double heading_rad, double length, double radius) {
+  const Chart& chart = environment.chart();
+  const auto at = [](double x, double y) { return "x=" + formatNumber(x) + " y=" + formatNumber(y); };
+  if (position.x() < chart.originX() || position.x() > chart.maxX() || position.y() < chart.originY() ||
+      position.y() > chart.maxY())
+    return OpenWaterProblem{at(position.x(), position.y()) + " is off the chart (x " + formatNumber(chart.originX()) + ".." +
+           formatNumber(chart.maxX()) + ", y " + formatNumber(chart.originY()) + ".." + formatNumber(chart.maxY()) + ")", std::nullopt};
+  const Eigen::Vector3d along(std::cos(heading_rad), std::sin(heading_rad), 0);
+  for (double offset : {0.0, length / 2, -length / 2}) {
+    const Eigen::Vector3d p = position + along * offset;
+    const double depth = chart.depthAt(p.x(), p.y());
+    if (depth <= 0)
+      return OpenWaterProblem{at(p.x(), p.y()) + " is on land (the chart's " + formatRounded(-depth, 1) + " m above the water)", std::nullopt};
+    const double seabed = environment.seabedDepth(p.x(), p.y());
+    if (-p.z() + radius > seabed)
+      return OpenWaterProblem{"z=" + formatNumber(position.z()) + " at " + at(p.x(), p.y()) + " is in the seabed (" +
+                              formatRounded(seabed, 1) + " m of water there, the hull is " + formatNumber(2 * radius) + " m across)", std::nullopt};
+    for (const Obstacle& o : environment.obstacles())
+      if (environment.obstacleDistance(o, p) < radius)
+        return OpenWaterProblem{"the hull at " + at(p.x(), p.y()) + " z=" + formatNumber(p.z()) + " is inside it", o};
+  }
+  return std::nullopt;
+}
+
 struct VehicleBody::Ode {
   dWorldID world = nullptr;
   dSpaceID space = nullptr;
@@ -51,7 +104,7 @@ struct VehicleBody::Ode {
 VehicleBody::VehicleBody(const HullCoefficients& hull, const Environment& environment, const Eigen::Vector3d& position,
                          double heading_rad)
     : hull_(hull), environment_(environment), ode_(std::make_unique<Ode>()), mass_kg_(hull.mass_kg) {
-  std::call_once(ode_init, [] { dInitODE2(0); });
+  installOdeHandlers();
   ode_->world = dWorldCreate();
   dWorldSetGravity(ode_->world, 0, 0, 0);
   ode_->space = dSimpleSpaceCreate(nullptr);
@@ -233,13 +286,26 @@ void VehicleBody::step(double dt, const Actuation& actuation, const Eigen::Vecto
   // Contact is only possible within a hull length of something; skip the collider otherwise.
   if (clearance() < hull_.length_m) handleContacts();
   else in_contact_ = false;
+  checkState();
   dWorldStep(ode_->world, dt);
   dJointGroupEmpty(ode_->contacts);
+  checkState();
   const Eigen::Matrix3d r = fromOde(dBodyGetRotation(ode_->body));
   const dReal* lv = dBodyGetLinearVel(ode_->body);
   const Eigen::Vector3d v_body = r.transpose() * Eigen::Vector3d(lv[0], lv[1], lv[2]);
   acceleration_body_ = (v_body - last_velocity_body_) / dt;
   last_velocity_body_ = v_body;
+}
+
+// What ODE is handed, and what it gives back, must be a state: finite, with a unit quaternion
+// (ODE's dNormalize4 asserts on a zero one). Anything else ends the simulation with the reason.
+void VehicleBody::checkState() const {
+  const dReal* q = dBodyGetQuaternion(ode_->body);
+  const double norm = std::sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+  if (!finite(dBodyGetPosition(ode_->body), 3) || !finite(dBodyGetLinearVel(ode_->body), 3) ||
+      !finite(dBodyGetAngularVel(ode_->body), 3) || !finite(dBodyGetForce(ode_->body), 3) ||
+      !finite(dBodyGetTorque(ode_->body), 3) || !finite(q, 4) || std::abs(norm - 1) > 1e-3)
+    throw PhysicsError("the hull's state is not finite or its rotation not a unit quaternion");
 }
 
 HullState VehicleBody::state() const {

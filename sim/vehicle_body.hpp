@@ -3,6 +3,9 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 #include <memory>
+#include <optional>
+#include <stdexcept>
+#include <string>
 
 #include "environment.hpp"
 #include "hull_model.hpp"
@@ -24,6 +27,27 @@ struct HullState {
   Eigen::Vector3d body_acceleration; // specific force, body frame, m/s^2
   Eigen::Matrix3d body_to_world;     // rotation, body frame to (north, east, down)
 };
+
+// An error ODE reported (its error, debug or assertion handler), or a state that must never
+// reach it (non-finite, or a rotation that is no rotation). The simulation cannot go on after one:
+// the simulator fails with "physics engine error: ..." (docs/robustness.md), never aborts.
+class PhysicsError : public std::runtime_error {
+ public:
+  using std::runtime_error::runtime_error;
+};
+
+// Installs ODE's error, debug and message handlers (once per process): errors and failed
+// assertions throw PhysicsError out of the ODE call instead of aborting the process.
+void installOdeHandlers();
+
+// Whether the points along a hull of `length` on `heading_rad` (bow, middle, stern) and its
+// `radius` are clear of the seabed and every obstacle, on the chart: nullopt in open water.
+struct OpenWaterProblem {
+  std::string text;                 // what the hull is in, e.g. "x=0 y=0 is on land (...)"
+  std::optional<Obstacle> obstacle;  // the obstacle it is inside, if that is the problem
+};
+std::optional<OpenWaterProblem> openWaterProblem(const Environment& environment, const Eigen::Vector3d& position,
+                                                 double heading_rad, double length, double radius);
 
 // ODE rigid body of the STARFISH hull: gravity and buoyancy (with the surface), Prestero
 // hydrodynamics about the centre of buoyancy relative to the current, the full added-mass matrix,
@@ -53,6 +77,7 @@ class VehicleBody {
   Vector6 rigidBodyCoriolis(const Vector6& nu) const;
   Eigen::Vector3d cgToCb() const;  // body frame
   void handleContacts();
+  void checkState() const;
 
   HullCoefficients hull_;
   const Environment& environment_;

@@ -1,7 +1,7 @@
 add_executable(starfish_tests
   test_main.cpp test_support.cpp test_state_machine.cpp test_bus.cpp test_container.cpp test_request_reply.cpp
   test_mission_script.cpp test_vehicle_config.cpp test_lcm.cpp test_health_monitor.cpp
-  test_sim_dynamics.cpp test_hull_model.cpp test_sim_sensors.cpp test_sonar_clutter.cpp test_chart.cpp
+  test_sim_dynamics.cpp test_sim_inputs.cpp test_hull_model.cpp test_sim_sensors.cpp test_sonar_clutter.cpp test_chart.cpp
   test_chart_ray.cpp test_scenarios.cpp test_navigation.cpp test_obstacle_detector.cpp test_planners.cpp test_path_modification.cpp
   test_captain.cpp test_chart_checker.cpp test_obstacle_avoidance.cpp test_safety_officer.cpp test_shared_data.cpp test_mission_mode.cpp
   test_actuator_arbiter.cpp test_framework.cpp test_describe.cpp test_wiring.cpp test_launch.cpp
@@ -9,7 +9,7 @@ add_executable(starfish_tests
   test_ccl_published.cpp test_acoustic_physics.cpp test_acoustic_channel.cpp test_signalling_officer.cpp test_operator_link.cpp test_operator_config.cpp
   test_script_check.cpp test_command_records.cpp test_console_rules.cpp test_report.cpp
   test_lcm_bridge.cpp test_sim_outside_operator.cpp test_log_set.cpp test_network_recorder.cpp)
-target_link_libraries(starfish_tests PRIVATE starfish_source_root starfish_headless starfish_vehicle starfish_sim starfish_ccl starfish_acoustic starfish_operator
+target_link_libraries(starfish_tests PRIVATE starfish_source_root starfish_sim_arguments starfish_headless starfish_vehicle starfish_sim starfish_ccl starfish_acoustic starfish_operator
   starfish_console starfish_common doctest::doctest nlohmann_json::nlohmann_json)
 target_compile_definitions(starfish_tests PRIVATE
   STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STARFISH_BINARY="$<TARGET_FILE:starfish>")

@@ -4,13 +4,17 @@ add_subdirectory(headless)
 add_library(starfish_report STATIC report/report_figures.cpp)
 target_link_libraries(starfish_report PUBLIC starfish_source_root starfish_console)
 
+# `starfish sim`'s argument parser alone, for the command and its fuzz target (sim_arguments.hpp).
+add_library(starfish_sim_arguments STATIC starfish/sim_arguments.cpp starfish/link_options.cpp starfish/data_dir.cpp)
+target_link_libraries(starfish_sim_arguments PUBLIC starfish_source_root starfish_headless CLI11::CLI11)
+
 add_executable(starfish
-  starfish/data_dir.cpp starfish/main.cpp starfish/mission_command.cpp starfish/runner_commands.cpp
+  starfish/main.cpp starfish/mission_command.cpp starfish/runner_commands.cpp
   starfish/signals.cpp starfish/sim_command.cpp starfish/describe_command.cpp
-  starfish/log_command.cpp starfish/ccl_command.cpp starfish/link_options.cpp starfish/modem_command.cpp
+  starfish/log_command.cpp starfish/ccl_command.cpp starfish/modem_command.cpp
   starfish/operator_command.cpp starfish/summary_json.cpp starfish/report_command.cpp starfish/child_process.cpp
   starfish/network_recorder.cpp)
-target_link_libraries(starfish PRIVATE starfish_source_root starfish_report starfish_headless starfish_vehicle starfish_sim starfish_common starfish_ccl starfish_operator
+target_link_libraries(starfish PRIVATE starfish_source_root starfish_sim_arguments starfish_report starfish_headless starfish_vehicle starfish_sim starfish_common starfish_ccl starfish_operator
   CLI11::CLI11 nlohmann_json::nlohmann_json)
 set_target_properties(starfish PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR})
 # No source path is compiled in: `starfish` finds its data at run time (tools/starfish/data_dir.hpp).

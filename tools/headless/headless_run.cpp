@@ -165,6 +165,17 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   }
   auto config = loadVehicleConfig(options.config_file, errors);
   if (!config) return std::nullopt;
+  // `starfish sim` brings its own simulator, lockstep: a second one in the configuration would
+  // fly another vehicle beside it.
+  for (const ContainerConfig& container : config->containers)
+    for (const ComponentConfig& component : container.components)
+      if (component.type == "Simulator") {
+        errors.error(options.config_file, component.line,
+                     "container '" + container.name + "' runs a Simulator: this is a configuration for `starfish vehicle` "
+                     "or `launch` with the simulator; starfish sim runs its own, so pass the plain vehicle configuration "
+                     "(vehicle/config/starfish.xml)");
+        return std::nullopt;
+      }
   for (const auto& [name, value] : options.limits)
     for (const LimitField& f : limitFields())
       if (name == f.name) config->limits.*f.field = value;
@@ -220,6 +231,11 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   settings.faults = options.faults;
   settings.seed = options.seed;
   settings.max_fin_deg = config->limits.maximum_fin_deg;
+  // ODE must never start with the hull inside the seabed, the land or an obstacle.
+  if (const std::string problem = sim::startPoseProblem(settings); !problem.empty()) {
+    errors.error(problem.starts_with("obstacle") ? "--obstacle" : "--start", 0, problem);
+    return std::nullopt;
+  }
 
   // Only the modem carries anything between the vehicle's network and the mothership's: the
   // operator's commands reach the Captain through CCL frames and the Signalling_Officer alone.
@@ -258,7 +274,9 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   Container simulator("sim", settings.physics_hz, bus, channels);
   // One process, lockstep: SIM_CLOCK (only recorded here) on every physics step.
   const TimeUs clock_period = simulator.period();
-  simulator.add(sim::makeSimulatorComponent("Simulator", simulator.context(), std::move(settings), options.warp, clock_period));
+  auto simulator_component = sim::makeSimulatorComponent("Simulator", simulator.context(), std::move(settings), options.warp, clock_period);
+  const C2Component& sea = *simulator_component;
+  simulator.add(std::move(simulator_component));
   ComponentRegistry registry;
   registerVehicleComponents(registry);
   auto built = registry.build(*config, bus, errors);
@@ -352,7 +370,9 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   // operator outside learns it only from a status frame, which the vehicle sends at least every
   // other slot (docs/acoustic.md): then two TDMA cycles more, so the console sees the end.
   const TimeUs settle = 3 * kMicrosPerSecond + (outside_operator ? fromSeconds(2 * slots.period_s) : 0);
+  bool physics_failed = false;
   scheduler.runUntil(fromSeconds(limit_s), [&] {
+    if ((physics_failed = sim::physicsErrorOf(sea) != nullptr)) return false;  // the sea stopped: the run ends now
     const TimeUs now = scheduler.now();
     if (options.warp > 0) {
       const auto due = wall_start + std::chrono::microseconds(static_cast<std::int64_t>(static_cast<double>(now) / options.warp));
@@ -382,13 +402,18 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     if (!ended) finished_at = -1;
     return finished_at < 0 || now - finished_at < settle;
   });
-  hit_limit = finished_at < 0;
+  hit_limit = finished_at < 0 && !physics_failed;
   // The run's end goes into its messages, so that a report of its log reaches the same summary.
   if (hit_limit) bus.send(channels(channel::kEvents), eventNote("sim", limitEvent(limit_s), scheduler.now()));
   modems.publishStats(scheduler.now());
   observer.drain();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   decideOutcome(observer, result);
+  if (const std::string* physics_error = sim::physicsErrorOf(sea)) {  // the sea stopped: nothing after it counts
+    result.outcome = "FAILED";
+    result.abort_mode = "none";
+    result.abort_reason = *physics_error;
+  }
   result.evaluation = observer.evaluation();
   result.link = observer.link();
   if (recorder) {
