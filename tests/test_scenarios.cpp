@@ -3,11 +3,14 @@
 // tools/run-scenario.sh NAME (docs/scenarios.md).
 #include <doctest/doctest.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <lcm/lcm-cpp.hpp>
+#include <filesystem>
 #include <map>
 #include <set>
+#include <sstream>
 #include <nlohmann/json.hpp>
 #include <starfish/ground_truth_t.hpp>
 
@@ -18,7 +21,29 @@ using namespace starfish;
 namespace {
 
 using test::Scenario;
-Scenario run(const std::string& name) { return test::runScenario(name); }
+// The outcomes tests/scenarios/expected-outcomes allows the scenario (tools/run-scenario.sh's verdict).
+std::vector<std::string> expectedOutcomes(const std::string& name) {
+  std::istringstream table(test::fileText(test::sourcePath("tests/scenarios/expected-outcomes")));
+  for (std::string line; std::getline(table, line);) {
+    std::istringstream fields(line);
+    std::string scenario, outcomes;
+    if (fields >> scenario >> outcomes && scenario == name) {
+      std::vector<std::string> allowed;
+      std::istringstream alternatives(outcomes);
+      for (std::string outcome; std::getline(alternatives, outcome, '|');) allowed.push_back(outcome);
+      return allowed;
+    }
+  }
+  return {};
+}
+
+Scenario run(const std::string& name) {
+  Scenario s = test::runScenario(name);
+  const std::vector<std::string> allowed = expectedOutcomes(name);
+  CHECK_MESSAGE(std::ranges::find(allowed, s.summary["outcome"].get<std::string>()) != allowed.end(),
+                name << ": the outcome tests/scenarios/expected-outcomes gives it");
+  return s;
+}
 
 // Figs 5.5-5.6: one 300 s keep, inside WaypointRadius at least 95 % of it, depth within 1 m.
 void checkStationKeeping(const Scenario& s) {
@@ -510,7 +535,7 @@ TEST_SUITE("test_scenarios") {
         {" --fault meltdown@3", "starfish sim: fault 'meltdown@3': expected KIND"},
         {" --mission 9", "default.xml:0: no mission number 9 in the script"},
         {" --chart /nonexistent.grid", "/nonexistent.grid:0: cannot open file"},
-        {" --nav sideways", "starfish: --nav: sideways not in {path,waypoint}"},
+        {" --nav sideways", "starfish sim: --nav: sideways not in {path,waypoint}"},
         {" --command modify_path:2@5", "starfish sim: command 'modify_path:2@5': expected modify_path:INDEX:X,Y,DEPTH[;X,Y,DEPTH]...@SECONDS"},
         {" --command modify_path:1:5,5@5", "starfish sim: command 'modify_path:1:5,5@5': point '5,5' is not X,Y,DEPTH"},
         {" --command 'modify_path:1:1,1,1;2,2,2;3,3,3;4,4,4;5,5,5@5'", "MODIFY_PATH carries at most 4 points"},
@@ -534,6 +559,27 @@ TEST_SUITE("test_scenarios") {
       CHECK(r.output.find(expected) != std::string::npos);
       CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
     }
+  }
+
+  TEST_CASE("tools/run-scenario.sh gives the scenario's verdict, not the mission's outcome") {
+    std::set<std::string> listed;
+    std::istringstream table(test::fileText(test::sourcePath("tests/scenarios/expected-outcomes")));
+    for (std::string line; std::getline(table, line);)
+      if (!line.empty() && line[0] != '#') listed.insert(line.substr(0, line.find(' ')));
+    for (const auto& entry : std::filesystem::directory_iterator(test::sourcePath("tests/scenarios")))
+      if (entry.path().extension() == ".args") CHECK_MESSAGE(listed.contains(entry.path().stem().string()), entry.path());
+    const std::string script = test::sourcePath("tools/run-scenario.sh");
+    // payload-not-attached must FAIL (the mission's exit 1): the scenario passes.
+    const auto passed = test::runCommand(script + " payload-not-attached");
+    CHECK(passed.exit_code == 0);
+    CHECK(passed.output.find("outcome: FAILED") != std::string::npos);
+    CHECK(passed.output.find("run-scenario: payload-not-attached passed: outcome FAILED, as expected") != std::string::npos);
+    // The same run stopped at 1 s, before its START: not what the scenario expects.
+    const auto failed = test::runCommand(script + " payload-not-attached --max-time 1 --json");
+    CHECK(failed.exit_code == 1);
+    CHECK(failed.output.find("run-scenario: payload-not-attached FAILED: outcome TIMEOUT, expected FAILED") != std::string::npos);
+    const auto unknown = test::runCommand(script + " no-such-scenario");
+    CHECK(unknown.exit_code == 2);
   }
 
   TEST_CASE("a side-scan leg over two targets finds both within 5 m; a target outside the swath is not found") {
