@@ -165,7 +165,7 @@ void SimWorld::integrate(double dt) {
     reported_collisions_ = body_.collisions();
     const auto p = body_.state().position;
     pending_events_.push_back("collision " + std::to_string(reported_collisions_) + " at x=" +
-                              std::to_string(static_cast<int>(p.x())) + " y=" + std::to_string(static_cast<int>(p.y())));
+                              formatRounded(p.x(), 0) + " y=" + formatRounded(p.y(), 0));
   }
 }
 

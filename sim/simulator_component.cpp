@@ -9,6 +9,8 @@
 #include <starfish/thruster_cmd_t.hpp>
 
 #include <limits>
+#include <memory>
+#include <stdexcept>
 
 #include "common/actuator_arbiter.hpp"
 #include "sim_world.hpp"
@@ -47,25 +49,32 @@ class SimulatorComponent final : public C2Component {
  public:
   SimulatorComponent(const std::string& name, ComponentContext& context, SimSettings settings, double warp,
                      TimeUs clock_period)
-      : C2Component(name, context), targets_(settings.targets), world_(std::move(settings)), warp_(warp), clock_grid_{clock_period} {
+      : C2Component(name, context), targets_(settings.targets), warp_(warp), clock_grid_{clock_period} {
+    // A start that is not in open water builds no world: the component fails with the reason at
+    // INIT (the callers check the start first; this is the last guard before ODE).
+    try {
+      world_ = std::make_unique<SimWorld>(std::move(settings));
+    } catch (const std::invalid_argument& e) {
+      failure_ = e.what();
+    }
     subscribe(channel::kThrusterCmd, [this](const thruster_cmd_t& m) {
-      arbiter_.commandThruster(world_.now(), m.authority, m.source, m.percent);
+      arbiter_.commandThruster(worldNow(), m.authority, m.source, m.percent);
       actuate();
     });
     subscribe(channel::kFinCmd, [this](const fin_cmd_t& m) {
-      arbiter_.commandFins(world_.now(), m.authority, m.source, m.rudder_rad, m.elevator_rad);
+      arbiter_.commandFins(worldNow(), m.authority, m.source, m.rudder_rad, m.elevator_rad);
       actuate();
     });
     subscribe(channel::kActuatorInhibit, [this](const actuator_inhibit_t& m) {
-      arbiter_.setThrusterInhibit(world_.now(), m.authority, m.source, m.thruster_inhibited, m.reason);
+      arbiter_.setThrusterInhibit(worldNow(), m.authority, m.source, m.thruster_inhibited, m.reason);
       actuate();
     });
     subscribe(channel::kBallastRelease, [this](const ballast_release_t& m) {
-      arbiter_.releaseBallast(world_.now(), m.authority, m.source, m.reason);
+      arbiter_.releaseBallast(worldNow(), m.authority, m.source, m.reason);
       actuate();
     });
     subscribe(channel::kPowerCut, [this](const power_cut_t& m) {
-      arbiter_.cutPower(world_.now(), m.authority, m.source, m.reason);
+      arbiter_.cutPower(worldNow(), m.authority, m.source, m.reason);
       actuate();
     });
     // The sensor suite emits by name; these are the channels it uses.
@@ -78,6 +87,10 @@ class SimulatorComponent final : public C2Component {
 
  protected:
   void initialise(TimeUs now) override {
+    if (!world_) {
+      apply(Event::Fail, failure_);
+      return;
+    }
     simulate(now);
     announceTargets(now);
     apply(Event::Initialised, "sea ready");
@@ -88,7 +101,7 @@ class SimulatorComponent final : public C2Component {
   void failed(TimeUs now) override { simulate(now); }
 
  public:
-  const std::string& physicsError() const { return physics_error_; }
+  const std::string& failure() const { return failure_; }
 
  private:
   void aborting(TimeUs now) override { simulate(now); }
@@ -97,25 +110,25 @@ class SimulatorComponent final : public C2Component {
 
  private:
   void simulate(TimeUs now) {
-    if (!physics_error_.empty()) return;  // the world is past simulating: it stays where it failed
+    if (!failure_.empty()) return;  // the world is past simulating: it stays where it failed
     auto& ctx = context();
     try {
-      world_.advanceTo(now, [&ctx](std::string_view channel, std::shared_ptr<const AnyMessage> message) {
+      world_->advanceTo(now, [&ctx](std::string_view channel, std::shared_ptr<const AnyMessage> message) {
         ctx.bus.publish(ctx.channels.prefix() + std::string(channel), std::move(message));
       });
     } catch (const PhysicsError& e) {
-      physics_error_ = std::string("physics engine error: ") + e.what();
-      event(physics_error_);
-      apply(Event::Fail, physics_error_);
+      failure_ = std::string("physics engine error: ") + e.what();
+      event(failure_);
+      apply(Event::Fail, failure_);
       return;
     }
-    if (clock_grid_.due(world_.now())) {
+    if (clock_grid_.due(world_->now())) {
       sim_clock_t clock{};
       clock.warp = warp_;
       clock.period_us = clock_grid_.period;
-      clock_out_.sendAt(world_.now(), clock);
+      clock_out_.sendAt(world_->now(), clock);
     }
-    if (truth_grid_.due(world_.now())) truth_out_.sendAt(world_.now(), world_.truth());
+    if (truth_grid_.due(world_->now())) truth_out_.sendAt(world_->now(), world_->truth());
   }
 
   // The sea's targets, for the log and the evaluator: what the side scan should find.
@@ -137,18 +150,21 @@ class SimulatorComponent final : public C2Component {
   }
 
   // The arbiter's outputs onto the hull, and its decisions onto EVENTS.
+  TimeUs worldNow() const { return world_ ? world_->now() : 0; }
+
   void actuate() {
-    world_.commandThruster(arbiter_.thrusterPercent());
-    world_.commandFins(arbiter_.rudderRad(), arbiter_.elevatorRad());
-    if (arbiter_.ballastReleased()) world_.releaseBallast(arbiter_.ballastReason());  // both only once
-    if (arbiter_.powerCut()) world_.cutPower(arbiter_.powerCutReason());
+    if (!world_) return;
+    world_->commandThruster(arbiter_.thrusterPercent());
+    world_->commandFins(arbiter_.rudderRad(), arbiter_.elevatorRad());
+    if (arbiter_.ballastReleased()) world_->releaseBallast(arbiter_.ballastReason());  // both only once
+    if (arbiter_.powerCut()) world_->cutPower(arbiter_.powerCutReason());
     for (const ArbitrationDecision& decision : arbiter_.takeDecisions())
       actuator_events_.sendAt(decision.utime, eventNote("actuators", decision.text));
   }
 
   std::vector<SeabedTarget> targets_;
-  std::string physics_error_;  // why the simulation stopped; empty while it runs
-  SimWorld world_;
+  std::string failure_;  // why the simulation stopped (or never started); empty while it runs
+  std::unique_ptr<SimWorld> world_;
   ActuatorArbiter arbiter_;
   double warp_;
   OutputGrid clock_grid_;
@@ -231,9 +247,9 @@ std::unique_ptr<C2Component> makeSimulatorComponent(const std::string& name, Com
 }
 
 
-const std::string* physicsErrorOf(const C2Component& simulator) {
+const std::string* simulatorFailureOf(const C2Component& simulator) {
   const auto* component = dynamic_cast<const SimulatorComponent*>(&simulator);
-  return component && !component->physicsError().empty() ? &component->physicsError() : nullptr;
+  return component && !component->failure().empty() ? &component->failure() : nullptr;
 }
 
 void registerSimComponents(ComponentRegistry& registry) {

@@ -9,9 +9,9 @@ namespace starfish::sim {
 std::unique_ptr<C2Component> makeSimulatorComponent(const std::string& name, ComponentContext& context,
                                                     SimSettings settings, double warp, TimeUs clock_period);
 
-// Why the simulator component stopped simulating ("physics engine error: ..."), or nullptr while
-// it runs (or when `simulator` is not one).
-const std::string* physicsErrorOf(const C2Component& simulator);
+// Why the simulator component stopped simulating ("physics engine error: ..."), or never started
+// (its start not in open water); nullptr while it runs, or when `simulator` is not one.
+const std::string* simulatorFailureOf(const C2Component& simulator);
 
 // Registers the "Simulator" component type: the simulator runs in a container like any other.
 void registerSimComponents(ComponentRegistry& registry);

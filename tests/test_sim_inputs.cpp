@@ -132,9 +132,9 @@ TEST_SUITE("test_sim_inputs") {
     const C2Component& component = *simulator;
     container.add(std::move(simulator));
     test::Capture<sim_event_t> events(bus, "EVENTS");
-    for (TimeUs t = 0; t <= 2'000'000 && !sim::physicsErrorOf(component); t += 20'000) container.tick(t);
-    REQUIRE(sim::physicsErrorOf(component));
-    CHECK(*sim::physicsErrorOf(component) ==
+    for (TimeUs t = 0; t <= 2'000'000 && !sim::simulatorFailureOf(component); t += 20'000) container.tick(t);
+    REQUIRE(sim::simulatorFailureOf(component));
+    CHECK(*sim::simulatorFailureOf(component) ==
           "physics engine error: the hull's state is not finite or its rotation not a unit quaternion");
     CHECK(component.state() == State::Error);
     CHECK(std::ranges::any_of(events.messages(), [](const sim_event_t& e) {
@@ -142,6 +142,28 @@ TEST_SUITE("test_sim_inputs") {
     }));
     container.tick(2'020'000);  // stays failed, simulates nothing more
     CHECK(component.state() == State::Error);
+  }
+
+  TEST_CASE("the Simulator component's start setting in the seabed is a configuration error; built anyway, it fails at INIT") {
+    const std::string text = "<vehicle>\n<container name=\"sim\" rate_hz=\"50\" drives_clock=\"true\">\n"
+                             "<component type=\"Simulator\" seabed_depth=\"40\" start=\"0,0,-60,0\"/>\n</container></vehicle>";
+    InMemoryBus bus;
+    Diagnostics d;
+    test::buildVehicle(text, bus, d);
+    CHECK(test::linesOf(d) == std::vector<std::string>{"v.xml:3: Simulator: start 0,0,-60,0 is not in open water: z=-60 at x=0 y=0 "
+                                                       "is in the seabed (40 m of water there, the hull is 0.2 m across)"});
+
+    Container container("sim", 50, bus, Channels());
+    sim::SimSettings settings;
+    settings.chart = Chart::flat(40, 500, 10);
+    settings.start = {0, 0, -60, 0};
+    auto simulator = sim::makeSimulatorComponent("Simulator", container.context(), std::move(settings), 0, container.period());
+    const C2Component& component = *simulator;
+    container.add(std::move(simulator));
+    container.tick(0);
+    CHECK(component.state() == State::Error);
+    REQUIRE(sim::simulatorFailureOf(component));
+    CHECK(sim::simulatorFailureOf(component)->starts_with("start 0,0,-60,0 is not in open water: "));
   }
 
   TEST_CASE("SimWorld refuses a start inside the seabed instead of handing it to ODE") {

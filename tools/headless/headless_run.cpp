@@ -370,9 +370,9 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   // operator outside learns it only from a status frame, which the vehicle sends at least every
   // other slot (docs/acoustic.md): then two TDMA cycles more, so the console sees the end.
   const TimeUs settle = 3 * kMicrosPerSecond + (outside_operator ? fromSeconds(2 * slots.period_s) : 0);
-  bool physics_failed = false;
+  bool sea_failed = false;
   scheduler.runUntil(fromSeconds(limit_s), [&] {
-    if ((physics_failed = sim::physicsErrorOf(sea) != nullptr)) return false;  // the sea stopped: the run ends now
+    if ((sea_failed = sim::simulatorFailureOf(sea) != nullptr)) return false;  // the sea stopped: the run ends now
     const TimeUs now = scheduler.now();
     if (options.warp > 0) {
       const auto due = wall_start + std::chrono::microseconds(static_cast<std::int64_t>(static_cast<double>(now) / options.warp));
@@ -402,17 +402,17 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     if (!ended) finished_at = -1;
     return finished_at < 0 || now - finished_at < settle;
   });
-  hit_limit = finished_at < 0 && !physics_failed;
+  hit_limit = finished_at < 0 && !sea_failed;
   // The run's end goes into its messages, so that a report of its log reaches the same summary.
   if (hit_limit) bus.send(channels(channel::kEvents), eventNote("sim", limitEvent(limit_s), scheduler.now()));
   modems.publishStats(scheduler.now());
   observer.drain();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   decideOutcome(observer, result);
-  if (const std::string* physics_error = sim::physicsErrorOf(sea)) {  // the sea stopped: nothing after it counts
+  if (const std::string* failure = sim::simulatorFailureOf(sea)) {  // the sea stopped: nothing after it counts
     result.outcome = "FAILED";
     result.abort_mode = "none";
-    result.abort_reason = *physics_error;
+    result.abort_reason = *failure;
   }
   result.evaluation = observer.evaluation();
   result.link = observer.link();
