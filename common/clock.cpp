@@ -1,12 +1,24 @@
 #include "common/clock.hpp"
 
-#include <starfish/sim_clock_t.hpp>
+#include <spdlog/spdlog.h>
+#include <unistd.h>
+
 #include <thread>
 
 namespace starfish {
 namespace {
 constexpr auto kStopCheck = std::chrono::milliseconds(20);
+// A followed source is gone once silent for this many of its periods (in wall time at its warp),
+// and never sooner than kShortestSilence: a respawned simulator needs longer to start.
+constexpr double kSilentPeriods = 5;
+constexpr auto kShortestSilence = std::chrono::milliseconds(500);
+
+std::string hostName() {
+  char name[256] = {};
+  if (gethostname(name, sizeof name - 1) != 0) return "localhost";
+  return name;
 }
+}  // namespace
 
 WallClock::WallClock(double warp) : start_(std::chrono::steady_clock::now()), warp_(warp > 0 ? warp : 1.0) {}
 
@@ -25,10 +37,37 @@ bool WallClock::waitUntil(TimeUs t, const std::atomic<bool>& stop) {
   return false;
 }
 
-SimClockFollower::SimClockFollower(MessageBus& bus, const std::string& clock_channel) : inbox_(bus) {
-  inbox_.on<sim_clock_t>(clock_channel, [this](const sim_clock_t& clock) {
-    if (clock.utime > now_.load()) now_.store(clock.utime);
-  });
+std::string processClockSource() {
+  static const std::string host = hostName();
+  return host + " pid " + std::to_string(getpid());
+}
+
+SimClockFollower::SimClockFollower(MessageBus& bus, const std::string& clock_channel, std::string own_source)
+    : inbox_(bus), fixed_source_(!own_source.empty()) {
+  if (fixed_source_) followed_ = std::move(own_source);
+  inbox_.on<sim_clock_t>(clock_channel, [this, clock_channel](const sim_clock_t& clock) { hear(clock_channel, clock); });
+}
+
+void SimClockFollower::hear(const std::string& channel, const sim_clock_t& clock) {
+  const auto wall = std::chrono::steady_clock::now();
+  if (followed_ && clock.source != *followed_) {
+    if (fixed_source_ || wall - last_heard_ < silence_) {
+      if (other_.empty()) {
+        other_ = clock.source;
+        spdlog::error("{}: ticks from a second clock source, '{}', ignored: following '{}' (two clock drivers on one LCM network?)",
+                      channel, clock.source, *followed_);
+      }
+      return;
+    }
+    spdlog::info("{}: clock source '{}' silent: following '{}'", channel, *followed_, clock.source);
+  }
+  followed_ = clock.source;
+  last_heard_ = wall;
+  const double period_wall_s = clock.warp > 0 ? toSeconds(clock.period_us) / clock.warp : 0;
+  silence_ = std::max<std::chrono::steady_clock::duration>(
+      kShortestSilence, std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                            std::chrono::duration<double>(kSilentPeriods * std::min(period_wall_s, 3600.0))));
+  if (clock.utime > now_.load()) now_.store(clock.utime);
 }
 
 TimeUs SimClockFollower::now() {
@@ -39,6 +78,12 @@ TimeUs SimClockFollower::now() {
 void SimClockFollower::poll() {
   std::lock_guard lock(mutex_);
   if (inbox_.drain() > 0) changed_.notify_all();
+}
+
+std::string SimClockFollower::otherSource() {
+  poll();
+  std::lock_guard lock(mutex_);
+  return other_;
 }
 
 bool SimClockFollower::waitUntil(TimeUs t, const std::atomic<bool>& stop) {

@@ -4,6 +4,10 @@
 #include <condition_variable>
 #include <memory>
 #include <mutex>
+#include <optional>
+#include <string>
+
+#include <starfish/sim_clock_t.hpp>
 
 #include "common/inbox.hpp"
 #include "common/time.hpp"
@@ -31,20 +35,38 @@ class WallClock final : public Clock {
   double warp_;
 };
 
-// Simulation time taken from the simulator's SIM_CLOCK channel.
+// The source every SIM_CLOCK names, "HOST pid N" for this process (Output stamps it): two clock
+// drivers on one network, two vehicles sharing every channel, are then told apart.
+std::string processClockSource();
+
+// Simulation time taken from the simulator's SIM_CLOCK channel, from one source only. Given
+// `own_source` (a process that drives the clock itself), that one; otherwise the first heard,
+// until it has been silent for a few of its periods (a simulator respawned by launch, whose
+// successor then takes over). Ticks from any other source are dropped, and the first such
+// source is reported once, as an error, and kept for otherSource().
 class SimClockFollower final : public Clock {
  public:
-  SimClockFollower(MessageBus& bus, const std::string& clock_channel);
+  SimClockFollower(MessageBus& bus, const std::string& clock_channel, std::string own_source = "");
   TimeUs now() override;
   bool waitUntil(TimeUs t, const std::atomic<bool>& stop) override;
   // Raised by whoever delivers bus traffic, so waiters re-check the time.
   void poll();
+  // The first source heard besides the followed one; "" while there is none.
+  std::string otherSource();
 
  private:
+  void hear(const std::string& channel, const sim_clock_t& clock);
+
   Inbox inbox_;
   std::mutex mutex_;
   std::condition_variable changed_;
   std::atomic<TimeUs> now_{-1};
+  // Written by hear(), under mutex_ (poll drains the inbox holding it).
+  std::optional<std::string> followed_;
+  const bool fixed_source_;
+  std::chrono::steady_clock::time_point last_heard_;
+  std::chrono::steady_clock::duration silence_{};  // the followed source is gone after this
+  std::string other_;
 };
 
 }  // namespace starfish

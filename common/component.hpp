@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "common/channels.hpp"
+#include "common/clock.hpp"
 #include "common/inbox.hpp"
 #include "common/state_machine.hpp"
 #include "common/time.hpp"
@@ -172,6 +173,8 @@ void Output<M>::send(M message) const {
 template <class M>
 void Output<M>::sendAt(TimeUs utime, M message) const {
   message.utime = utime;
+  // Whichever component drives the clock, its ticks name this process (common/clock.hpp).
+  if constexpr (std::is_same_v<M, sim_clock_t>) message.source = processClockSource();
   owner_->publish(channel_, AnyMessage::of(std::move(message)), delivery_);
 }
 

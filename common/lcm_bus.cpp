@@ -1,6 +1,10 @@
 #include "common/lcm_bus.hpp"
 
 #include <poll.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <functional>
 
 #include <algorithm>
 #include <optional>
@@ -16,7 +20,42 @@ namespace starfish {
 
 namespace {
 constexpr int kHandleBatch = 256;  // datagrams per lane per handleFor() call, at most
+// What `run` writes to stderr (LCM's own complaints), taken instead of written.
+std::string stderrOf(const std::function<void()>& run) {
+  std::FILE* taken = std::tmpfile();
+  const int saved = taken ? dup(STDERR_FILENO) : -1;
+  if (saved < 0) {
+    if (taken) std::fclose(taken);
+    run();
+    return "";
+  }
+  std::fflush(stderr);
+  dup2(fileno(taken), STDERR_FILENO);
+  run();
+  std::fflush(stderr);
+  dup2(saved, STDERR_FILENO);
+  close(saved);
+  std::string text;
+  std::rewind(taken);
+  for (int c; (c = std::fgetc(taken)) != EOF && text.size() < 1000;) text += static_cast<char>(c == '\n' ? ' ' : c);
+  std::fclose(taken);
+  while (!text.empty() && text.back() == ' ') text.pop_back();
+  return text;
+}
 }  // namespace
+
+std::unique_ptr<LcmBus> openLcmBus(const std::string& url, LcmBusOptions options, std::string& error) {
+  std::unique_ptr<LcmBus> bus;
+  const std::string said = stderrOf([&] {
+    try {
+      bus = std::make_unique<LcmBus>(url, std::move(options));
+    } catch (const std::exception& e) {
+      error = e.what();
+    }
+  });
+  if (!bus && !said.empty()) error += ": " + (said.starts_with("Error: ") ? said.substr(7) : said);
+  return bus;
+}
 
 // ---- lanes -----------------------------------------------------------------------------------
 

@@ -118,6 +118,13 @@ struct LcmBusStats {
   std::string str() const;
 };
 
+class LcmBus;
+
+// An LcmBus on `url`; null when LCM cannot open it, with `error` saying "cannot open LCM at 'URL'"
+// and the reason LCM printed (it writes it to stderr, taken here for the one line the caller
+// prints). Redirects this process's stderr meanwhile: call it before other threads write there.
+std::unique_ptr<LcmBus> openLcmBus(const std::string& url, LcmBusOptions options, std::string& error);
+
 // The bus between processes. publish() delivers at once, as the typed message, to the inboxes
 // attached in this process, and puts the message on LCM for other processes and lcm-logger; the
 // dispatch thread (or handleFor) delivers what other processes sent, dropping our own echoes.

@@ -1,5 +1,4 @@
 #pragma once
-#include <cstdio>
 #include <memory>
 #include <mutex>
 #include <string>
@@ -13,6 +12,9 @@ namespace starfish {
 // lcm-logplayer and lcm::LogFile read. Events are encoded straight into a buffer written out a
 // megabyte at a time: the stock writer's several small writes per event cost a headless run a
 // quarter of its time; now about a tenth (docs/simulator.md, "Recording").
+// The file always ends on a whole event: each write-out is one write(2) of whole events with no
+// stdio buffer behind it, so a process killed between two ends its log on the last one; a write
+// that fails (disk full) is cut back to the last whole event, and nothing more is written.
 class LogRecorder {
  public:
   // Throws std::runtime_error naming the file when it cannot be created.
@@ -32,7 +34,8 @@ class LogRecorder {
   void write(const std::uint8_t* bytes, std::size_t size);
 
   std::string path_;
-  std::FILE* file_ = nullptr;
+  int fd_ = -1;
+  std::uint64_t whole_bytes_ = 0;  // the file's length: whole events only
   std::unique_ptr<std::uint8_t[]> buffer_;  // not a vector: growing one zero-fills what is then overwritten
   std::size_t used_ = 0;
   std::mutex mutex_;

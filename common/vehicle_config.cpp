@@ -35,8 +35,11 @@ std::optional<ContainerConfig> readContainer(const XMLElement& element, const st
   reader.warnUnknownAttributes();
   if (drives && *drives != "true" && *drives != "false") reader.error("attribute 'drives_clock' must be true or false");
   container.drives_clock = drives && *drives == "true";
-  if (rate && (*rate <= 0 || *rate > 1000)) reader.error("attribute 'rate_hz' must be in (0, 1000]");
-  if (!name || !rate || *rate <= 0 || *rate > 1000) return std::nullopt;
+  if (name && name->empty()) reader.error("attribute 'name' must not be empty");
+  const bool rate_ok = rate && *rate >= kMinimumRateHz && *rate <= kMaximumRateHz;
+  if (rate && !rate_ok)
+    reader.error("attribute 'rate_hz' must be from " + formatNumber(kMinimumRateHz) + " to " + formatNumber(kMaximumRateHz) + " Hz");
+  if (!name || name->empty() || !rate_ok) return std::nullopt;
   container.name = *name;
   container.rate_hz = *rate;
   for (const XMLElement* c = element.FirstChildElement(); c; c = c->NextSiblingElement()) {
@@ -53,6 +56,10 @@ std::optional<ContainerConfig> readContainer(const XMLElement& element, const st
     component.type = type;
     component.name = c->Attribute("name") ? c->Attribute("name") : type;
     component.line = c->GetLineNum();
+    if (component.name.empty()) {
+      out.error(file, component.line, "<component>: attribute 'name' must not be empty");
+      continue;
+    }
     std::map<std::string, std::string> values;
     for (const tinyxml2::XMLAttribute* a = c->FirstAttribute(); a; a = a->Next()) {
       const std::string key = a->Name();
@@ -224,6 +231,16 @@ std::string ComponentSettings::path(const PathParameter& p) const {
   return resolveFrom(file_, value ? *value : spec.default_text);
 }
 
+std::string ComponentSettings::existingFile(const PathParameter& p) const {
+  const std::string resolved = path(p);
+  if (!resolved.empty() && !std::filesystem::is_regular_file(resolved)) {
+    const std::string key(p.name);
+    invalid(key + "='" + (has(key) ? values_.at(key) : std::string(p.fallback)) + "' names no file");
+    return "";
+  }
+  return resolved;
+}
+
 std::string ComponentSettings::text(const TextParameter& p) const {
   ParameterSpec spec{std::string(p.name), ParameterSpec::Kind::Text, "", std::string(p.fallback), 0, 0, {},
                      std::string(p.description)};
@@ -292,14 +309,21 @@ std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const s
   if (!config.channel_prefix.empty() && !isValidChannelName(config.channel_prefix))
     reader.error("attribute 'channel_prefix' must use only A-Z, 0-9 and _");
   config.mission_script = resolveFrom(file, config.mission_script);
+  // Read at each START; a name that is wrong now would only fail at sea.
+  if (!config.mission_script.empty() && !std::filesystem::is_regular_file(config.mission_script))
+    reader.error("attribute 'mission_script' names no file: '" + config.mission_script + "'");
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string name = e->Name();
     if (name == "limits") {
       readLimits(*e, config.limits, file, out);
     } else if (name == "container") {
       if (auto container = readContainer(*e, file, out)) {
+        const auto driver = std::ranges::find_if(config.containers, &ContainerConfig::drives_clock);
         if (config.findContainer(container->name))
           out.error(file, container->line, "<container>: duplicate container name '" + container->name + "'");
+        else if (container->drives_clock && driver != config.containers.end())
+          out.error(file, container->line, "<container>: '" + container->name + "' drives the clock, but '" + driver->name +
+                                               "' already does: one clock source per vehicle");
         else
           config.containers.push_back(std::move(*container));
       }

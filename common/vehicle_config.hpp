@@ -60,6 +60,9 @@ class ComponentSettings {
   std::string choice(const ChoiceParameter& parameter) const;
   // "" stays ""; a relative path is taken from the configuration file's folder.
   std::string path(const PathParameter& parameter) const;
+  // A path() to an input read later (a mission script at START): one that names no file is
+  // invalid now, not at sea.
+  std::string existingFile(const PathParameter& parameter) const;
   std::string text(const TextParameter& parameter) const;
   bool has(const std::string& key) const { return values_.contains(key); }
   void set(const std::string& key, const std::string& value) { values_[key] = value; }
@@ -90,6 +93,9 @@ struct ComponentConfig {
   ComponentSettings settings;
   int line = 0;
 };
+
+// A container's rate: from a tick every 100 s to a thousand a second (docs/robustness.md).
+inline constexpr double kMinimumRateHz = 0.01, kMaximumRateHz = 1000;
 
 struct ContainerConfig {
   std::string name;

@@ -1,5 +1,8 @@
 #include <doctest/doctest.h>
 
+#include <thread>
+
+#include "common/clock.hpp"
 #include "common/container.hpp"
 #include "common/scheduler.hpp"
 
@@ -77,6 +80,60 @@ TEST_SUITE("test_container") {
     const TimeUs reached = scheduler.runUntil(100 * kMicrosPerSecond, [&] { return log.ticks.size() < 3; });
     CHECK(reached == kMicrosPerSecond);
     CHECK(log.ticks.size() == 3);
+  }
+
+  TEST_CASE("the clock names its source; a follower keeps to one, drops another's ticks and reports it") {
+    InMemoryBus bus;
+    const auto tick = [&](TimeUs utime, const std::string& source) {
+      sim_clock_t clock{};
+      clock.utime = utime;
+      clock.warp = 100;
+      clock.period_us = 100'000;  // 1 ms of wall time: the follower's shortest silence (0.5 s) decides
+      clock.source = source;
+      bus.send("SIM_CLOCK", clock);
+    };
+    SUBCASE("a component's SIM_CLOCK names this process") {
+      struct Driver final : C2Component {
+        Output<sim_clock_t> out = publishes(channel::kSimClock);
+        using C2Component::C2Component;
+      };
+      Container container("sim", 10, bus, Channels());
+      std::vector<sim_clock_t> heard;
+      Inbox inbox(bus);
+      inbox.on<sim_clock_t>("SIM_CLOCK", [&](const sim_clock_t& c) { heard.push_back(c); });
+      Driver driver("Simulator", container.context());
+      driver.out.sendAt(5, sim_clock_t{});
+      inbox.drain();
+      REQUIRE(heard.size() == 1);
+      CHECK(heard[0].source == processClockSource());
+      CHECK(heard[0].source.find(" pid " + std::to_string(getpid())) != std::string::npos);
+    }
+    SUBCASE("a driver's own follower: only its own ticks") {
+      SimClockFollower follower(bus, "SIM_CLOCK", "here pid 1");
+      tick(1000, "here pid 1");
+      CHECK(follower.now() == 1000);
+      CHECK(follower.otherSource().empty());
+      tick(9000, "there pid 2");
+      CHECK(follower.now() == 1000);
+      CHECK(follower.otherSource() == "there pid 2");
+      std::this_thread::sleep_for(std::chrono::milliseconds(600));
+      tick(10000, "there pid 2");  // however long its own is silent
+      CHECK(follower.now() == 1000);
+    }
+    SUBCASE("a follower: the first source heard, until it falls silent") {
+      SimClockFollower follower(bus, "SIM_CLOCK");
+      CHECK(follower.now() < 0);
+      tick(1000, "a pid 1");
+      tick(9000, "b pid 2");
+      tick(2000, "a pid 1");
+      CHECK(follower.now() == 2000);
+      CHECK(follower.otherSource() == "b pid 2");
+      std::this_thread::sleep_for(std::chrono::milliseconds(600));
+      tick(3000, "c pid 3");  // a respawned simulator: the old one has been silent
+      CHECK(follower.now() == 3000);
+      tick(4000, "a pid 1");
+      CHECK(follower.now() == 3000);
+    }
   }
 
   TEST_CASE("a container refuses a non-positive rate") {

@@ -6,6 +6,7 @@
 
 #include <chrono>
 #include <fstream>
+#include <optional>
 #include <lcm/lcm-cpp.hpp>
 #include <sstream>
 #include <thread>
@@ -62,22 +63,44 @@ struct Watcher {
 };
 
 
-// `starfish launch` of the simulated vehicle on `url` in a child process, its stderr to `errors`.
-pid_t startLaunch(const std::string& url, const std::string& errors, const std::vector<std::string>& extra) {
-  const pid_t launch = fork();
-  if (launch == 0) {
-    const std::string config = test::sourcePath("vehicle/config/starfish-sim.xml");
+// `starfish ARGS...` in a child process, its stderr to `errors`.
+pid_t startStarfish(const std::vector<std::string>& arguments, const std::string& errors) {
+  std::fflush(nullptr);  // or the child's freopen writes out this process's buffered output again
+  const pid_t child = fork();
+  if (child == 0) {
     freopen(errors.c_str(), "w", stderr);
     freopen("/dev/null", "w", stdout);
-    std::vector<std::string> args{"starfish", "launch", "--config", config, "--warp", "4", "--lcm-url", url, "--duration", "120"};
-    args.insert(args.end(), extra.begin(), extra.end());
+    std::vector<std::string> args{"starfish"};
+    args.insert(args.end(), arguments.begin(), arguments.end());
     std::vector<char*> argv;
     for (auto& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
     execv(test::starfishBinary().c_str(), argv.data());
     _exit(127);
   }
-  return launch;
+  return child;
+}
+
+// `starfish launch` of the simulated vehicle on `url` in a child process, its stderr to `errors`.
+pid_t startLaunch(const std::string& url, const std::string& errors, const std::vector<std::string>& extra) {
+  std::vector<std::string> args{"launch", "--config", test::sourcePath("vehicle/config/starfish-sim.xml"), "--warp", "4",
+                                "--lcm-url", url, "--duration", "120"};
+  args.insert(args.end(), extra.begin(), extra.end());
+  return startStarfish(args, errors);
+}
+
+// The exit status of `pid`, waited for at most `seconds`; nullopt (and the process killed) when it
+// had not ended by then.
+std::optional<int> exitWithin(pid_t pid, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  int status = 0;
+  while (std::chrono::steady_clock::now() < end) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return std::nullopt;
 }
 
 // The pid launch last reported for `container` ("... started, pid N" or "..., pid N"), once it has.
@@ -129,8 +152,8 @@ TEST_SUITE("test_launch") {
     INFO(log);
     CHECK(log.find("starfish launch: container pilot (pid " + std::to_string(first) +
                    ") killed by signal 9: respawned (1 of 1 in 60 s), pid " + std::to_string(second)) != std::string::npos);
-    CHECK(log.find("starfish launch: container pilot killed by signal 9, its respawn budget (1 in 60 s) spent: stopping every container") !=
-          std::string::npos);
+    CHECK(log.find("starfish launch: container pilot (pid " + std::to_string(second) +
+                   ") killed by signal 9, its respawn budget (1 in 60 s) spent: stopping every container") != std::string::npos);
   }
 
   TEST_CASE("a container stopped by SIGTERM from outside is respawned too; launch killed with SIGKILL takes its containers with it") {
@@ -149,13 +172,102 @@ TEST_SUITE("test_launch") {
     kill(launch, SIGKILL);
     int status = 0;
     waitpid(launch, &status, 0);
-    CHECK(gone(pilot, 5));
-    if (respawned > 0) CHECK(gone(respawned, 5));
+    // PR_SET_PDEATHSIG: the kernel sends each container SIGTERM, on which it stops within a tick.
+    CHECK(gone(pilot, 2));
+    if (respawned > 0) CHECK(gone(respawned, 2));
     INFO(test::fileText(errors));
     CHECK(test::fileText(errors).find("starfish launch: container health (pid " + std::to_string(health) +
                                       ") exited with status 143: respawned (1 of 3 in 60 s)") != std::string::npos);
   }
 
+
+  TEST_CASE("a container that ends when launch did not ask, over its budget, is reported with its pid and stops launch (exit 1)") {
+    const test::TempDir dir("launch-unasked");
+    const std::string errors = dir.file("launch.err");
+    const pid_t launch = startLaunch("udpm://239.255.76.67:7860?ttl=0", errors, {"--respawn-limit", "0"});
+    REQUIRE(launch > 0);
+    const pid_t health = reportedPid(errors, "health", 0, 20);
+    REQUIRE(health > 0);
+    std::this_thread::sleep_for(std::chrono::seconds(3));  // running, its own stop handler installed
+    kill(health, SIGTERM);  // from outside: it stops cleanly (exit 143), but nobody asked launch
+    CHECK(exitWithin(launch, 30) == 1);
+    const std::string log = test::fileText(errors);
+    INFO(log);
+    CHECK(log.find("starfish launch: container health (pid " + std::to_string(health) +
+                   ") exited with status 143, its respawn budget (0 in 60 s) spent: stopping every container\n") != std::string::npos);
+  }
+
+  TEST_CASE("vehicle and launch say what they started and every component's state change without -v") {
+    const test::TempDir dir("started");
+    const std::string vehicle_errors = dir.file("vehicle.err"), launch_errors = dir.file("launch.err");
+    const std::string config = test::sourcePath("vehicle/config/starfish-sim.xml");
+    const pid_t vehicle = startStarfish({"vehicle", "--config", config, "--warp", "4", "--duration", "8", "--lcm-url",
+                                         "udpm://239.255.76.67:7863?ttl=0"}, vehicle_errors);
+    REQUIRE(vehicle > 0);
+    CHECK(exitWithin(vehicle, 60) == 0);
+    const std::string from_vehicle = test::fileText(vehicle_errors);
+    INFO(from_vehicle);
+    CHECK(from_vehicle.find("info starfish vehicle: container sim (Simulator) at 50 Hz, driving the clock\n") != std::string::npos);
+    CHECK(from_vehicle.find("info starfish vehicle: container pilot (Navigator, Path_Executor) at 10 Hz\n") != std::string::npos);
+    CHECK(from_vehicle.find("info starfish vehicle: 9 containers as pid " + std::to_string(vehicle) +
+                            " on udpm://239.255.76.67:7863?ttl=0, the simulator's time\n") != std::string::npos);
+    CHECK(from_vehicle.find("Navigator: INIT -> STANDBY on INITIALISED") != std::string::npos);
+
+    const pid_t launch = startStarfish({"launch", "--config", config, "--warp", "4", "--duration", "8", "--lcm-url",
+                                        "udpm://239.255.76.67:7864?ttl=0"}, launch_errors);
+    REQUIRE(launch > 0);
+    const pid_t pilot = reportedPid(launch_errors, "pilot", 0, 20);
+    CHECK(exitWithin(launch, 60) == 0);
+    const std::string from_launch = test::fileText(launch_errors);
+    INFO(from_launch);
+    CHECK(from_launch.find("starfish launch: container pilot started, pid " + std::to_string(pilot) +
+                           ": pilot (Navigator, Path_Executor) at 10 Hz\n") != std::string::npos);
+    CHECK(from_launch.find("starfish launch: 9 containers on udpm://239.255.76.67:7864?ttl=0 (launch pid " + std::to_string(launch) +
+                           ")\n") != std::string::npos);
+    CHECK(from_launch.find("Navigator: INIT -> STANDBY on INITIALISED") != std::string::npos);
+    CHECK(from_launch.find("starfish launch: container pilot (pid " + std::to_string(pilot) + ") ran its --duration\n") !=
+          std::string::npos);
+  }
+
+  TEST_CASE("two clock drivers on one network: each hears the other's named SIM_CLOCK and stops (exit 1)") {
+    const test::TempDir dir("two-clocks");
+    const std::string url = "udpm://239.255.76.67:7861?ttl=0";
+    const std::vector<std::string> args{"vehicle", "--config", test::sourcePath("vehicle/config/starfish-sim.xml"), "--warp", "4",
+                                        "--duration", "120", "--lcm-url", url};
+    const pid_t first = startStarfish(args, dir.file("first.err"));
+    const pid_t second = startStarfish(args, dir.file("second.err"));
+    REQUIRE(first > 0);
+    REQUIRE(second > 0);
+    const auto first_exit = exitWithin(first, 60), second_exit = exitWithin(second, 60);
+    char host[256] = {};
+    gethostname(host, sizeof host - 1);
+    for (const auto& [file, other] : {std::pair{dir.file("first.err"), second}, std::pair{dir.file("second.err"), first}}) {
+      INFO(test::fileText(file));
+      CHECK(test::fileText(file).find("starfish vehicle: SIM_CLOCK on " + url + " also comes from '" + host + " pid " +
+                                      std::to_string(other) + "', another clock source: two vehicles on one network share every "
+                                      "channel (give each its own --lcm-url or channel_prefix); stopped\n") != std::string::npos);
+    }
+    CHECK(first_exit == 1);
+    CHECK(second_exit == 1);
+  }
+
+  TEST_CASE("vehicle --clock sim with no clock source says it waits, and ends at --duration in wall time (exit 1)") {
+    const test::TempDir dir("no-clock");
+    const std::string errors = dir.file("vehicle.err");
+    const std::string url = "udpm://239.255.76.67:7862?ttl=0";
+    const auto started = std::chrono::steady_clock::now();
+    const pid_t vehicle = startStarfish({"vehicle", "--config", test::sourcePath("vehicle/config/starfish.xml"), "--clock", "sim",
+                                         "--duration", "4", "--lcm-url", url}, errors);
+    REQUIRE(vehicle > 0);
+    CHECK(exitWithin(vehicle, 30) == 1);
+    CHECK(std::chrono::steady_clock::now() - started >= std::chrono::seconds(4));
+    const std::string log = test::fileText(errors);
+    INFO(log);
+    CHECK(log.find("warning starfish vehicle: waiting for SIM_CLOCK on " + url +
+                   ": no simulator is driving the clock (--duration counts in wall time until it comes)\n") != std::string::npos);
+    CHECK(log.find("starfish vehicle: no SIM_CLOCK came on " + url + " in the 4 s of --duration (wall time): nothing ran\n") !=
+          std::string::npos);
+  }
 
   TEST_CASE("RESTART of a component under starfish launch restarts its container's process") {
     const test::TempDir dir("launch");

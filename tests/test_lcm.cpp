@@ -1,9 +1,11 @@
 #include <doctest/doctest.h>
 #include <signal.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <chrono>
+#include <filesystem>
 #include <fstream>
 #include <starfish/depth_t.hpp>
 #include <starfish/imu_t.hpp>
@@ -13,6 +15,7 @@
 #include "common/inbox.hpp"
 #include "common/lcm_bus.hpp"
 #include "common/log_recorder.hpp"
+#include "common/log_set.hpp"
 #include "common/message_set.hpp"
 #include "test_support.hpp"
 
@@ -200,10 +203,79 @@ TEST_SUITE("test_lcm") {
     bad << "<vehicle><container name=\"good\" rate_hz=\"2\"><component type=\"Health_Monitor\"/></container>"
            "<container name=\"broken\" rate_hz=\"2\"><component type=\"NoSuchThing\"/></container></vehicle>";
     bad.close();
-    auto died = test::runCommand(test::starfishBinary() + " launch --config " + bad_config +
-                                 " --lcm-url 'udpm://239.255.76.67:7710?ttl=0' --duration 20");
-    CHECK(died.exit_code == 1);
-    CHECK(died.output.find("container broken exited with status 2") != std::string::npos);
+    // Found before any container starts: the configuration's error, not a container to respawn.
+    auto refused = test::runCommand(test::starfishBinary() + " launch --config " + bad_config +
+                                    " --lcm-url 'udpm://239.255.76.67:7710?ttl=0' --duration 20");
+    CHECK(refused.exit_code == 2);
+    CHECK(refused.output.rfind(bad_config + ":1: unknown component type 'NoSuchThing' (known: ", 0) == 0);
+  }
+
+  TEST_CASE("vehicle and launch refuse an LCM URL that LCM cannot open: one line naming where it came from, exit 2") {
+    const test::TempDir dir("bad-url");
+    const std::string config = dir.file("bad-url.xml");
+    std::ofstream(config) << "<vehicle lcm_url=\"nosuch://x\"><container name=\"a\" rate_hz=\"2\">"
+                             "<component type=\"Health_Monitor\"/></container></vehicle>\n";
+    for (const std::string command : {"vehicle", "launch"}) {
+      CAPTURE(command);
+      auto r = test::runCommand(test::starfishBinary() + " " + command + " --config " +
+                                test::sourcePath("vehicle/config/starfish.xml") + " --lcm-url nosuch://x --duration 5");
+      CHECK(r.exit_code == 2);
+      CHECK(r.output == "starfish " + command + ": cannot open LCM at 'nosuch://x': LCM provider \"nosuch\" not found (--lcm-url)\n");
+      r = test::runCommand(test::starfishBinary() + " " + command + " --config " + config + " --duration 5");
+      CHECK(r.exit_code == 2);
+      CHECK(r.output == "starfish " + command + ": cannot open LCM at 'nosuch://x': LCM provider \"nosuch\" not found (the lcm_url of " +
+                            config + ")\n");
+    }
+    const auto modem = test::runCommand(test::starfishBinary() + " modem --config " + test::sourcePath("vehicle/config/starfish-sim.xml") +
+                                        " --operator-config " + test::sourcePath("operator/config/mothership.xml") +
+                                        " --vehicle-url nosuch://x --duration 1");
+    CHECK(modem.exit_code == 2);
+    CHECK(modem.output == "starfish modem: cannot open LCM at 'nosuch://x': LCM provider \"nosuch\" not found (--vehicle-url)\n");
+  }
+
+  TEST_CASE("a log the disk refuses part of keeps its whole events, readable, and says why") {
+    const test::TempDir dir("log-full");
+    const std::string path = dir.file("full.lcm");
+    constexpr rlim_t kLimit = 300'000;  // bytes: a file-size limit stands in for a full disk
+    const pid_t child = fork();
+    if (child == 0) {
+      signal(SIGXFSZ, SIG_IGN);  // the write fails with EFBIG instead
+      const rlimit limit{kLimit, kLimit};
+      setrlimit(RLIMIT_FSIZE, &limit);
+      LogRecorder recorder(path);
+      for (int i = 0; i < 50'000; ++i) recorder.record("DEPTH", *AnyMessage::of(depthOf(i)));  // past one write-out
+      const bool flushed = recorder.flush();
+      _exit(!flushed && recorder.writeError() == path + ": File too large" ? 0 : 1);
+    }
+    int status = 0;
+    waitpid(child, &status, 0);
+    CHECK(WIFEXITED(status));
+    CHECK(WEXITSTATUS(status) == 0);
+    std::string error;
+    const auto set = LogSet::open(path, error);
+    REQUIRE_MESSAGE(set, error);
+    std::size_t events = 0;
+    for (RecordedEvent e; set->next(e);) ++events;
+    CHECK(set->error() == "");
+    CHECK(events > 1000);
+    CHECK(std::filesystem::file_size(path) <= kLimit);
+  }
+
+  TEST_CASE("a sim --log run ended by SIGTERM leaves a log that ends on a whole event") {
+    const test::TempDir dir("log-sigterm");
+    const std::string path = dir.file("cut.lcm");
+    const auto r = test::runCommand(test::starfishBinary() + " sim " + test::sourcePath("missions/default.xml") +
+                                    " --mission 1 --chart " + test::sourcePath("missions/charts/terrain-15m.grid") +
+                                    " --warp 100 --log " + path + " >/dev/null 2>&1 & pid=$!; sleep 5; kill -TERM $pid; wait $pid");
+    CHECK(r.exit_code != 0);  // killed mid-run, not at its end
+    REQUIRE(std::filesystem::file_size(path) > (1u << 20));  // past the recorder's first write-out
+    std::string error;
+    const auto set = LogSet::open(path, error);
+    REQUIRE_MESSAGE(set, error);
+    std::size_t events = 0;
+    for (RecordedEvent e; set->next(e);) ++events;
+    CHECK(set->error() == "");
+    CHECK(events > 1000);
   }
 
   TEST_CASE("starfish launch forwards SIGTERM to its children") {

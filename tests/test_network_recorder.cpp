@@ -59,6 +59,34 @@ TEST_SUITE("test_network_recorder") {
     CHECK(check.exit_code == 0);
   }
 
+  TEST_CASE("launch --log stopped by SIGTERM, or its logger stopped by one from outside, leaves a whole, readable log") {
+    const test::TempDir dir("recorder-sigterm");
+    const std::string url = "'udpm://239.255.76.67:7865?ttl=0'";
+    const std::string line = test::starfishBinary() + " launch --config " + test::sourcePath("vehicle/config/starfish-sim.xml") +
+                             " --lcm-url " + url + " --warp 4 --log ";
+    const std::string errors = dir.file("launch.txt");
+    // SIGTERM to launch: the containers stop, then the logger (SIGINT), which closes on a whole record.
+    auto r = test::runCommand("export STARFISH_STATE_DIR=" + dir.file("state") + "; " + line + dir.file("launch") + " 2>" + errors +
+                              " & pid=$!; sleep 6; kill -TERM $pid; wait $pid");
+    INFO(test::fileText(errors));
+    CHECK(r.exit_code == 0);
+    // SIGTERM to the logger alone: launch stops everything (exit 1); what the logger wrote stays whole.
+    r = test::runCommand("export STARFISH_STATE_DIR=" + dir.file("state") + "; " + line + dir.file("logger") + " 2>" + errors +
+                         " & for i in $(seq 100); do pid=$(sed -n 's/.*lcm-logger (pid \\([0-9]*\\)).*/\\1/p' " + errors +
+                         " | head -1); [ -n \"$pid\" ] && break; sleep 0.1; done; sleep 5; kill -TERM $pid; wait $!");
+    CHECK(r.exit_code == 1);
+    for (const std::string stem : {"launch", "logger"}) {
+      CAPTURE(stem);
+      std::string error;
+      const auto set = LogSet::open(dir.file(stem + "-vehicle.lcm"), error);
+      REQUIRE_MESSAGE(set, error);
+      int nav_states = 0;
+      for (RecordedEvent e; set->next(e);) nav_states += e.channel == "NAV_STATE";
+      CHECK(set->error() == "");
+      CHECK(nav_states > 10);
+    }
+  }
+
   TEST_CASE("a stem whose file exists is refused (exit 2); a logger that cannot run, or dies, is an error naming it (exit 1)") {
     const test::TempDir dir("recorder");
     const std::string stem = dir.file("taken");

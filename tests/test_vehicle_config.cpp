@@ -1,5 +1,7 @@
 #include <doctest/doctest.h>
 
+#include <fstream>
+
 #include "common/component_registry.hpp"
 #include "common/vehicle_config.hpp"
 #include "test_support.hpp"
@@ -83,7 +85,7 @@ TEST_SUITE("test_vehicle_config") {
     };
     CHECK(error_of("<vehicle/>") == "v.xml:1: <vehicle>: no <container>");
     CHECK(error_of("<vehicle><container name=\"a\" rate_hz=\"0\"/></vehicle>") ==
-          "v.xml:1: <container>: attribute 'rate_hz' must be in (0, 1000]");
+          "v.xml:1: <container>: attribute 'rate_hz' must be from 0.01 to 1000 Hz");
     CHECK(error_of("<vehicle channel_prefix=\"bad.prefix\"><container name=\"a\" rate_hz=\"1\"/></vehicle>") ==
           "v.xml:1: <vehicle>: attribute 'channel_prefix' must use only A-Z, 0-9 and _");
     CHECK(error_of("<vehicle>\n<container name=\"a\" rate_hz=\"1\"/>\n<container name=\"a\" rate_hz=\"1\"/></vehicle>") ==
@@ -91,6 +93,114 @@ TEST_SUITE("test_vehicle_config") {
     CHECK(error_of("<vehicle><container name=\"a\" rate_hz=\"1\"><component/></container></vehicle>") ==
           "v.xml:1: <component>: missing attribute 'type'");
     CHECK(error_of("<vehicle>") .find("not well-formed") != std::string::npos);
+  }
+
+  TEST_CASE("container and component names, the clock driver, rates and the mission script are checked at their line") {
+    const std::string text = R"(<vehicle mission_script="missions/nosuch.xml">
+  <container name="" rate_hz="1"/>
+  <container name="slow" rate_hz="1e-9"/>
+  <container name="fast" rate_hz="1001"/>
+  <container name="sim" rate_hz="50" drives_clock="true"/>
+  <container name="sim2" rate_hz="50" drives_clock="true"/>
+  <container name="sim" rate_hz="5"/>
+  <container name="pilot" rate_hz="0.01">
+    <component type="Health_Monitor" name=""/>
+  </container>
+</vehicle>)";
+    Diagnostics d;
+    CHECK_FALSE(parseVehicleConfig(text, "v.xml", d));
+    const std::vector<std::string> expected{
+        "v.xml:1: <vehicle>: attribute 'mission_script' names no file: 'missions/nosuch.xml'",
+        "v.xml:2: <container>: attribute 'name' must not be empty",
+        "v.xml:3: <container>: attribute 'rate_hz' must be from 0.01 to 1000 Hz",
+        "v.xml:4: <container>: attribute 'rate_hz' must be from 0.01 to 1000 Hz",
+        "v.xml:6: <container>: 'sim2' drives the clock, but 'sim' already does: one clock source per vehicle",
+        "v.xml:7: <container>: duplicate container name 'sim'",
+        "v.xml:9: <component>: attribute 'name' must not be empty",
+    };
+    CHECK(test::linesOf(d) == expected);
+  }
+
+  TEST_CASE("NaN, infinities and numbers past their type in every numeric attribute are FILE:LINE errors") {
+    struct Attribute {
+      std::string element, name, text;  // the configuration, with V where the value goes
+    };
+    const std::string side_scan = "<container name=\"a\" rate_hz=\"1\"><component type=\"Health_Monitor\" name=\"H\"/></container>"
+                                  "<payload name=\"S\" type=\"side_scan\" scientist=\"H\" ";
+    std::vector<Attribute> attributes{
+        {"vehicle", "modem_address", "<vehicle modem_address=\"V\"><container name=\"a\" rate_hz=\"1\"/></vehicle>"},
+        {"container", "rate_hz", "<vehicle><container name=\"a\" rate_hz=\"V\"/></vehicle>"},
+        {"payload", "range_m", "<vehicle>" + side_scan + "range_m=\"V\"/></vehicle>"},
+        {"payload", "minimum_altitude_m", "<vehicle>" + side_scan + "minimum_altitude_m=\"V\"/></vehicle>"},
+        {"payload", "maximum_altitude_m", "<vehicle>" + side_scan + "maximum_altitude_m=\"V\"/></vehicle>"},
+    };
+    for (const LimitField& f : limitFields())
+      attributes.push_back({"limits", f.name, "<vehicle><limits " + std::string(f.name) + "=\"V\"/><container name=\"a\" rate_hz=\"1\"/></vehicle>"});
+    for (const Attribute& a : attributes) {
+      const bool integer = a.name == "modem_address";
+      for (const std::string value : {"nan", "NaN", "inf", "-inf", "1e309", "99999999999999999999"}) {
+        CAPTURE(a.name);
+        CAPTURE(value);
+        std::string text = a.text;
+        text.replace(text.find("\"V\""), 3, "\"" + value + "\"");
+        Diagnostics d;
+        CHECK_FALSE(parseVehicleConfig(text, "v.xml", d));
+        const auto lines = test::linesOf(d);
+        REQUIRE_FALSE(lines.empty());
+        if (!integer && value == "99999999999999999999") continue;  // a finite number: its range refuses it
+        CHECK(lines[0] == "v.xml:1: <" + a.element + ">: attribute '" + a.name + "' " +
+                              (integer ? "is not an integer: '" : "is not a finite number: '") + value + "'");
+      }
+    }
+  }
+
+  TEST_CASE("component settings: zero periods, NaN, integers past their type and missing mission scripts") {
+    const std::string text = R"(<vehicle>
+  <container name="a" rate_hz="1">
+    <component type="Health_Monitor" publish_period_s="0"/>
+    <component type="Health_Monitor" name="H2" publish_period_s="nan"/>
+    <component type="Health_Monitor" name="H3" device_timeout_s="inf"/>
+    <component type="Task_Planner" mission_script="nosuch.xml" particles="1e9" seed="99999999999999999999"/>
+  </container>
+</vehicle>)";
+    Diagnostics d;
+    auto config = parseVehicleConfig(text, "v.xml", d);
+    REQUIRE(config);
+    buildAll(*config, d);
+    const std::vector<std::string> expected{
+        "v.xml:3: Health_Monitor: publish_period_s=0 is out of range [0.05, 60] s",
+        "v.xml:4: H2: publish_period_s='nan' is not a finite number",
+        "v.xml:5: H3: device_timeout_s='inf' is not a finite number",
+        "v.xml:6: Task_Planner: seed='99999999999999999999' is not an integer",
+        "v.xml:6: Task_Planner: particles='1e9' is not an integer",
+        "v.xml:6: Task_Planner: mission_script='nosuch.xml' names no file",
+    };
+    CHECK(test::linesOf(d) == expected);
+  }
+
+  TEST_CASE("vehicle, launch and sim --config refuse a bad configuration with its FILE:LINE error and exit 2") {
+    const test::TempDir dir("bad-config");
+    const std::string file = dir.file("two-clocks.xml");
+    std::ofstream(file) << "<vehicle>\n<container name=\"sim\" rate_hz=\"50\" drives_clock=\"true\"/>\n"
+                           "<container name=\"sim2\" rate_hz=\"50\" drives_clock=\"true\"/>\n</vehicle>\n";
+    const std::string two_clocks = file + ":3: <container>: 'sim2' drives the clock, but 'sim' already does: one clock source per vehicle\n";
+    const std::string zero = dir.file("zero-period.xml");
+    std::ofstream(zero) << "<vehicle>\n<container name=\"a\" rate_hz=\"1\">\n<component type=\"Health_Monitor\" publish_period_s=\"0\"/>\n"
+                           "</container>\n</vehicle>\n";
+    const std::string zero_period = zero + ":3: Health_Monitor: publish_period_s=0 is out of range [0.05, 60] s\n";
+    const std::string url = " --lcm-url 'udpm://239.255.76.67:7869?ttl=0'";
+    for (const std::string command : {"vehicle", "launch"}) {
+      CAPTURE(command);
+      auto r = test::runCommand(test::starfishBinary() + " " + command + " --config " + file + url + " --duration 5");
+      CHECK(r.exit_code == 2);
+      CHECK(r.output == two_clocks);
+      r = test::runCommand(test::starfishBinary() + " " + command + " --config " + zero + url + " --duration 5");
+      CHECK(r.exit_code == 2);
+      CHECK(r.output == zero_period);
+    }
+    const auto sim = test::runCommand(test::starfishBinary() + " sim " + test::sourcePath("missions/default.xml") + " --config " + file);
+    CHECK(sim.exit_code == 2);
+    CHECK(sim.output.find(two_clocks) != std::string::npos);
   }
 
   TEST_CASE("payload sections: the shipped vehicle carries the DVL's payload and the side scan") {

@@ -80,12 +80,16 @@ int runModem(const ModemOptions& o) {
     }
     spdlog::info("modem: {}", recorder->description());
   }
-  std::unique_ptr<LcmBus> vehicle_bus, mothership_bus;
-  try {
-    vehicle_bus = std::make_unique<LcmBus>(vehicle_url);
-    mothership_bus = std::make_unique<LcmBus>(mothership_url);
-  } catch (const std::exception& e) {
-    std::cerr << "starfish modem: " << e.what() << " (--vehicle-url, --mothership-url)\n";
+  std::string error;
+  std::unique_ptr<LcmBus> vehicle_bus = openLcmBus(vehicle_url, {}, error);
+  if (!vehicle_bus) {
+    std::cerr << "starfish modem: " << error << " (" << (o.vehicle_url.empty() ? "the lcm_url of " + o.config : "--vehicle-url") << ")\n";
+    return kExitBadInput;
+  }
+  std::unique_ptr<LcmBus> mothership_bus = openLcmBus(mothership_url, {}, error);
+  if (!mothership_bus) {
+    std::cerr << "starfish modem: " << error << " ("
+              << (o.mothership_url.empty() ? "the lcm_url of " + o.operator_config : "--mothership-url") << ")\n";
     return kExitBadInput;
   }
   LcmBus& vehicle = *vehicle_bus;

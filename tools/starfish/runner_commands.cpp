@@ -25,6 +25,9 @@
 namespace starfish::cli {
 namespace {
 
+// A follower that has heard no SIM_CLOCK for this long (wall seconds) says what it waits for.
+constexpr double kClockWaitNotice_s = 2;
+
 struct RunnerOptions {
   std::string config;
   std::string container;   // `container` only
@@ -46,8 +49,45 @@ std::optional<VehicleConfig> loadConfigOrReport(const RunnerOptions& options) {
   return config;
 }
 
+// The configured containers (or just `only`) built on `bus`; nullopt, with the components' own
+// FILE:LINE findings printed, when any is wrong.
+std::optional<std::vector<std::unique_ptr<Container>>> buildOrReport(const VehicleConfig& config, MessageBus& bus,
+                                                                     const std::string& only) {
+  ComponentRegistry registry;
+  registerVehicleComponents(registry);
+  sim::registerSimComponents(registry);
+  Diagnostics diagnostics;
+  auto containers = registry.build(config, bus, diagnostics, only);
+  for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
+  if (diagnostics.hasErrors()) return std::nullopt;
+  return containers;
+}
+
+// The bus on the run's URL; nullptr, with one line naming where the URL came from, when LCM
+// refuses it.
+std::unique_ptr<LcmBus> openBusOrReport(const std::string& command, const RunnerOptions& options, const VehicleConfig& config,
+                                        const LcmBusOptions& bus_options = {}) {
+  std::string error;
+  auto bus = openLcmBus(config.lcm_url, bus_options, error);
+  if (!bus)
+    std::cerr << "starfish " << command << ": " << error << " ("
+              << (options.lcm_url.empty() ? "the lcm_url of " + options.config : std::string("--lcm-url")) << ")\n";
+  return bus;
+}
+
+// "pilot (Captain, Navigator) at 10 Hz": what a container runs, for the start-up lines.
+std::string describeContainer(const ContainerConfig& container) {
+  std::string components;
+  for (const ComponentConfig& c : container.components) components += (components.empty() ? "" : ", ") + c.name;
+  return container.name + " (" + components + ") at " + formatNumber(container.rate_hz) + " Hz" +
+         (container.drives_clock ? ", driving the clock" : "");
+}
+
 // Runs the configured containers (or just one) as threads of this process on one LcmBus.
 int runContainers(const RunnerOptions& options, const std::string& only) {
+  const std::string command = only.empty() ? "vehicle" : "container";
+  // What a vehicle does is what an operator watches: its state changes show without -v.
+  if (spdlog::get_level() > spdlog::level::info) spdlog::set_level(spdlog::level::info);
   auto config = loadConfigOrReport(options);
   if (!config) return kExitBadInput;
   // STARFISH_LCM_LANES=1 puts sensor, sonar and clock traffic on lanes of their own
@@ -57,14 +97,12 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   LcmBusOptions bus_options;
   if (const char* lanes = std::getenv("STARFISH_LCM_LANES"); lanes && std::string(lanes) == "1")
     bus_options.lane_of = stackLanes(config->channel_prefix);
-  LcmBus bus(config->lcm_url, bus_options);
-  ComponentRegistry registry;
-  registerVehicleComponents(registry);
-  sim::registerSimComponents(registry);
-  Diagnostics diagnostics;
-  auto containers = registry.build(*config, bus, diagnostics, only);
-  for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
-  if (diagnostics.hasErrors()) return kExitBadInput;
+  const std::unique_ptr<LcmBus> opened = openBusOrReport(command, options, *config, bus_options);
+  if (!opened) return kExitBadInput;
+  LcmBus& bus = *opened;
+  auto built = buildOrReport(*config, bus, only);
+  if (!built) return kExitBadInput;
+  auto& containers = *built;
   // One container per process (under launch): RESTART means a new process.
   if (!only.empty())
     for (auto& c : containers) c->setRestartBy(Container::RestartBy::NewProcess);
@@ -72,29 +110,56 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   // Containers that drive the clock tick on wall time; the rest follow their SIM_CLOCK.
   const bool follow_sim = options.clock == "sim" || (options.clock == "auto" && config->hasClockDriver());
   WallClock wall(options.warp);
-  // Only a process with a follower subscribes to SIM_CLOCK: the simulator's own process would
-  // otherwise queue every tick it publishes in an inbox nobody drains.
-  const bool any_follower = std::any_of(containers.begin(), containers.end(), [&](const auto& c) {
-    return !config->findContainer(c->name())->drives_clock;
-  });
+  const auto drives = [&](const auto& c) { return config->findContainer(c->name())->drives_clock; };
+  const bool drives_here = std::any_of(containers.begin(), containers.end(), drives);
+  const bool any_follower = !std::all_of(containers.begin(), containers.end(), drives);
+  // A process that drives the clock follows its own ticks only, and hears any other clock on the
+  // network; one that follows takes the first source it hears.
+  const std::string clock_channel = Channels(config->channel_prefix)(channel::kSimClock);
   std::unique_ptr<SimClockFollower> sim_clock;
-  if (follow_sim && any_follower) sim_clock = std::make_unique<SimClockFollower>(bus, Channels(config->channel_prefix)(channel::kSimClock));
+  if ((follow_sim && any_follower) || drives_here)
+    sim_clock = std::make_unique<SimClockFollower>(bus, clock_channel, drives_here ? processClockSource() : "");
+  const bool followers_on_sim = sim_clock && follow_sim && any_follower;
   installStopSignalHandlers();
   bus.start();
   std::vector<ClockedMember> members;
-  for (auto& c : containers) {
-    const ContainerConfig* cc = config->findContainer(c->name());
-    members.push_back({c.get(), sim_clock && !cc->drives_clock ? static_cast<Clock*>(sim_clock.get()) : &wall});
-  }
-  Clock& run_clock = sim_clock ? static_cast<Clock&>(*sim_clock) : wall;
+  for (auto& c : containers)
+    members.push_back({c.get(), followers_on_sim && !drives(c) ? static_cast<Clock*>(sim_clock.get()) : &wall});
+  for (const ContainerConfig& c : config->containers)
+    if (only.empty() || c.name == only) spdlog::info("starfish {}: container {}", command, describeContainer(c));
+  spdlog::info("starfish {}: {} as pid {} on {}, {} time", command,
+               only.empty() ? std::to_string(containers.size()) + " containers" : "one container", getpid(), config->lcm_url,
+               followers_on_sim ? "the simulator's" : "wall");
+  // Followers only, on a clock that has not come: the wait is said, and --duration counts in
+  // wall time until it comes, so a missing simulator does not hold the run for ever.
+  const bool waits_for_clock = followers_on_sim && !drives_here;
+  Clock& run_clock = followers_on_sim ? static_cast<Clock&>(*sim_clock) : wall;
   std::atomic<bool>& stop = stopRequested();
-  bool restart = false, ran_its_duration = false;
+  bool restart = false, ran_its_duration = false, no_clock = false;
+  std::string other_clock;
   {
     auto threads = startThreaded(members, stop);
     const TimeUs end = options.duration_s > 0 ? fromSeconds(options.duration_s) : 0;
+    const auto started = std::chrono::steady_clock::now();
+    bool told_waiting = false;
     while (!stop.load()) {
       std::this_thread::sleep_for(std::chrono::milliseconds(20));
-      if (end > 0 && run_clock.now() >= end) ran_its_duration = true, stop.store(true);
+      const TimeUs now = run_clock.now();
+      const double wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count();
+      if (waits_for_clock && now < 0) {
+        if (!told_waiting && wall_s >= kClockWaitNotice_s) {
+          told_waiting = true;
+          spdlog::warn("starfish {}: waiting for {} on {}: no simulator is driving the clock{}", command, clock_channel,
+                       config->lcm_url, end > 0 ? " (--duration counts in wall time until it comes)" : "");
+        }
+        if (end > 0 && wall_s >= options.duration_s) no_clock = true, stop.store(true);
+      } else if (end > 0 && now >= end) {
+        ran_its_duration = true, stop.store(true);
+      }
+      if (drives_here && other_clock.empty()) {
+        other_clock = sim_clock->otherSource();
+        if (!other_clock.empty()) stop.store(true);
+      }
       for (const auto& c : containers) restart |= c->processRestartRequested();
       if (restart) stop.store(true);
     }
@@ -104,6 +169,17 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   // STARFISH_BUS_STATS to see it without --verbose.
   spdlog::log(std::getenv("STARFISH_BUS_STATS") ? spdlog::level::warn : spdlog::level::info, "{}: bus {}",
               only.empty() ? config->name : only, bus.stats().str());
+  if (!other_clock.empty()) {
+    std::cerr << "starfish " << command << ": " << clock_channel << " on " << config->lcm_url << " also comes from '" << other_clock
+              << "', another clock source: two vehicles on one network share every channel (give each its own --lcm-url or "
+                 "channel_prefix); stopped\n";
+    return 1;
+  }
+  if (no_clock) {
+    std::cerr << "starfish " << command << ": no " << clock_channel << " came on " << config->lcm_url << " in the "
+              << formatNumber(options.duration_s) << " s of --duration (wall time): nothing ran\n";
+    return 1;
+  }
   if (restart) {
     spdlog::warn("{}: a component was ordered to RESTART: exiting for a new process", only);
     return kExitRestart;
@@ -128,6 +204,13 @@ std::vector<std::string> childArguments(const RunnerOptions& options, const std:
 int runLaunch(const RunnerOptions& options) {
   auto config = loadConfigOrReport(options);
   if (!config) return kExitBadInput;
+  // What the children would find wrong, found once here: a bad component setting or URL is the
+  // configuration's error (exit 2), not a container to respawn.
+  {
+    InMemoryBus scratch;
+    if (!buildOrReport(*config, scratch, "")) return kExitBadInput;
+    if (!openBusOrReport("launch", options, *config)) return kExitBadInput;
+  }
   installStopSignalHandlers();
   // The recorder first, so that the log holds the whole run.
   std::unique_ptr<NetworkRecorder> recorder;
@@ -160,8 +243,10 @@ int runLaunch(const RunnerOptions& options) {
       break;
     }
   }
-  for (const auto& [pid, name] : children) std::cerr << "starfish launch: container " << name << " started, pid " << pid << "\n";
-  std::cerr << "starfish launch: " << children.size() << " containers on " << config->lcm_url << "\n";
+  for (const auto& [pid, name] : children)
+    std::cerr << "starfish launch: container " << name << " started, pid " << pid << ": "
+              << describeContainer(*config->findContainer(name)) << "\n";
+  std::cerr << "starfish launch: " << children.size() << " containers on " << config->lcm_url << " (launch pid " << getpid() << ")\n";
   bool forwarded = false, logger_died = false;
   int exit_code = 0;
   while (!children.empty()) {
@@ -188,16 +273,20 @@ int runLaunch(const RunnerOptions& options) {
     children.erase(pid);
     if (stopRequested().load()) continue;  // stopping: every exit is expected
     const bool restart = WIFEXITED(status) && WEXITSTATUS(status) == kExitRestart;
-    // Exit 0: the container ran its --duration, the end of the run; anything else launch did not ask for.
-    if (WIFEXITED(status) && WEXITSTATUS(status) == 0) continue;
+    // Exit 0 is a container that ran the --duration it was given, the end of the run; without
+    // one, or any other end, is an exit launch did not ask for.
+    if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && options.duration_s > 0) {
+      std::cerr << "starfish launch: container " << name << " (pid " << pid << ") ran its --duration\n";
+      continue;
+    }
     std::string why = "restarts (RESTART of one of its components)";
     if (!restart) {
       auto& times = respawns[name];
       const auto now = std::chrono::steady_clock::now();
       std::erase_if(times, [&](auto t) { return std::chrono::duration<double>(now - t).count() > options.respawn_window_s; });
       if (static_cast<int>(times.size()) >= options.respawn_limit) {
-        std::cerr << "starfish launch: container " << name << " " << howEnded(status) << ", its respawn budget ("
-                  << options.respawn_limit << " in " << options.respawn_window_s << " s) spent: stopping every container\n";
+        std::cerr << "starfish launch: container " << name << " (pid " << pid << ") " << howEnded(status) << ", its respawn budget ("
+                  << options.respawn_limit << " in " << formatNumber(options.respawn_window_s) << " s) spent: stopping every container\n";
         exit_code = 1;
         stopRequested().store(true);
         continue;

@@ -176,7 +176,7 @@ std::unique_ptr<C2Component> makeTaskPlannerComponent(const std::string& name, C
       settings.integer({"seed", "", 1, 0, std::numeric_limits<std::int64_t>::max(), "particle planner random seed"}));
   particle.particles = static_cast<int>(
       settings.integer({"particles", "", particle.particles, 4, 4096, "particle planner: particles per step"}));
-  std::string script = settings.path({"mission_script", "", "mission script; default: the vehicle's mission_script"});
+  std::string script = settings.existingFile({"mission_script", "", "mission script; default: the vehicle's mission_script"});
   if (script.empty()) script = config.mission_script;
   return std::make_unique<TaskPlannerComponent>(
       name, context, script,
