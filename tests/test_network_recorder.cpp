@@ -87,6 +87,28 @@ TEST_SUITE("test_network_recorder") {
     }
   }
 
+  TEST_CASE("a log write the logger cannot finish (a file-size limit for a full disk) fails launch, and the log is cut back to whole events") {
+    const test::TempDir dir("recorder-full");
+    const std::string stem = dir.file("full"), file = stem + "-vehicle.lcm";
+    // 200 blocks: lcm-logger dies of SIGXFSZ mid-event, as it would stop being able to write.
+    const auto r = test::runCommand("export STARFISH_STATE_DIR=" + dir.file("state") + "; ulimit -f 200; " +
+                                    test::starfishBinary() + " launch --config " + test::sourcePath("vehicle/config/starfish-sim.xml") +
+                                    " --lcm-url 'udpm://239.255.76.67:7868?ttl=0' --warp 10 --duration 60 --log " + stem);
+    INFO(r.output);
+    CHECK(r.exit_code == 1);
+    CHECK(std::regex_search(r.output, std::regex("starfish launch: lcm-logger \\(pid [0-9]+\\) recording udpm://239.255.76.67:7868\\?ttl=0 to " +
+                                                 file + " killed by signal 25: stopping every container\n")));
+    CHECK(std::regex_search(r.output, std::regex("starfish launch: " + file +
+                                                 " ended on a cut event: cut back to its last whole one \\([0-9]+ of [0-9]+ bytes kept\\)\n")));
+    std::string error;
+    const auto set = LogSet::open(file, error);
+    REQUIRE_MESSAGE(set, error);
+    int events = 0;
+    for (RecordedEvent e; set->next(e);) ++events;
+    CHECK(set->error() == "");
+    CHECK(events > 100);
+  }
+
   TEST_CASE("a stem whose file exists is refused (exit 2); a logger that cannot run, or dies, is an error naming it (exit 1)") {
     const test::TempDir dir("recorder");
     const std::string stem = dir.file("taken");

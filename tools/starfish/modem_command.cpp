@@ -115,6 +115,7 @@ int runModem(const ModemOptions& o) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (const auto end = recorder ? recorder->died() : std::nullopt) {
       std::cerr << "starfish modem: " << recorder->description() << " " << *end << ": stopping\n";
+      if (const std::string cut = recorder->keepWholeEvents(); !cut.empty()) std::cerr << "starfish modem: " << cut << "\n";
       exit_code = 1;
       recorder.reset();
       break;
@@ -137,10 +138,11 @@ int runModem(const ModemOptions& o) {
   std::cout << "modem: to the mothership " << up.received << "/" << up.sent << " frames (" << up.lost << " lost), to the vehicle "
             << down.received << "/" << down.sent << " (" << down.lost << " lost)\n";
   if (recorder) {
-    if (const std::string problem = recorder->stop(); !problem.empty()) {
-      std::cerr << "starfish modem: " << problem << "\n";
-      return 1;
-    }
+    const std::string problem = recorder->stop();
+    if (!problem.empty()) std::cerr << "starfish modem: " << problem << "\n";
+    const std::string cut = recorder->keepWholeEvents();
+    if (!cut.empty()) std::cerr << "starfish modem: " << cut << "\n";
+    if (!problem.empty() || !cut.empty()) return 1;
     std::cout << "modem: recorded " << recorder->file() << "\n";
   }
   return exit_code;

@@ -1,6 +1,9 @@
 #include "network_recorder.hpp"
 
 #include <sys/wait.h>
+#include <unistd.h>
+
+#include <lcm/lcm-cpp.hpp>
 
 #include <chrono>
 #include <csignal>
@@ -83,6 +86,22 @@ std::string NetworkRecorder::stop() {
   }
   if (WIFEXITED(*status_) && WEXITSTATUS(*status_) == 0) return "";
   return description() + " " + howEnded(*status_);
+}
+
+std::string NetworkRecorder::keepWholeEvents() {
+  std::error_code error;
+  const auto size = std::filesystem::file_size(file_, error);
+  if (error) return "";  // never written: the logger's own end said why
+  long whole = 0;
+  {
+    lcm::LogFile log(file_, "r");
+    if (!log.good()) return "";
+    while (log.readNextEvent() != nullptr) whole = std::ftell(log.getFilePtr());
+  }
+  if (whole < 0 || static_cast<std::uintmax_t>(whole) >= size) return "";
+  if (truncate(file_.c_str(), whole) != 0) return file_ + " ends on a cut event after byte " + std::to_string(whole);
+  return file_ + " ended on a cut event: cut back to its last whole one (" + std::to_string(whole) + " of " +
+         std::to_string(size) + " bytes kept)";
 }
 
 }  // namespace starfish::cli

@@ -40,6 +40,10 @@ class NetworkRecorder {
   std::optional<std::string> died();
   // SIGINT, then waits for the logger (SIGKILL after 5 s); "" when it ended cleanly, else why not.
   std::string stop();
+  // After stop(): a file that ends on a cut event (the logger killed mid-write, or a full disk,
+  // which lcm-logger only complains about) is cut back to its last whole event, so that it reads.
+  // "" when it was whole, else what was done, for the one error line.
+  std::string keepWholeEvents();
 
  private:
   std::string url_, file_;

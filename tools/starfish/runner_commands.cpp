@@ -305,12 +305,12 @@ int runLaunch(const RunnerOptions& options) {
   }
   // Every container has gone: the log now holds all they sent.
   if (recorder) {
-    if (const std::string problem = recorder->stop(); !problem.empty()) {
-      if (!logger_died) std::cerr << "starfish launch: " << problem << "\n";
-      exit_code = 1;
-    } else {
-      std::cerr << "starfish launch: recorded " << recorder->file() << "\n";
-    }
+    const std::string problem = recorder->stop();
+    if (!problem.empty() && !logger_died) std::cerr << "starfish launch: " << problem << "\n";
+    const std::string cut = recorder->keepWholeEvents();
+    if (!cut.empty()) std::cerr << "starfish launch: " << cut << "\n";
+    if (problem.empty() && cut.empty()) std::cerr << "starfish launch: recorded " << recorder->file() << "\n";
+    else exit_code = 1;
   }
   return exit_code;
 }
