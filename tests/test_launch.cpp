@@ -172,9 +172,10 @@ TEST_SUITE("test_launch") {
     kill(launch, SIGKILL);
     int status = 0;
     waitpid(launch, &status, 0);
-    // PR_SET_PDEATHSIG: the kernel sends each container SIGTERM, on which it stops within a tick.
-    CHECK(gone(pilot, 2));
-    if (respawned > 0) CHECK(gone(respawned, 2));
+    // PR_SET_PDEATHSIG: the kernel sends each container SIGTERM, on which it stops (within a
+    // second when idle; the margin is for a loaded machine).
+    CHECK(gone(pilot, 5));
+    if (respawned > 0) CHECK(gone(respawned, 5));
     INFO(test::fileText(errors));
     CHECK(test::fileText(errors).find("starfish launch: container health (pid " + std::to_string(health) +
                                       ") exited with status 143: respawned (1 of 3 in 60 s)") != std::string::npos);
@@ -229,26 +230,37 @@ TEST_SUITE("test_launch") {
           std::string::npos);
   }
 
-  TEST_CASE("two clock drivers on one network: each hears the other's named SIM_CLOCK and stops (exit 1)") {
+  TEST_CASE("a second clock driver on one network hears the first's named SIM_CLOCK and stops (exit 1)") {
     const test::TempDir dir("two-clocks");
     const std::string url = "udpm://239.255.76.67:7861?ttl=0";
     const std::vector<std::string> args{"vehicle", "--config", test::sourcePath("vehicle/config/starfish-sim.xml"), "--warp", "4",
-                                        "--duration", "120", "--lcm-url", url};
-    const pid_t first = startStarfish(args, dir.file("first.err"));
-    const pid_t second = startStarfish(args, dir.file("second.err"));
+                                        "--duration", "400", "--lcm-url", url};
+    const std::string first_log = dir.file("first.err"), second_log = dir.file("second.err");
+    const pid_t first = startStarfish(args, first_log);
     REQUIRE(first > 0);
+    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+    while (test::fileText(first_log).find("Simulator: INIT -> STANDBY") == std::string::npos && std::chrono::steady_clock::now() < end)
+      std::this_thread::sleep_for(std::chrono::milliseconds(50));
+    const pid_t second = startStarfish(args, second_log);
     REQUIRE(second > 0);
-    const auto first_exit = exitWithin(first, 60), second_exit = exitWithin(second, 60);
+    const auto second_exit = exitWithin(second, 60);
+    kill(first, SIGTERM);  // when it runs on: a vehicle stopped by SIGTERM exits 0
+    const auto first_exit = exitWithin(first, 30);
     char host[256] = {};
     gethostname(host, sizeof host - 1);
-    for (const auto& [file, other] : {std::pair{dir.file("first.err"), second}, std::pair{dir.file("second.err"), first}}) {
-      INFO(test::fileText(file));
-      CHECK(test::fileText(file).find("starfish vehicle: SIM_CLOCK on " + url + " also comes from '" + host + " pid " +
+    const auto heard = [&](const std::string& log, pid_t other) {
+      return test::fileText(log).find("starfish vehicle: SIM_CLOCK on " + url + " also comes from '" + host + " pid " +
                                       std::to_string(other) + "', another clock source: two vehicles on one network share every "
-                                      "channel (give each its own --lcm-url or channel_prefix); stopped\n") != std::string::npos);
-    }
-    CHECK(first_exit == 1);
+                                      "channel (give each its own --lcm-url or channel_prefix); stopped\n") != std::string::npos;
+    };
+    INFO(test::fileText(second_log));
+    CHECK(heard(second_log, first));
     CHECK(second_exit == 1);
+    // The first hears the second too, and stops, when the second ticked before it heard the first;
+    // otherwise it runs on.
+    INFO(test::fileText(first_log));
+    REQUIRE(first_exit.has_value());
+    CHECK((*first_exit == 0 || (*first_exit == 1 && heard(first_log, second))));
   }
 
   TEST_CASE("vehicle --clock sim with no clock source says it waits, and ends at --duration in wall time (exit 1)") {
