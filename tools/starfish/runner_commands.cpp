@@ -156,6 +156,7 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
       } else if (end > 0 && now >= end) {
         ran_its_duration = true, stop.store(true);
       }
+      // Also drains the follower's inbox of the ticks this process publishes itself.
       if (drives_here && other_clock.empty()) {
         other_clock = sim_clock->otherSource();
         if (!other_clock.empty()) stop.store(true);
