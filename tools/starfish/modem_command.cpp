@@ -80,12 +80,16 @@ int runModem(const ModemOptions& o) {
     }
     spdlog::info("modem: {}", recorder->description());
   }
-  std::unique_ptr<LcmBus> vehicle_bus, mothership_bus;
-  try {
-    vehicle_bus = std::make_unique<LcmBus>(vehicle_url);
-    mothership_bus = std::make_unique<LcmBus>(mothership_url);
-  } catch (const std::exception& e) {
-    std::cerr << "starfish modem: " << e.what() << " (--vehicle-url, --mothership-url)\n";
+  std::string error;
+  std::unique_ptr<LcmBus> vehicle_bus = openLcmBus(vehicle_url, {}, error);
+  if (!vehicle_bus) {
+    std::cerr << "starfish modem: " << error << " (" << (o.vehicle_url.empty() ? "the lcm_url of " + o.config : "--vehicle-url") << ")\n";
+    return kExitBadInput;
+  }
+  std::unique_ptr<LcmBus> mothership_bus = openLcmBus(mothership_url, {}, error);
+  if (!mothership_bus) {
+    std::cerr << "starfish modem: " << error << " ("
+              << (o.mothership_url.empty() ? "the lcm_url of " + o.operator_config : "--mothership-url") << ")\n";
     return kExitBadInput;
   }
   LcmBus& vehicle = *vehicle_bus;
@@ -111,6 +115,7 @@ int runModem(const ModemOptions& o) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (const auto end = recorder ? recorder->died() : std::nullopt) {
       std::cerr << "starfish modem: " << recorder->description() << " " << *end << ": stopping\n";
+      if (const std::string cut = recorder->keepWholeEvents(); !cut.empty()) std::cerr << "starfish modem: " << cut << "\n";
       exit_code = 1;
       recorder.reset();
       break;
@@ -133,10 +138,11 @@ int runModem(const ModemOptions& o) {
   std::cout << "modem: to the mothership " << up.received << "/" << up.sent << " frames (" << up.lost << " lost), to the vehicle "
             << down.received << "/" << down.sent << " (" << down.lost << " lost)\n";
   if (recorder) {
-    if (const std::string problem = recorder->stop(); !problem.empty()) {
-      std::cerr << "starfish modem: " << problem << "\n";
-      return 1;
-    }
+    const std::string problem = recorder->stop();
+    if (!problem.empty()) std::cerr << "starfish modem: " << problem << "\n";
+    const std::string cut = recorder->keepWholeEvents();
+    if (!cut.empty()) std::cerr << "starfish modem: " << cut << "\n";
+    if (!problem.empty() || !cut.empty()) return 1;
     std::cout << "modem: recorded " << recorder->file() << "\n";
   }
   return exit_code;
