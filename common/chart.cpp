@@ -37,13 +37,6 @@ class Words {
 };
 
 // A word of the file as messages quote it: cut to 40 characters, so that a huge one stays readable.
-std::string quoted(std::string_view word) {
-  constexpr std::size_t kShown = 40;
-  std::string text = "'";
-  text.append(word.substr(0, kShown)).append(word.size() > kShown ? "...'" : "'");
-  return text;
-}
-
 // The header keys of the format (docs/charts.md) and the values each accepts.
 enum Key { kDatumLat, kDatumLon, kCell, kRows, kCols, kOriginX, kOriginY, kKeyCount };
 struct HeaderKey {
@@ -133,7 +126,7 @@ class ChartReader {
     while (const auto name = words.next()) {
       const auto key = findKey(*name);
       if (!key) {
-        out_.error(file_, line_no, "unknown header key " + quoted(*name) + " (the keys are " + keyList() + ")");
+        out_.error(file_, line_no, "unknown header key " + quotedValue(*name) + " (the keys are " + keyList() + ")");
         return;
       }
       const HeaderKey& spec = kHeaderKeys[*key];
@@ -142,7 +135,7 @@ class ChartReader {
         out_.error(file_, line_no, "header key '" + std::string(spec.name) + "' has no value");
         return;
       }
-      const std::string what = std::string(spec.name) + " " + quoted(*text);
+      const std::string what = std::string(spec.name) + " " + quotedValue(*text);
       if (values_[*key]) {
         out_.error(file_, line_no, "duplicate header key '" + std::string(spec.name) + "' (first on line " +
                                        std::to_string(key_lines_[*key]) + ")");
@@ -176,7 +169,7 @@ class ChartReader {
       return;
     }
     ForbiddenZone zone{std::string(*name), {}};
-    const std::string what = "forbidden zone " + quoted(*name);
+    const std::string what = "forbidden zone " + quotedValue(*name);
     const std::string_view vertices = words.rest();
     std::size_t count = 0;
     for (Words counting(vertices); counting.next();) ++count;
@@ -276,7 +269,7 @@ class ChartReader {
       if (*word != "nan" && *word != "NaN" &&
           !(parseReal(*word, depth) && depth >= Chart::kMinDepthM && depth <= Chart::kMaxDepthM)) {
         out_.error(file_, line_no, "row " + std::to_string(row_) + " column " + std::to_string(col) + ": bad depth " +
-                                       quoted(*word) + " (expected " + formatNumber(Chart::kMinDepthM) + ".." +
+                                       quotedValue(*word) + " (expected " + formatNumber(Chart::kMinDepthM) + ".." +
                                        formatNumber(Chart::kMaxDepthM) + " m or nan)");
         return false;
       }

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <sstream>
 
+#include "common/diagnostics.hpp"
 #include "common/numbers.hpp"
 
 namespace starfish {
@@ -16,7 +17,7 @@ std::optional<std::vector<Point2>> parsePolygon(std::string_view text, std::stri
     double x = 0, y = 0;
     if (comma == std::string::npos || !parseReal(vertex.substr(0, comma), x) ||
         !parseReal(vertex.substr(comma + 1), y) || !std::isfinite(x) || !std::isfinite(y)) {
-      error = "bad vertex '" + vertex + "' (expected X,Y)";
+      error = "bad vertex " + quotedValue(vertex) + " (expected X,Y)";
       return std::nullopt;
     }
     polygon.push_back({x, y});

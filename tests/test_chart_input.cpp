@@ -139,7 +139,7 @@ TEST_SUITE("test_chart_input") {
     CHECK(firstErrorText(header + "1 1\n12001 1\n") == "c.grid:3: row 1 column 0: bad depth '12001' (expected -1000..12000 m or nan)");
     CHECK(firstErrorText(header + "1 1\n1 inf\n") == "c.grid:3: row 1 column 1: bad depth 'inf' (expected -1000..12000 m or nan)");
     CHECK(firstErrorText(header + "1 1\n1 " + std::string(100, '9') + "\n") ==
-          "c.grid:3: row 1 column 1: bad depth '" + std::string(40, '9') + "...' (expected -1000..12000 m or nan)");
+          "c.grid:3: row 1 column 1: bad depth '" + std::string(40, '9') + "...' (100 characters) (expected -1000..12000 m or nan)");
     CHECK(firstErrorText(header + "1 2\n3\n") == "c.grid:3: row 1 has 1 values, expected 2");
     CHECK(firstErrorText(header + "1 2\n3 4\n5 6\n") == "c.grid:4: more than 2 grid rows");
     CHECK(firstErrorText(header + "1 2\n") == "c.grid:2: expected 2 grid rows, found 1");

@@ -1,9 +1,11 @@
 #include <doctest/doctest.h>
+
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <fstream>
@@ -267,15 +269,21 @@ TEST_SUITE("test_lcm") {
     const auto r = test::runCommand(test::starfishBinary() + " sim " + test::sourcePath("missions/default.xml") +
                                     " --mission 1 --chart " + test::sourcePath("missions/charts/terrain-15m.grid") +
                                     " --warp 100 --log " + path + " >/dev/null 2>&1 & pid=$!; sleep 5; kill -TERM $pid; wait $pid");
-    CHECK(r.exit_code != 0);  // killed mid-run, not at its end
+    CHECK(r.exit_code == 1);  // stopped mid-run, not at its end: the mission did not complete
     REQUIRE(std::filesystem::file_size(path) > (1u << 20));  // past the recorder's first write-out
     std::string error;
     const auto set = LogSet::open(path, error);
     REQUIRE_MESSAGE(set, error);
     std::size_t events = 0;
-    for (RecordedEvent e; set->next(e);) ++events;
+    bool said_stopped = false;  // the run ended as at a limit: its last events are in the log
+    const std::string stopped = "stopped by a signal";
+    for (RecordedEvent e; set->next(e);) {
+      ++events;
+      said_stopped |= e.channel == "EVENTS" && std::search(e.data.begin(), e.data.end(), stopped.begin(), stopped.end()) != e.data.end();
+    }
     CHECK(set->error() == "");
     CHECK(events > 1000);
+    CHECK(said_stopped);
   }
 
   TEST_CASE("starfish launch forwards SIGTERM to its children") {

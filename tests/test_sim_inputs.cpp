@@ -7,6 +7,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <sstream>
 #include <nlohmann/json.hpp>
 
@@ -172,5 +174,22 @@ TEST_SUITE("test_sim_inputs") {
     settings.start = {0, 0, -45, 0};
     CHECK(sim::startPoseProblem(settings).starts_with("start 0,0,-45,0 is not in open water: z=-45 at x=0 y=0 is in the seabed"));
     CHECK_THROWS_AS(sim::SimWorld{settings}, std::invalid_argument);
+  }
+
+  TEST_CASE("a command that nothing in the vehicle acts on is refused before the run: EMERGENCY without a Safety_Officer") {
+    test::TempDir dir;
+    std::string config = test::fileText(test::sourcePath("vehicle/config/starfish.xml"));
+    const auto officer = config.find("    <component type=\"Safety_Officer\"");
+    REQUIRE(officer != std::string::npos);
+    config.erase(officer, config.find('\n', officer) + 1 - officer);
+    // Its charts are named relative to the shipped file's folder: here they are named whole.
+    for (auto at = config.find("../../"); at != std::string::npos; at = config.find("../../", at))
+      config.replace(at, 6, test::sourcePath(""));
+    const std::string path = dir.file("no-safety-officer.xml");
+    { std::ofstream(path) << config; }
+    const auto run = test::runCommand("cd " + test::sourcePath("") + " && " + test::starfishBinary() +
+                                      " sim missions/default.xml --config " + path + " --command emergency@30");
+    CHECK(run.exit_code == 2);
+    CHECK(run.output == "--command: command EMERGENCY at 30 s: no Safety_Officer in the vehicle configuration to act on it\n");
   }
 }

@@ -30,7 +30,9 @@ void registerVehicleComponents(ComponentRegistry& registry) {
   registry.add("Health_Monitor",
                "vehicle level (thesis 3.5.5): one health record per device, published and served as GET health",
                makeHealthMonitorComponent);
-  registry.add("Navigator", "vehicle level: DVL dead reckoning reset by GPS fixes at the surface", makeNavigatorComponent);
+  registry.add("Navigator",
+               "vehicle level: dead reckoning on the DVL (bottom track, else water track, else a thrust model) reset by GPS fixes",
+               makeNavigatorComponent);
   registry.add("Obstacle_Detector",
                "vehicle level (thesis 3.5.1): FLS returns nearer than the surface and seabed, located and confirmed "
                "over consecutive scans",

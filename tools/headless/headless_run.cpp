@@ -41,6 +41,10 @@ constexpr CommandName kCommands[] = {
     {"modify_path", Code::ModifyPath},
 };
 
+// The component type that acts on an operator command (docs/captain.md): EMERGENCY is the
+// Safety_Officer's, every other the Captain's; both hear it through the Signalling_Officer.
+const char* handlerOf(Code code) { return code == Code::Emergency ? "Safety_Officer" : "Captain"; }
+
 // The operator at the mothership: hands each command to the operator link at its time; the link
 // numbers it, sends it over the modem and repeats it until the vehicle acknowledges it.
 class OperatorScript final : public Tickable {
@@ -353,6 +357,14 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
       return std::nullopt;
     }
   }
+  // A command that nothing in this vehicle would act on is an input error, not a silent no-op.
+  for (const TimedCommand& c : commands)
+    for (const char* type : {"Signalling_Officer", handlerOf(c.command.code)})
+      if (config->findComponentOfType(type) == nullptr) {
+        errors.error("--command", 0, std::string("command ") + ccl::nameOf(c.command.code) + " at " + formatNumber(toSeconds(c.at)) +
+                                         " s: no " + type + " in the vehicle configuration to act on it");
+        return std::nullopt;
+      }
   scheduler.add(modems);
   scheduler.add(mothership_clock);
   if (mothership_bridge) scheduler.add(*mothership_bridge);
@@ -370,9 +382,10 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
   // operator outside learns it only from a status frame, which the vehicle sends at least every
   // other slot (docs/acoustic.md): then two TDMA cycles more, so the console sees the end.
   const TimeUs settle = 3 * kMicrosPerSecond + (outside_operator ? fromSeconds(2 * slots.period_s) : 0);
-  bool sea_failed = false;
+  bool sea_failed = false, stopped = false;
   scheduler.runUntil(fromSeconds(limit_s), [&] {
     if ((sea_failed = sim::simulatorFailureOf(sea) != nullptr)) return false;  // the sea stopped: the run ends now
+    if ((stopped = options.stop != nullptr && options.stop->load())) return false;  // SIGINT/SIGTERM: end it whole
     const TimeUs now = scheduler.now();
     if (options.warp > 0) {
       const auto due = wall_start + std::chrono::microseconds(static_cast<std::int64_t>(static_cast<double>(now) / options.warp));
@@ -402,9 +415,10 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     if (!ended) finished_at = -1;
     return finished_at < 0 || now - finished_at < settle;
   });
-  hit_limit = finished_at < 0 && !sea_failed;
+  hit_limit = finished_at < 0 && !sea_failed && !stopped;
   // The run's end goes into its messages, so that a report of its log reaches the same summary.
   if (hit_limit) bus.send(channels(channel::kEvents), eventNote("sim", limitEvent(limit_s), scheduler.now()));
+  if (stopped) bus.send(channels(channel::kEvents), eventNote("sim", "stopped by a signal", scheduler.now()));
   modems.publishStats(scheduler.now());
   observer.drain();
   result.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();

@@ -1,4 +1,5 @@
 #pragma once
+#include <atomic>
 #include <optional>
 #include <string>
 #include <vector>
@@ -49,6 +50,8 @@ struct HeadlessOptions {
   std::string log_file;
   double warp = 0;                  // sim seconds per wall second; 0 = as fast as possible
   double max_time_s = 0;            // 0 = the mission's TimeOut plus 15 minutes
+  // Once set (SIGINT/SIGTERM), the run ends at the next step as at a limit, its log whole.
+  const std::atomic<bool>* stop = nullptr;
 };
 
 // Runs one simulated mission; nullopt (with `FILE:LINE` or field errors) on bad input.

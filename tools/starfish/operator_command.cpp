@@ -146,11 +146,11 @@ int runOperator(const OperatorOptions& o) {
     settings.datum_lat_deg = chart->datumLatitude();
     settings.datum_lon_deg = chart->datumLongitude();
   }
-  std::unique_ptr<LcmBus> lcm;
-  try {
-    lcm = std::make_unique<LcmBus>(lcm_url);
-  } catch (const std::exception& e) {
-    std::cerr << "starfish operator: " << e.what() << " (--lcm-url)\n";
+  std::string lcm_error;
+  const std::unique_ptr<LcmBus> lcm = openLcmBus(lcm_url, {}, lcm_error);
+  if (!lcm) {
+    const std::string from = !o.lcm_url.empty() ? "--lcm-url" : o.config.empty() ? "the default URL" : "the lcm_url of " + o.config;
+    std::cerr << "starfish operator: " << lcm_error << " (" << from << ")\n";
     return kExitBadInput;
   }
   LcmBus& bus = *lcm;

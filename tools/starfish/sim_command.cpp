@@ -6,6 +6,7 @@
 
 #include "commands.hpp"
 #include "sim_arguments.hpp"
+#include "signals.hpp"
 #include "summary_json.hpp"
 #include "common/numbers.hpp"
 
@@ -104,7 +105,9 @@ int runSim(const std::vector<std::string>& arguments) {
     reportErrors(linesOf(parse_errors.str()), std::ranges::find(arguments, "--json") != arguments.end());
     return parsed.exit_code;
   }
-  const SimArguments& options = *parsed.arguments;
+  SimArguments options = *parsed.arguments;
+  installStopSignalHandlers();
+  options.run.stop = &stopRequested();
   Diagnostics errors;
   std::optional<HeadlessResult> result = runHeadless(options.run, errors);
   std::vector<std::string> lines;
