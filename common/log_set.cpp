@@ -59,6 +59,8 @@ std::vector<std::string> LogSet::filesOf(const std::string& path, std::string& e
   }
   if (fs::exists(path)) {
     if (fs::is_directory(path)) return missing(path, "a folder, not a log");
+    // A device or a pipe has no end to read to (/dev/zero): a log is a file.
+    if (!fs::is_regular_file(path)) return missing(path, "not a regular file, so not a log");
     return {path};
   }
   if (path.ends_with(".lcm")) return missing(path, "no such file");

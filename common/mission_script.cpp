@@ -290,7 +290,13 @@ std::optional<Mission> readMission(const XMLElement& element, const std::string&
   auto defaults = readParameters(*parameters, nullptr, file, out, &mission);
   if (!defaults) return std::nullopt;
   mission.defaults = *defaults;
+  std::size_t leg_count = 0;
   for (const XMLElement* leg = element.FirstChildElement("leg"); leg; leg = leg->NextSiblingElement("leg")) {
+    if (++leg_count > MissionRanges::kMaxLegs) {
+      out.error(file, leg->GetLineNum(), "<mission>: more than " + std::to_string(MissionRanges::kMaxLegs) +
+                                             " legs (the operator's MODIFY_PATH names a leg in one CCL byte)");
+      return std::nullopt;
+    }
     auto parsed = readLeg(*leg, mission.defaults, file, out);
     if (parsed && !mission.operating_area.empty() && !polygonContains(mission.operating_area, parsed->x, parsed->y)) {
       out.error(file, leg->GetLineNum(), "leg at x=" + formatNumber(parsed->x) + " y=" + formatNumber(parsed->y) +

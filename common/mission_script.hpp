@@ -1,4 +1,5 @@
 #pragma once
+#include <cstddef>
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +33,7 @@ struct MissionRanges {
   static constexpr double kMaxTimeOutMin = 100'000;    // about 69 days: far beyond any battery
   static constexpr double kMaxDurationS = 1'000'000;   // a leg's or a payload's duration
   static constexpr double kMaxReachM = 1'000'000;      // |x| and |y| of a leg or an OperatingArea vertex
+  static constexpr std::size_t kMaxLegs = 256;         // legs of a mission: MODIFY_PATH's leg index is one byte
 };
 
 struct MissionParameters {

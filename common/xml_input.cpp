@@ -3,11 +3,12 @@
 #include "common/numbers.hpp"
 
 #include <algorithm>
+#include <array>
 #include <cerrno>
 #include <cmath>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
-#include <sstream>
 
 namespace starfish {
 namespace {
@@ -22,21 +23,28 @@ std::string trimmed(const char* value) {
 }  // namespace
 
 std::optional<std::string> readInputFile(const std::string& path, Diagnostics& out, std::size_t max_bytes) {
+  std::error_code error;
+  if (std::filesystem::is_directory(path, error)) {
+    out.error(path, 0, "is a directory, not a file");
+    return std::nullopt;
+  }
   std::ifstream in(path, std::ios::binary);
   if (!in) {
     out.error(path, 0, "cannot open file");
     return std::nullopt;
   }
-  in.seekg(0, std::ios::end);
-  const auto size = in.tellg();
-  if (size < 0 || static_cast<std::size_t>(size) > max_bytes) {
-    out.error(path, 0, "file is larger than " + std::to_string(max_bytes >> 20) + " MiB");
-    return std::nullopt;
+  // Read, never trust a size: a device or a pipe (/dev/zero) has none and may not end, so the cap
+  // counts the bytes read.
+  std::string text;
+  std::array<char, 1 << 16> chunk{};
+  while (in.read(chunk.data(), chunk.size()) || in.gcount() > 0) {
+    text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+    if (text.size() > max_bytes) {
+      out.error(path, 0, "file is larger than " + std::to_string(max_bytes >> 20) + " MiB");
+      return std::nullopt;
+    }
   }
-  in.seekg(0);
-  std::ostringstream text;
-  text << in.rdbuf();
-  return text.str();
+  return text;
 }
 
 bool parseXml(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& file, Diagnostics& out) {

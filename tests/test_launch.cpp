@@ -256,11 +256,10 @@ TEST_SUITE("test_launch") {
     INFO(test::fileText(second_log));
     CHECK(heard(second_log, first));
     CHECK(second_exit == 1);
-    // The first hears the second too, and stops, when the second ticked before it heard the first;
-    // otherwise it runs on.
+    // The second listened before it ticked: the first never heard it and ran on until SIGTERM.
     INFO(test::fileText(first_log));
-    REQUIRE(first_exit.has_value());
-    CHECK((*first_exit == 0 || (*first_exit == 1 && heard(first_log, second))));
+    CHECK(first_exit == 0);
+    CHECK_FALSE(heard(first_log, second));
   }
 
   TEST_CASE("vehicle --clock sim with no clock source says it waits, and ends at --duration in wall time (exit 1)") {

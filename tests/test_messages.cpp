@@ -6,6 +6,7 @@
 #include <tinyxml2.h>
 
 #include "common/diagnostics.hpp"
+#include "common/mission_script.hpp"
 #include "common/numbers.hpp"
 #include "common/xml_input.hpp"
 #include "test_support.hpp"
@@ -44,5 +45,37 @@ TEST_SUITE("test_messages") {
     CHECK(formatNumber(1000) == "1000");
     CHECK(formatNumber(-0.0) == "0");
     CHECK(formatRounded(-0.001, 2) == "0");
+  }
+
+  TEST_CASE("an input file is read up to its cap whatever its size claims: /dev/zero and a directory are refused at once") {
+    Diagnostics d;
+    CHECK_FALSE(readInputFile("/dev/zero", d, 1 << 20));
+    CHECK_FALSE(readInputFile("/tmp", d));
+    CHECK(test::linesOf(d) == std::vector<std::string>{"/dev/zero: file is larger than 1 MiB", "/tmp: is a directory, not a file"});
+    const auto report = test::runCommand("timeout 20 " + test::starfishBinary() + " report /dev/zero --out /tmp/unused-report");
+    CHECK(report.exit_code == 2);
+    CHECK(report.output.find("/dev/zero: not a regular file, so not a log\n") != std::string::npos);
+  }
+
+  TEST_CASE("a mission of more than 256 legs is refused at the 257th: MODIFY_PATH names a leg in one byte") {
+    std::string legs;
+    for (int i = 0; i < 257; ++i) legs += "<leg type=\"STEER\" x=\"" + std::to_string(i) + "\" y=\"0\" z=\"-2\"/>\n";
+    Diagnostics d;
+    const auto script = parseMissionScript(
+        "<missions>\n<mission no=\"1\" TimeOut=\"60\">\n<parameters CruisingSpeed=\"1\" SafetyDistance=\"2\" WaypointRadius=\"10\" "
+        "MaximumDepth=\"50\" MinimumAltitude=\"1\"/>\n" + legs + "</mission>\n</missions>",
+        "m.xml", d);
+    CHECK_FALSE(script);
+    CHECK(test::linesOf(d) == std::vector<std::string>{"m.xml:260: <mission>: more than 256 legs (the operator's MODIFY_PATH names a leg in one CCL byte)"});
+  }
+
+  TEST_CASE("an empty --lcm-url is refused, not taken for the configuration's URL") {
+    for (const std::string command : {"vehicle", "launch"}) {
+      const auto run = test::runCommand(test::starfishBinary() + " " + command + " --config " +
+                                        test::sourcePath("vehicle/config/starfish.xml") + " --duration 1 --lcm-url ''");
+      CAPTURE(run.output);
+      CHECK(run.exit_code == 2);
+      CHECK(run.output.find("--lcm-url: must not be empty") != std::string::npos);
+    }
   }
 }

@@ -297,9 +297,8 @@ TEST_SUITE("test_mission_script") {
       std::string legs;
       for (int i = 0; i < 50000; ++i) legs += "<leg type=\"STEER\" x=\"1\" y=\"2\" z=\"-3\"/>\n";
       Diagnostics d;
-      auto script = parseMissionScript(wrap(legs), "m.xml", d);
-      REQUIRE(script);
-      CHECK(script->missions[0].legs.size() == 50000);
+      CHECK_FALSE(parseMissionScript(wrap(legs), "m.xml", d));  // one error, at the 257th (test_messages.cpp)
+      CHECK(d.all().size() == 1);
     }
     SUBCASE("random bytes") {
       std::mt19937 rng(1234);

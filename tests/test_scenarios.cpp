@@ -646,15 +646,18 @@ TEST_SUITE("test_scenarios") {
     CHECK(fits.exit_code == 0);
   }
 
-  TEST_CASE("a vehicle without the Advanced Navigation payload has no DVL, and its Navigator says so") {
+  TEST_CASE("a vehicle without the Advanced Navigation payload has no DVL: its Navigator says so and dead-reckons on thrust") {
     const auto r = test::runCommand("cd " + test::sourcePath("") + " && " + test::starfishBinary() +
                                     " sim missions/default.xml --config tests/data/vehicle-without-dvl.xml --max-time 20 --json");
     const auto summary = nlohmann::json::parse(r.output, nullptr, false);
     REQUIRE_FALSE(summary.is_discarded());
-    bool said = false;
-    for (const auto& e : summary["events"])
+    bool said = false, thrust_model = false;
+    for (const auto& e : summary["events"]) {
       said |= e["source"] == "Navigator" &&
-              e["event"] == "no DVL on this vehicle (no advanced_navigation payload): no velocity over ground for dead reckoning";
+              e["event"] == "no DVL on this vehicle (no advanced_navigation payload): dead reckoning on the thrust model and the compass";
+      thrust_model |= e["source"] == "Navigator" && e["event"].get<std::string>().rfind("velocity from the thrust model (", 0) == 0;
+    }
     CHECK(said);
+    CHECK(thrust_model);
   }
 }

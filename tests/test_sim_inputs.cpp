@@ -58,6 +58,9 @@ TEST_SUITE("test_sim_inputs") {
         {{"--command", "continue@1e308"}, "starfish sim: command 'continue@1e308': the time must be 0 to 10000000 seconds"},
         {{"--limit", "maximum_speed_m_s=inf"}, "starfish sim: limit 'maximum_speed_m_s=inf': maximum_speed_m_s must be a number from"},
         {{"--target", "nan,0"}, "starfish sim: target 'nan,0': 'nan' is not a finite number (expected X,Y)"},
+        {{"--seed", "-1"}, "starfish sim: --seed: must be a whole number 0 to 9223372036854775807, got -1"},
+        {{"--seed", "9223372036854775808"}, "starfish sim: --seed: must be a whole number 0 to 9223372036854775807, got 9223372036854775808"},
+        {{"--command", "modify_path@5"}, "starfish sim: command 'modify_path@5': expected modify_path:INDEX:X,Y,DEPTH[;X,Y,DEPTH]...@SECONDS"},
     };
     for (const auto& [options, expected] : cases) {
       std::vector<std::string> arguments{mission, "--config", config};

@@ -119,8 +119,9 @@ std::optional<TimedCommand> parseTimedCommand(const std::string& text, int defau
   std::string name = text.substr(0, at);
   int mission = default_mission;
   TimedCommand modify;
-  if (name.starts_with("modify_path:")) {
-    if (!parseModifyPath(text, name.substr(12), modify.command, error)) return std::nullopt;
+  if (name == "modify_path" || name.starts_with("modify_path:")) {
+    // Without its leg and points there is nothing to send: the usage, not a command never sent.
+    if (!parseModifyPath(text, name == "modify_path" ? "" : name.substr(12), modify.command, error)) return std::nullopt;
     name = "modify_path";
   } else if (auto colon = name.find(':'); colon != std::string::npos) {
     const auto number = parseInteger(name.substr(colon + 1));

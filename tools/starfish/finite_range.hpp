@@ -20,4 +20,9 @@ inline CLI::Validator FiniteRange(double minimum, double maximum) {
       description);
 }
 
+// A text option that must say something: an empty --lcm-url would silently mean the default.
+inline CLI::Validator NonEmpty() {
+  return CLI::Validator([](std::string& text) -> std::string { return text.empty() ? "must not be empty" : ""; }, "TEXT");
+}
+
 }  // namespace starfish::cli

@@ -155,13 +155,13 @@ void addModemCommand(CLI::App& app, Runner& run) {
   if (const auto data = dataDir(); !data.empty()) o->config = (data / "vehicle/config/starfish-sim.xml").string();
   CLI::App* modem = app.add_subcommand("modem", "the simulated acoustic modems between the vehicle's LCM network and the mothership's");
   modem->add_option("--config", o->config, "vehicle configuration (its LCM URL, modem address, clock)")->check(CLI::ExistingFile);
-  modem->add_option("--vehicle-url", o->vehicle_url, "the vehicle's LCM URL (default: the configuration's)");
+  modem->add_option("--vehicle-url", o->vehicle_url, "the vehicle's LCM URL (default: the configuration's)")->check(NonEmpty());
   if (const auto data = dataDir(); !data.empty())
     o->operator_config = (data / "operator/config/mothership.xml").string();
   modem->add_option("--operator-config", o->operator_config,
                     "the mothership's configuration: its LCM URL, modem address, position (default operator/config/mothership.xml)")
       ->check(CLI::ExistingFile);
-  modem->add_option("--mothership-url", o->mothership_url, "the mothership's LCM URL (default: the operator configuration's)");
+  modem->add_option("--mothership-url", o->mothership_url, "the mothership's LCM URL (default: the operator configuration's)")->check(NonEmpty());
   addLinkOptions(*modem, o->link);
   modem->add_option("--seed", o->seed, "random seed of the channel (frame losses)");
   modem->add_option("--duration", o->duration_s, "stop after this many clock seconds from the first (0 = on SIGINT/SIGTERM)")->check(FiniteRange(0.0, 1e9));

@@ -231,7 +231,7 @@ void addOperatorCommand(CLI::App& app, Runner& run) {
   if (const auto data = dataDir(); !data.empty()) o->config = (data / "operator/config/mothership.xml").string();
   op->add_option("--config", o->config, "the mothership's configuration (default operator/config/mothership.xml)")
       ->check(CLI::ExistingFile);
-  op->add_option("--lcm-url", o->lcm_url, "the mothership's LCM URL (default: the configuration's)");
+  op->add_option("--lcm-url", o->lcm_url, "the mothership's LCM URL (default: the configuration's)")->check(NonEmpty());
   op->add_option("--chart", o->chart, "the chart whose datum turns latitude and longitude into local metres (default: the configuration's)");
   op->add_option("--retries", o->retries, "sends after the first before giving up (default 5)")->check(FiniteRange(0, 100));
   op->add_option("--retry", o->retry_s, "seconds between sends (default 28: two TDMA cycles)")->check(FiniteRange(1.0, 3600.0));

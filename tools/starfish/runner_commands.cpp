@@ -27,6 +27,7 @@ namespace {
 
 // A follower that has heard no SIM_CLOCK for this long (wall seconds) says what it waits for.
 constexpr double kClockWaitNotice_s = 2;
+constexpr std::chrono::milliseconds kListenBeforeDriving{500};  // a driver at 1 Hz or more ticks in it
 
 struct RunnerOptions {
   std::string config;
@@ -137,7 +138,13 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   std::atomic<bool>& stop = stopRequested();
   bool restart = false, ran_its_duration = false, no_clock = false;
   std::string other_clock;
-  {
+  // A driver listens before it ticks, so that of two on one network the newcomer is the one refused
+  // and the run already going is left alone.
+  for (const auto listen_until = std::chrono::steady_clock::now() + kListenBeforeDriving;
+       drives_here && other_clock.empty() && std::chrono::steady_clock::now() < listen_until;
+       std::this_thread::sleep_for(std::chrono::milliseconds(20)))
+    other_clock = sim_clock->otherSource();
+  if (other_clock.empty()) {
     auto threads = startThreaded(members, stop);
     const TimeUs end = options.duration_s > 0 ? fromSeconds(options.duration_s) : 0;
     const auto started = std::chrono::steady_clock::now();
@@ -324,7 +331,7 @@ void addCommonOptions(CLI::App* command, RunnerOptions& options) {
   command->add_option("--warp", options.warp, "wall clock speed-up")->check(FiniteRange(0.001, 1e6));
   command->add_option("--duration", options.duration_s, "stop after this many clock seconds (0 = on SIGINT/SIGTERM)")
       ->check(FiniteRange(0.0, 1e9));
-  command->add_option("--lcm-url", options.lcm_url, "LCM URL, overrides the configuration");
+  command->add_option("--lcm-url", options.lcm_url, "LCM URL, overrides the configuration")->check(NonEmpty());
 }
 
 }  // namespace

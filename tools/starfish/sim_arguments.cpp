@@ -127,7 +127,15 @@ void addSimOptions(CLI::App& sim, SimOptions& o) {
   addLinkOptions(sim, o.link);
   sim.add_option("--limit", o.limits, "replace a vehicle limit for this run NAME=VALUE, e.g. maximum_pitch_deg=10 (repeatable)");
   sim.add_option("--fault", o.faults, "fault KIND[:ARG[,FACTOR]]@SECONDS[+DURATION] (repeatable)");
-  sim.add_option("--seed", run.seed, "random seed (runs are deterministic for a seed)");
+  // The seed reaches the Task_Planner as a 64-bit signed setting: check the text, before CLI11
+  // wraps "-1" round to 2^64 - 1.
+  sim.add_option("--seed", run.seed, "random seed (runs are deterministic for a seed)")
+      ->check(CLI::Validator(
+          [](std::string& text) -> std::string {
+            const auto seed = parseInteger(text);
+            return seed && *seed >= 0 ? "" : "must be a whole number 0 to 9223372036854775807, got " + text;
+          },
+          "0..2^63-1"));
   sim.add_option("--log", run.log_file, "record every channel to this LCM log");
   sim.add_option("--mothership-url", run.mothership_url,
                  "put the mothership's network on this LCM URL, both ways: the operator is a program there "
