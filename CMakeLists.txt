@@ -14,6 +14,18 @@ add_compile_options(-Wall -Wextra)
 if(STARFISH_WERROR)
   add_compile_options(-Werror)
 endif()
+# The sanitizer build (scripts/sanitize.sh, docs/robustness.md): clang with ASan, UBSan and
+# float-cast-overflow (a double out of an integer's range, which GCC's UBSan does not check), every
+# finding fatal; the code is also instrumented for libFuzzer, whose targets (fuzz/) it builds.
+option(STARFISH_SANITIZE "clang ASan+UBSan+float-cast-overflow build with the libFuzzer targets" OFF)
+if(STARFISH_SANITIZE)
+  if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+    message(FATAL_ERROR "STARFISH_SANITIZE needs clang (CXX=clang++): GCC has no float-cast-overflow check nor libFuzzer")
+  endif()
+  set(STARFISH_SANITIZERS address,undefined,float-cast-overflow)
+  add_compile_options(-fsanitize=${STARFISH_SANITIZERS},fuzzer-no-link -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=${STARFISH_SANITIZERS})
+endif()
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake /usr/share/cmake/geographiclib)
 include(FindLcm)
@@ -43,5 +55,8 @@ add_subdirectory(sim)
 add_subdirectory(tools)
 add_subdirectory(bench)
 add_subdirectory(tests)
+if(STARFISH_SANITIZE)
+  add_subdirectory(fuzz)
+endif()
 
 include(starfish_install)

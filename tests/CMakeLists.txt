@@ -46,16 +46,6 @@ set_tests_properties(multiprocess_operator_start_abort PROPERTIES TIMEOUT 300 RU
 add_test(NAME multiprocess_operator_clean COMMAND ${CMAKE_COMMAND} -E rm -rf ${CMAKE_CURRENT_BINARY_DIR}/fly-over-modem)
 set_tests_properties(multiprocess_operator_clean PROPERTIES FIXTURES_SETUP fly_over_modem_clean)
 
-# The CCL decoder's libFuzzer target (fuzz/), ASan and UBSan, for a bounded 60 s, where clang and
-# its fuzzer runtime are installed (scripts/setup.sh installs them).
-find_program(STARFISH_CLANGXX clang++)
-find_program(STARFISH_XXD xxd)
-if(STARFISH_CLANGXX AND STARFISH_XXD)
-  add_test(NAME fuzz_ccl_decode
-    COMMAND bash ${PROJECT_SOURCE_DIR}/fuzz/run-ccl-fuzz.sh ${CMAKE_CURRENT_BINARY_DIR}/fuzz-ccl 60)
-  set_tests_properties(fuzz_ccl_decode PROPERTIES TIMEOUT 300 LABELS fuzz)
-endif()
-
 add_subdirectory(boundary)
 add_subdirectory(install)
 

@@ -15,12 +15,17 @@ namespace starfish {
 
 // What the operator knows of the vehicle: only what the acoustic link brought (thesis 3.6.1),
 // each part with the arrival time of the frame that carried it.
+// A part of the picture with the arrival time of the frame that carried it. At namespace scope:
+// clang 14 (the sanitizer build's) cannot compile a member read of it as a nested class template.
+template <class T>
+struct HeardValue {
+  T value;
+  TimeUs at = 0;
+};
+
 struct VehiclePicture {
   template <class T>
-  struct Heard {
-    T value;
-    TimeUs at = 0;
-  };
+  using Heard = HeardValue<T>;
   struct Text {
     TimeUs at = 0;
     std::string text;
