@@ -1,7 +1,8 @@
 // libFuzzer target (issue 13): a vehicle configuration on any bytes is parsed, then its containers
 // are built with every vehicle component on an in-memory bus, as `starfish vehicle` builds them:
-// no crash, hang or unbounded growth (ASan, UBSan, float-cast-overflow), and containers exactly
-// when there is no error. The Simulator is left out: it would load whatever chart the input names.
+// no crash, hang or unbounded growth (ASan, UBSan, float-cast-overflow), a configuration exactly
+// when there is no parse error, and every container built when the build says nothing. The
+// Simulator is left out: it would load whatever chart the input names.
 #include <cstdint>
 #include <cstdlib>
 #include <string>
@@ -24,6 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
   if (!config) return 0;
   starfish::InMemoryBus bus;
   const auto containers = registry.build(*config, bus, diagnostics);
-  if (containers.empty() != diagnostics.hasErrors() && !config->containers.empty()) std::abort();
+  // Without an error every container is built (with one, those built so far come back).
+  if (!diagnostics.hasErrors() && containers.size() != config->containers.size()) std::abort();
   return 0;
 }

@@ -31,7 +31,8 @@ TEST_SUITE("test_ccl_json") {
       REQUIRE(std::holds_alternative<json>(out));
       const json& back = std::get<json>(out);
       for (const auto& [key, value] : in.items()) {
-        CAPTURE(key);
+        const std::string& shown_key = key;  // clang 14 cannot capture a structured binding
+        CAPTURE(shown_key);
         REQUIRE(back.contains(key));
         if (value.is_number()) CHECK(back[key].get<double>() == doctest::Approx(value.get<double>()).epsilon(1e-4));
         else CHECK(back[key] == value);
@@ -73,7 +74,8 @@ TEST_SUITE("test_ccl_json") {
         {"encode 'not json'", "starfish ccl encode: not JSON\n"},
     };
     for (const auto& [args, expected] : cases) {
-      CAPTURE(args);
+      const std::string& shown_args = args;  // clang 14 cannot capture a structured binding
+      CAPTURE(shown_args);
       r = test::runCommand(ccl + args);
       CHECK(r.exit_code == 2);
       CHECK(r.output == expected);

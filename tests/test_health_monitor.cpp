@@ -55,11 +55,13 @@ TEST_SUITE("test_health_monitor") {
     monitor.onSensor("depth", kMicrosPerSecond, true);
     CHECK(find(monitor.records(2 * kMicrosPerSecond), "depth")->health == +health_record_t::HEALTHY);
     CHECK(find(monitor.records(3 * kMicrosPerSecond), "depth")->health == +health_record_t::HEALTHY);
-    const auto* silent = find(monitor.records(3 * kMicrosPerSecond + 1), "depth");
+    const auto at_timeout = monitor.records(3 * kMicrosPerSecond + 1);  // find points into it
+    const auto* silent = find(at_timeout, "depth");
     CHECK(silent->health == +health_record_t::NO_DATA);
     CHECK(silent->severity == +health_record_t::ABORT);
     monitor.onSensor("depth", 5 * kMicrosPerSecond, false);
-    const auto* failed = find(monitor.records(5 * kMicrosPerSecond), "depth");
+    const auto at_failure = monitor.records(5 * kMicrosPerSecond);
+    const auto* failed = find(at_failure, "depth");
     CHECK(failed->health == +health_record_t::FAILED);
     CHECK(failed->detail == "no reading");
   }

@@ -16,22 +16,22 @@ TEST_SUITE("test_mission_mode") {
     // Written out independently of the implementation's table (docs/captain.md).
     std::set<std::tuple<std::int8_t, MissionEvent, std::int8_t>> allowed;
     for (std::int8_t idle : {M::IDLE, M::SURFACED, M::COMPLETED, M::FAULT}) {
-      allowed.insert({idle, E::Start, M::RUNNING});
-      allowed.insert({idle, E::StartRefused, M::FAULT});
+      allowed.insert({idle, E::Start, std::int8_t{M::RUNNING}});
+      allowed.insert({idle, E::StartRefused, std::int8_t{M::FAULT}});
     }
-    allowed.insert({M::RUNNING, E::StartRefused, M::FAULT});  // a payload not attached, found in the plan
-    allowed.insert({M::RUNNING, E::PlanFailed, M::SURFACED});
-    allowed.insert({M::RUNNING, E::KeepingBegan, M::STATION_KEEPING});
-    allowed.insert({M::STATION_KEEPING, E::KeepingEnded, M::RUNNING});
+    allowed.insert({std::int8_t{M::RUNNING}, E::StartRefused, std::int8_t{M::FAULT}});  // a payload not attached, found in the plan
+    allowed.insert({std::int8_t{M::RUNNING}, E::PlanFailed, std::int8_t{M::SURFACED}});
+    allowed.insert({std::int8_t{M::RUNNING}, E::KeepingBegan, std::int8_t{M::STATION_KEEPING}});
+    allowed.insert({std::int8_t{M::STATION_KEEPING}, E::KeepingEnded, std::int8_t{M::RUNNING}});
     for (std::int8_t active : {M::RUNNING, M::STATION_KEEPING}) {
-      allowed.insert({active, E::PathComplete, M::COMPLETED});
-      allowed.insert({active, E::Abort, M::ABORTING});
-      allowed.insert({active, E::Stop, M::IDLE});
+      allowed.insert({active, E::PathComplete, std::int8_t{M::COMPLETED}});
+      allowed.insert({active, E::Abort, std::int8_t{M::ABORTING}});
+      allowed.insert({active, E::Stop, std::int8_t{M::IDLE}});
     }
-    allowed.insert({M::ABORTING, E::AbortFinished, M::SURFACED});
-    allowed.insert({M::ABORTING, E::Stop, M::IDLE});
+    allowed.insert({std::int8_t{M::ABORTING}, E::AbortFinished, std::int8_t{M::SURFACED}});
+    allowed.insert({std::int8_t{M::ABORTING}, E::Stop, std::int8_t{M::IDLE}});
     for (std::int8_t mode = 0; mode < 8; ++mode)
-      if (mode != M::EMERGENCY) allowed.insert({mode, E::Emergency, M::EMERGENCY});
+      if (mode != std::int8_t{M::EMERGENCY}) allowed.insert({mode, E::Emergency, std::int8_t{M::EMERGENCY}});
 
     int rows = 0;
     for (std::int8_t mode = 0; mode < 8; ++mode) {

@@ -344,9 +344,9 @@ TEST_SUITE("test_mission_script") {
         {wrap(leg, "<parameters " + p + " OperatingArea=\"0,0 2e6,0 0,10\"/>"),
          "m.xml:3: <parameters>: attribute 'OperatingArea' has a vertex farther than 1e+06 m from the origin in x or y"},
     };
-    for (const auto& [text, expected] : cases) {
-      CAPTURE(text);
-      CHECK(firstError(text).str() == expected);
+    for (const auto& c : cases) {  // not a structured binding: clang 14 cannot capture one (CAPTURE)
+      CAPTURE(c.first);
+      CHECK(firstError(c.first).str() == c.second);
     }
   }
 

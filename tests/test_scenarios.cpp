@@ -127,7 +127,8 @@ TEST_SUITE("test_scenarios") {
         {"abort-to-destination", "destination", -100, 300},
     };
     for (const auto& [name, mode, x, y] : targets) {
-      CAPTURE(name);
+      const std::string& shown_name = name;  // clang 14 cannot capture a structured binding
+      CAPTURE(shown_name);
       const Scenario s = run(name);
       CHECK(s.summary["outcome"] == "ABORTED");
       CHECK(s.summary["abort_mode"] == mode);
@@ -552,13 +553,7 @@ TEST_SUITE("test_scenarios") {
         {" --target 1e6,0", "starfish sim: target '1e6,0': X and Y must be within 100000 m of the origin"},
         {" --target 5000,0", "--target: target 5000,0 is off the chart (x -3000..3000, y -3000..3000)"},
     };
-    for (const auto& [args, expected] : cases) {
-      CAPTURE(args);
-      const auto r = test::runCommand(sim + args);
-      CHECK(r.exit_code == 2);
-      CHECK(r.output.find(expected) != std::string::npos);
-      CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
-    }
+    test::checkOneLineRefusals(sim, cases);
   }
 
   TEST_CASE("tools/run-scenario.sh gives the scenario's verdict, not the mission's outcome") {

@@ -89,13 +89,7 @@ TEST_SUITE("test_sim_inputs") {
          "--start: start 0,1800,0,0 is not in open water: x=0 y=1800 is on land (the chart's 3 m above the water)"},
         {" --start 5000,0,0,0", "--start: start 5000,0,0,0 is not in open water: x=5000 y=0 is off the chart (x -3000..3000, y -3000..3000)"},
     };
-    for (const auto& [args, expected] : cases) {
-      CAPTURE(args);
-      const auto r = test::runCommand(sim + args);
-      CHECK(r.exit_code == 2);
-      CHECK(r.output.find(expected) != std::string::npos);
-      CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
-    }
+    test::checkOneLineRefusals(sim, cases);
   }
 
   TEST_CASE("with --json an error is JSON on stdout too; a simulator configuration is refused with the plain one named") {

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdio>
 #include <fstream>
@@ -15,6 +16,17 @@
 #include <system_error>
 
 namespace starfish::test {
+
+void checkOneLineRefusals(const std::string& command, const std::vector<std::pair<std::string, std::string>>& cases) {
+  for (const auto& [extra, expected] : cases) {
+    const std::string& arguments = extra;  // clang 14 cannot capture a structured binding
+    CAPTURE(arguments);
+    const auto r = runCommand(command + extra);
+    CHECK(r.exit_code == 2);
+    CHECK(r.output.find(expected) != std::string::npos);
+    CHECK(std::count(r.output.begin(), r.output.end(), '\n') == 1);
+  }
+}
 
 Scenario runScenario(const std::string& name, const std::string& extra) {
   std::ifstream in(sourcePath("tests/scenarios/" + name + ".args"));

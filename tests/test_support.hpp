@@ -37,6 +37,10 @@ struct CommandResult {
 // Runs a shell command line and returns its exit code and output.
 CommandResult runCommand(const std::string& command_line);
 
+// Runs `command + extra` for each case {extra, expected}: each must exit 2 with one line of output
+// that contains `expected` (bad input's rule).
+void checkOneLineRefusals(const std::string& command, const std::vector<std::pair<std::string, std::string>>& cases);
+
 // A headless mission of tests/scenarios/NAME.args (docs/scenarios.md), run from the source tree
 // with `extra` arguments added, and the JSON summary it printed.
 struct Scenario {
