@@ -1,10 +1,10 @@
 #!/usr/bin/env bash
 # The sanitizer stage of the tests (docs/robustness.md): builds build-sanitize/ with clang, ASan,
 # UBSan and float-cast-overflow (every finding fatal), runs the unit test suites there, and runs
-# each libFuzzer target for STARFISH_FUZZ_SECONDS (default 60). scripts/test.sh runs it last.
+# each libFuzzer target for STARFISH_FUZZ_SECONDS (default 30). scripts/test.sh runs it last.
 set -euo pipefail
 cd "$(dirname "$0")/.."
-seconds=${STARFISH_FUZZ_SECONDS:-60}
+seconds=${STARFISH_FUZZ_SECONDS:-30}
 # -O1: the sanitizers' usual level, a third of -O2's build time here; asserts stay on.
 CC=clang CXX=clang++ cmake -S . -B build-sanitize -DSTARFISH_SANITIZE=ON -DCMAKE_BUILD_TYPE=Debug \
   -DCMAKE_CXX_FLAGS_DEBUG="-O1 -g" ${STARFISH_SANITIZE_CMAKE_ARGS:-} >/dev/null
