@@ -4,16 +4,21 @@
 
 namespace starfish {
 
+// Built by appending: GCC 12 warns falsely (-Wrestrict, its bug 105651) on "literal" + string.
 std::string Diagnostic::str() const {
-  std::string text = file + (line > 0 ? ":" + std::to_string(line) : std::string()) + ": ";
-  if (level == Level::Warning) text += "warning: ";
-  return text + message;
+  std::string text = file;
+  if (line > 0) text.append(":").append(std::to_string(line));
+  text.append(": ");
+  if (level == Level::Warning) text.append("warning: ");
+  return text.append(message);
 }
 
 std::string quotedValue(std::string_view text) {
   constexpr std::size_t kShown = 40;
-  if (text.size() <= kShown) return "'" + std::string(text) + "'";
-  return "'" + std::string(text.substr(0, kShown)) + "...' (" + std::to_string(text.size()) + " characters)";
+  std::string quoted(1, '\'');
+  quoted.append(text.substr(0, kShown));
+  if (text.size() <= kShown) return quoted.append("'");
+  return quoted.append("...' (").append(std::to_string(text.size())).append(" characters)");
 }
 
 void Diagnostics::error(const std::string& file, int line, std::string message) {
