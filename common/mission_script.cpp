@@ -369,9 +369,11 @@ void checkMissionWithin(const Mission& mission, const MissionSurroundings& aroun
       out.error(file, leg.line, where + "CruisingSpeed " + formatNumber(leg.parameters.cruising_speed_m_s) +
                                     " m/s is more than the vehicle's maximum speed " + formatNumber(*around.maximum_speed_m_s) + " m/s");
     if (around.maximum_depth_m && !leg.altitude_m && -leg.z > *around.maximum_depth_m - kDepthKeepingMarginM)
-      out.error(file, leg.line, where + "depth " + formatNumber(-leg.z) + " m is within the " +
-                                    formatNumber(kDepthKeepingMarginM) + " m depth-keeping margin of the vehicle's maximum depth " +
-                                    formatNumber(*around.maximum_depth_m) + " m");
+      out.error(file, leg.line, where + "depth " + formatNumber(-leg.z) + " m is " +
+                                    (-leg.z > *around.maximum_depth_m ? std::string("deeper than")
+                                                                      : "within the " + formatNumber(kDepthKeepingMarginM) +
+                                                                            " m depth-keeping margin of") +
+                                    " the vehicle's maximum depth " + formatNumber(*around.maximum_depth_m) + " m");
     if (const auto& e = around.chart; e && (leg.x < e->min_x || leg.x > e->max_x || leg.y < e->min_y || leg.y > e->max_y))
       out.error(file, leg.line, where + "x=" + formatNumber(leg.x) + " y=" + formatNumber(leg.y) + " is off " +
                                     e->chart + " (x " + formatNumber(e->min_x) + ".." + formatNumber(e->max_x) + ", y " +

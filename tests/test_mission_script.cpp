@@ -365,7 +365,7 @@ TEST_SUITE("test_mission_script") {
     checkMissionWithin(script->missions[0], around, "m.xml", d);
     CHECK(test::linesOf(d) == std::vector<std::string>{
                                   "m.xml:4: mission 1 leg 0: CruisingSpeed 3 m/s is more than the vehicle's maximum speed 2 m/s",
-                                  "m.xml:5: mission 1 leg 1: depth 45 m is within the 1 m depth-keeping margin of the vehicle's maximum depth 40 m",
+                                  "m.xml:5: mission 1 leg 1: depth 45 m is deeper than the vehicle's maximum depth 40 m",
                                   "m.xml:5: mission 1 leg 1: x=5000 y=2 is off the chart c.grid (x -3000..3000, y -3000..3000)"});
     const auto r = test::runCommand(test::starfishBinary() + " mission check " + test::sourcePath("missions/default.xml") +
                                     " --chart " + test::sourcePath("missions/charts/terrain-15m.grid"));

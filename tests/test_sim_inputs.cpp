@@ -189,4 +189,16 @@ TEST_SUITE("test_sim_inputs") {
     CHECK(run.exit_code == 2);
     CHECK(run.output == "--command: command EMERGENCY at 30 s: no Safety_Officer in the vehicle configuration to act on it\n");
   }
+
+  TEST_CASE("a leg beyond the vehicle's limits or off the chart it knows is refused before the run, as mission check does") {
+    const std::string sim = "cd " + test::sourcePath("") + " && " + test::starfishBinary() + " sim missions/bench-short.xml";
+    const auto deep = test::runCommand(sim + " --limit maximum_depth_m=3");
+    CHECK(deep.exit_code == 2);
+    CHECK(deep.output == "missions/bench-short.xml:9: mission 1 leg 0: depth 5 m is deeper than the vehicle's maximum depth 3 m\n");
+    const auto off = test::runCommand("cd " + test::sourcePath("") + " && " + test::starfishBinary() +
+                                      " sim missions/default.xml --chart missions/charts/flat-50m.grid");
+    CHECK(off.exit_code == 2);
+    CHECK(off.output.find("missions/default.xml:12: mission 1 leg 2: x=-52 y=1350 is off the chart missions/charts/flat-50m.grid "
+                          "(x -1000..1000, y -1000..1000)\n") != std::string::npos);
+  }
 }

@@ -204,9 +204,17 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
                        formatNumber(settings.chart.originY()) + ".." + formatNumber(settings.chart.maxY()) + ")");
       return std::nullopt;
     }
-  if (!options.world_chart_file.empty() && !options.chart_file.empty()) {
-    if (!Chart::load(options.chart_file, errors)) return std::nullopt;
-  }
+  // What the vehicle knows is known here too: a leg beyond its limits or off its chart is bad
+  // input, refused before the run as `mission check` does, not a planner's abort at START.
+  MissionSurroundings surroundings;
+  surroundings.maximum_speed_m_s = config->limits.maximum_speed_m_s;
+  surroundings.maximum_depth_m = config->limits.maximum_depth_m;
+  std::optional<Chart> known = options.chart_file.empty() ? Chart::flat(options.seabed_depth_m) : Chart::load(options.chart_file, errors);
+  if (!known) return std::nullopt;
+  surroundings.chart = MissionSurroundings::Extent{known->originX(), known->maxX(), known->originY(), known->maxY(),
+                                                   options.chart_file.empty() ? "the flat seabed" : "the chart " + options.chart_file};
+  checkMissionWithin(*mission, surroundings, options.mission_file, errors);
+  if (errors.hasErrors()) return std::nullopt;
   // What the vehicle knows: the Task_Planner plans on it and the Chart_Checker marks what it lacks.
   for (const char* type : {"Task_Planner", "Chart_Checker", "Safety_Officer", "Signalling_Officer"})
     if (ComponentConfig* component = config->findComponentOfType(type)) {
