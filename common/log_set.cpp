@@ -50,23 +50,25 @@ std::vector<std::string> LogSet::filesOf(const std::string& path, std::string& e
   };
   for (const char* half : kHalves) {
     if (!path.ends_with(half)) continue;
-    if (!fs::exists(path)) return missing(path, "no such file");
+    if (std::error_code e; !fs::exists(path, e)) return missing(path, "no such file");
     const std::string stem = path.substr(0, path.size() - std::strlen(half));
     std::vector<std::string> files;
     for (const char* each : kHalves)
-      if (stem + each == path || fs::exists(stem + each)) files.push_back(stem + each);
+      if (std::error_code e; stem + each == path || fs::exists(stem + each, e)) files.push_back(stem + each);
     return files;
   }
-  if (fs::exists(path)) {
-    if (fs::is_directory(path)) return missing(path, "a folder, not a log");
+  // The error_code forms: a name the system refuses (too long) is no log, not an exception.
+  std::error_code error_code;
+  if (fs::exists(path, error_code)) {
+    if (fs::is_directory(path, error_code)) return missing(path, "a folder, not a log");
     // A device or a pipe has no end to read to (/dev/zero): a log is a file.
-    if (!fs::is_regular_file(path)) return missing(path, "not a regular file, so not a log");
+    if (!fs::is_regular_file(path, error_code)) return missing(path, "not a regular file, so not a log");
     return {path};
   }
   if (path.ends_with(".lcm")) return missing(path, "no such file");
   std::vector<std::string> files;
   for (const char* half : kHalves) {
-    if (!fs::exists(path + half))
+    if (std::error_code e; !fs::exists(path + half, e))
       return missing(path + half, std::string("no such file (the stem ") + path + " names " + path + kHalves[0] + " and " +
                                       path + kHalves[1] + ")");
     files.push_back(path + half);

@@ -233,7 +233,7 @@ std::string ComponentSettings::path(const PathParameter& p) const {
 
 std::string ComponentSettings::existingFile(const PathParameter& p) const {
   const std::string resolved = path(p);
-  if (!resolved.empty() && !std::filesystem::is_regular_file(resolved)) {
+  if (!resolved.empty() && !namesRegularFile(resolved)) {
     const std::string key(p.name);
     invalid(key + "='" + (has(key) ? values_.at(key) : std::string(p.fallback)) + "' names no file");
     return "";
@@ -310,7 +310,7 @@ std::optional<VehicleConfig> parseVehicleConfig(const std::string& text, const s
     reader.error("attribute 'channel_prefix' must use only A-Z, 0-9 and _");
   config.mission_script = resolveFrom(file, config.mission_script);
   // Read at each START; a name that is wrong now would only fail at sea.
-  if (!config.mission_script.empty() && !std::filesystem::is_regular_file(config.mission_script))
+  if (!config.mission_script.empty() && !namesRegularFile(config.mission_script))
     reader.error("attribute 'mission_script' names no file: '" + config.mission_script + "'");
   for (const XMLElement* e = root->FirstChildElement(); e; e = e->NextSiblingElement()) {
     const std::string name = e->Name();

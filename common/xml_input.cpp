@@ -47,6 +47,11 @@ std::optional<std::string> readInputFile(const std::string& path, Diagnostics& o
   return text;
 }
 
+bool namesRegularFile(const std::string& path) {
+  std::error_code error;
+  return std::filesystem::is_regular_file(path, error);
+}
+
 bool parseXml(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& file, Diagnostics& out) {
   if (text.find('\0') != std::string::npos) {
     const auto line = 1 + std::count(text.begin(), text.begin() + static_cast<long>(text.find('\0')), '\n');

@@ -12,6 +12,10 @@ namespace starfish {
 // Reads a whole input file with a size cap, so a huge or unreadable file is an error, not a stall.
 std::optional<std::string> readInputFile(const std::string& path, Diagnostics& out, std::size_t max_bytes = 16u << 20);
 
+// Whether `path` names a regular file; false, never an exception, for any path the system refuses
+// (a name too long, a loop of links): std::filesystem's plain queries throw on those.
+bool namesRegularFile(const std::string& path);
+
 // Parses XML text; on failure reports the parser's line and message and returns false.
 bool parseXml(tinyxml2::XMLDocument& doc, const std::string& text, const std::string& file, Diagnostics& out);
 

@@ -8,6 +8,7 @@
 #include "common/diagnostics.hpp"
 #include "common/mission_script.hpp"
 #include "common/numbers.hpp"
+#include "common/vehicle_config.hpp"
 #include "common/xml_input.hpp"
 #include "test_support.hpp"
 
@@ -77,5 +78,17 @@ TEST_SUITE("test_messages") {
       CHECK(run.exit_code == 2);
       CHECK(run.output.find("--lcm-url: must not be empty") != std::string::npos);
     }
+  }
+
+  TEST_CASE("a path the system refuses (a name too long) is a missing file, never an exception (found by vehicle_config_fuzz)") {
+    const std::string too_long(300, 'n');
+    Diagnostics d;
+    const auto config = parseVehicleConfig("<vehicle mission_script=\"" + too_long + "\">\n<container name=\"c\" rate_hz=\"1\">"
+                                           "<component type=\"Navigator\"/></container></vehicle>", "v.xml", d);
+    CHECK_FALSE(config);
+    CHECK(test::linesOf(d) == std::vector<std::string>{"v.xml:1: <vehicle>: attribute 'mission_script' names no file: '" + too_long + "'"});
+    const auto report = test::runCommand(test::starfishBinary() + " report /tmp/" + too_long + ".lcm --out /tmp/unused-report");
+    CHECK(report.exit_code == 2);
+    CHECK(report.output == "/tmp/" + too_long + ".lcm: no such file\n");
   }
 }

@@ -37,14 +37,14 @@ NetworkRecorder::NetworkRecorder(const std::string& url, const std::string& stem
   std::error_code error;
   if (!folder.empty()) fs::create_directories(folder, error);
   if (error) throw BadStem("--log: cannot create the folder " + folder.string() + ": " + error.message());
-  if (fs::exists(file_)) throw BadStem("--log: " + file_ + " exists: give another stem");
+  if (std::error_code error; fs::exists(file_, error)) throw BadStem("--log: " + file_ + " exists: give another stem");
   std::string why;
   pid_ = spawnChild({"lcm-logger", {"lcm-logger", "-q", file_}, {{"LCM_DEFAULT_URL", url_}}, true}, why);
   if (pid_ < 0) throw std::runtime_error("--log: " + why + " (lcm-logger comes with Debian's liblcm-bin)");
   for (auto waited = std::chrono::milliseconds(0); waited < kStartGrace; waited += std::chrono::milliseconds(20)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));
     if (const auto end = died()) {
-      if (fs::exists(file_) && fs::file_size(file_, error) == 0) fs::remove(file_, error);  // it left an empty file
+      if (fs::exists(file_, error) && fs::file_size(file_, error) == 0) fs::remove(file_, error);  // it left an empty file
       throw std::runtime_error("--log: " + description() + " " + *end + " at start");
     }
   }
