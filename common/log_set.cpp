@@ -25,6 +25,32 @@ struct LogSet::Reader {
   long size = 0;
   std::optional<RecordedEvent> head;
 
+  long whole_bytes = 0;  // the end of the last whole event read
+
+  // Null, with `error` naming the file, when it cannot be opened or does not begin with an event.
+  static std::unique_ptr<Reader> open(const std::string& file, std::size_t index, std::string& error) {
+    auto reader = std::make_unique<Reader>();
+    reader->path = file;
+    reader->index = index;
+    errno = 0;
+    reader->log = std::make_unique<lcm::LogFile>(file, "r");
+    if (!reader->log->good()) {
+      error = file + ": cannot open the log" + (errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "");
+      return nullptr;
+    }
+    std::error_code size_error;
+    reader->size = static_cast<long>(fs::file_size(file, size_error));
+    unsigned char start[sizeof kSyncWord] = {};
+    std::FILE* f = reader->log->getFilePtr();
+    const bool begins_with_event = std::fread(start, 1, sizeof start, f) == sizeof start && std::memcmp(start, kSyncWord, sizeof start) == 0;
+    std::rewind(f);
+    if (reader->size > 0 && !begins_with_event) {
+      error = file + ": not an LCM log (it does not begin with an event)";
+      return nullptr;
+    }
+    return reader;
+  }
+
   // Reads the next event into head (empty at the end); "" or the problem, naming file and byte.
   std::string advance() {
     head.reset();
@@ -33,10 +59,15 @@ struct LogSet::Reader {
     const lcm::LogEvent* e = log->readNextEvent();
     if (e == nullptr)
       return before >= size ? "" : path + ": an event cut off or broken at or just after byte " + std::to_string(before);
-    if (std::ftell(file) != before + kEventHeaderBytes + static_cast<long>(e->channel.size()) + e->datalen)
+    const long end = before + kEventHeaderBytes + static_cast<long>(e->channel.size()) + e->datalen;
+    // LCM reads on for the next sync word, and keeps what it read when fewer than its 4 bytes are
+    // left: a file cut just after this event's end. Back to the end, where the next read finds the cut.
+    const long after = std::ftell(file);
+    if (after != end && !(after == size && size - end < static_cast<long>(sizeof kSyncWord) && std::fseek(file, end, SEEK_SET) == 0))
       return path + ": bytes that are no LCM event at byte " + std::to_string(before);
     const auto* bytes = static_cast<const std::uint8_t*>(e->data);
     head = RecordedEvent{e->timestamp, e->channel, {bytes, bytes + e->datalen}, index};
+    whole_bytes = end;
     return "";
   }
 };
@@ -81,25 +112,8 @@ std::unique_ptr<LogSet> LogSet::open(const std::string& path, std::string& error
   set->files_ = filesOf(path, error);
   if (set->files_.empty()) return nullptr;
   for (const std::string& file : set->files_) {
-    auto reader = std::make_unique<Reader>();
-    reader->path = file;
-    reader->index = set->readers_.size();
-    errno = 0;
-    reader->log = std::make_unique<lcm::LogFile>(file, "r");
-    if (!reader->log->good()) {
-      error = file + ": cannot open the log" + (errno != 0 ? std::string(" (") + std::strerror(errno) + ")" : "");
-      return nullptr;
-    }
-    std::error_code size_error;
-    reader->size = static_cast<long>(fs::file_size(file, size_error));
-    unsigned char start[sizeof kSyncWord] = {};
-    std::FILE* f = reader->log->getFilePtr();
-    const bool begins_with_event = std::fread(start, 1, sizeof start, f) == sizeof start && std::memcmp(start, kSyncWord, sizeof start) == 0;
-    std::rewind(f);
-    if (reader->size > 0 && !begins_with_event) {
-      error = file + ": not an LCM log (it does not begin with an event)";
-      return nullptr;
-    }
+    auto reader = Reader::open(file, set->readers_.size(), error);
+    if (!reader) return nullptr;
     if (const std::string problem = reader->advance(); !problem.empty()) {
       error = problem;
       return nullptr;
@@ -107,6 +121,14 @@ std::unique_ptr<LogSet> LogSet::open(const std::string& path, std::string& error
     set->readers_.push_back(std::move(reader));
   }
   return set;
+}
+
+long LogSet::wholeEventBytes(const std::string& file) {
+  std::string error;
+  const auto reader = Reader::open(file, 0, error);
+  if (!reader) return -1;
+  while (reader->advance().empty() && reader->head) continue;
+  return reader->whole_bytes;
 }
 
 bool LogSet::next(RecordedEvent& event) {

@@ -30,6 +30,9 @@ class LogSet {
   // Null, with `error` naming the file, when one is missing, cannot be opened, or does not begin
   // with an LCM event.
   static std::unique_ptr<LogSet> open(const std::string& path, std::string& error);
+  // The bytes of one log file up to the end of its last whole event: its size when it is whole,
+  // less when it ends on a cut event (a logger killed mid-write); -1 when it is no log.
+  static long wholeEventBytes(const std::string& file);
   ~LogSet();
 
   const std::vector<std::string>& files() const { return files_; }

@@ -83,6 +83,15 @@ TEST_SUITE("test_log_set") {
       CHECK(read.channels == merged);
       CHECK(read.error.empty());
     }
+    // lcm-logger's receive stamps can step back within a file (NAV_STATE@25): the file's order is kept.
+    writeLog(stem + "-vehicle.lcm", {{"NAV_STATE", 10}, {"NAV_STATE", 30}, {"NAV_STATE", 25}, {"NAV_STATE", 50}});
+    writeLog(stem + "-mothership.lcm", {{"MOTHERSHIP_MODEM_RX", 20}, {"MOTHERSHIP_MODEM_TX", 28}, {"MOTHERSHIP_MODEM_RX", 60}});
+    std::string error;
+    const auto set = LogSet::open(stem, error);
+    REQUIRE_MESSAGE(set, error);
+    CHECK(readAll(*set).channels == std::vector<std::string>{"NAV_STATE@10/0", "MOTHERSHIP_MODEM_RX@20/1", "MOTHERSHIP_MODEM_TX@28/1",
+                                                              "NAV_STATE@30/0", "NAV_STATE@25/0", "NAV_STATE@50/0",
+                                                              "MOTHERSHIP_MODEM_RX@60/1"});
   }
 
   TEST_CASE("a half named alone is read alone when its other half was never recorded; a stem needs both") {
@@ -123,6 +132,25 @@ TEST_SUITE("test_log_set") {
     Read read = readAll(*set);
     CHECK(read.channels == std::vector<std::string>{"NAV_STATE@1/0", "NAV_STATE@2/0"});
     CHECK(read.error == cut + ": an event cut off or broken at or just after byte 80");
+
+    CHECK(LogSet::wholeEventBytes(cut) == 80);
+
+    // Cut one to three bytes into the third event's sync word, which LCM reads on into to check the
+    // second: the second is whole, the cut is after it (a logger killed there left such files).
+    for (const int kept : {81, 82, 83}) {
+      CAPTURE(kept);
+      writeLog(cut, {{"NAV_STATE", 1}, {"NAV_STATE", 2}, {"NAV_STATE", 3}});
+      std::filesystem::resize_file(cut, kept);
+      set = LogSet::open(cut, error);
+      REQUIRE_MESSAGE(set, error);
+      read = readAll(*set);
+      CHECK(read.channels == std::vector<std::string>{"NAV_STATE@1/0", "NAV_STATE@2/0"});
+      CHECK(read.error == cut + ": an event cut off or broken at or just after byte 80");
+      CHECK(LogSet::wholeEventBytes(cut) == 80);
+    }
+    writeLog(cut, {{"NAV_STATE", 1}, {"NAV_STATE", 2}, {"NAV_STATE", 3}});
+    CHECK(LogSet::wholeEventBytes(cut) == 120);
+    CHECK(LogSet::wholeEventBytes(text) == -1);
 
     // A broken event among good ones: LCM refuses the one before it too (no sync word after it).
     const std::string broken = dir.file("broken.lcm");

@@ -3,8 +3,6 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include <lcm/lcm-cpp.hpp>
-
 #include <chrono>
 #include <csignal>
 #include <ctime>
@@ -12,6 +10,7 @@
 #include <thread>
 
 #include "child_process.hpp"
+#include "common/log_set.hpp"
 
 namespace starfish::cli {
 namespace {
@@ -92,12 +91,7 @@ std::string NetworkRecorder::keepWholeEvents() {
   std::error_code error;
   const auto size = std::filesystem::file_size(file_, error);
   if (error) return "";  // never written: the logger's own end said why
-  long whole = 0;
-  {
-    lcm::LogFile log(file_, "r");
-    if (!log.good()) return "";
-    while (log.readNextEvent() != nullptr) whole = std::ftell(log.getFilePtr());
-  }
+  const long whole = LogSet::wholeEventBytes(file_);
   if (whole < 0 || static_cast<std::uintmax_t>(whole) >= size) return "";
   if (truncate(file_.c_str(), whole) != 0) return file_ + " ends on a cut event after byte " + std::to_string(whole);
   return file_ + " ended on a cut event: cut back to its last whole one (" + std::to_string(whole) + " of " +
