@@ -42,14 +42,24 @@ std::string processClockSource() {
   return host + " pid " + std::to_string(getpid());
 }
 
-SimClockFollower::SimClockFollower(MessageBus& bus, const std::string& clock_channel, std::string own_source)
-    : inbox_(bus), fixed_source_(!own_source.empty()) {
-  if (fixed_source_) followed_ = std::move(own_source);
+std::int64_t processClockSince() {
+  static const std::int64_t since = std::chrono::duration_cast<std::chrono::microseconds>(
+                                        std::chrono::system_clock::now().time_since_epoch()).count();
+  return since;
+}
+
+SimClockFollower::SimClockFollower(MessageBus& bus, const std::string& clock_channel, std::string own_source, WallTime wall)
+    : inbox_(bus), fixed_source_(!own_source.empty()), wall_(std::move(wall)) {
+  if (fixed_source_) {
+    own_since_us_ = processClockSince();
+    own_source_ = own_source;
+    followed_ = std::move(own_source);
+  }
   inbox_.on<sim_clock_t>(clock_channel, [this, clock_channel](const sim_clock_t& clock) { hear(clock_channel, clock); });
 }
 
 void SimClockFollower::hear(const std::string& channel, const sim_clock_t& clock) {
-  const auto wall = std::chrono::steady_clock::now();
+  const auto wall = wall_();
   if (followed_ && clock.source != *followed_) {
     if (fixed_source_ || wall - last_heard_ < silence_) {
       if (other_.empty()) {
@@ -57,6 +67,9 @@ void SimClockFollower::hear(const std::string& channel, const sim_clock_t& clock
         spdlog::error("{}: ticks from a second clock source, '{}', ignored: following '{}' (two clock drivers on one LCM network?)",
                       channel, clock.source, *followed_);
       }
+      const bool began_first = clock.source_since_us < own_since_us_ ||
+                               (clock.source_since_us == own_since_us_ && clock.source < own_source_);
+      if (fixed_source_ && elder_.empty() && began_first) elder_ = clock.source;
       return;
     }
     spdlog::info("{}: clock source '{}' silent: following '{}'", channel, *followed_, clock.source);
@@ -80,10 +93,10 @@ void SimClockFollower::poll() {
   if (inbox_.drain() > 0) changed_.notify_all();
 }
 
-std::string SimClockFollower::otherSource() {
+std::string SimClockFollower::elderSource() {
   poll();
   std::lock_guard lock(mutex_);
-  return other_;
+  return elder_;
 }
 
 bool SimClockFollower::waitUntil(TimeUs t, const std::atomic<bool>& stop) {

@@ -174,7 +174,10 @@ template <class M>
 void Output<M>::sendAt(TimeUs utime, M message) const {
   message.utime = utime;
   // Whichever component drives the clock, its ticks name this process (common/clock.hpp).
-  if constexpr (std::is_same_v<M, sim_clock_t>) message.source = processClockSource();
+  if constexpr (std::is_same_v<M, sim_clock_t>) {
+    message.source = processClockSource();
+    message.source_since_us = processClockSince();
+  }
   owner_->publish(channel_, AnyMessage::of(std::move(message)), delivery_);
 }
 

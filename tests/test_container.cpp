@@ -1,6 +1,5 @@
 #include <doctest/doctest.h>
 
-#include <thread>
 
 #include "common/clock.hpp"
 #include "common/container.hpp"
@@ -84,12 +83,16 @@ TEST_SUITE("test_container") {
 
   TEST_CASE("the clock names its source; a follower keeps to one, drops another's ticks and reports it") {
     InMemoryBus bus;
-    const auto tick = [&](TimeUs utime, const std::string& source) {
+    // The follower's wall, moved by the test: a silence is what the test says, whatever the machine does.
+    auto wall_now = std::chrono::steady_clock::time_point{};
+    const SimClockFollower::WallTime wall = [&] { return wall_now; };
+    const auto tick = [&](TimeUs utime, const std::string& source, std::int64_t since_us = 0) {
       sim_clock_t clock{};
       clock.utime = utime;
       clock.warp = 100;
       clock.period_us = 100'000;  // 1 ms of wall time: the follower's shortest silence (0.5 s) decides
       clock.source = source;
+      clock.source_since_us = since_us;
       bus.send("SIM_CLOCK", clock);
     };
     SUBCASE("a component's SIM_CLOCK names this process") {
@@ -107,28 +110,33 @@ TEST_SUITE("test_container") {
       REQUIRE(heard.size() == 1);
       CHECK(heard[0].source == processClockSource());
       CHECK(heard[0].source.find(" pid " + std::to_string(getpid())) != std::string::npos);
+      CHECK(heard[0].source_since_us == processClockSince());
     }
-    SUBCASE("a driver's own follower: only its own ticks") {
-      SimClockFollower follower(bus, "SIM_CLOCK", "here pid 1");
-      tick(1000, "here pid 1");
+    SUBCASE("a driver's own follower: only its own ticks; it gives way to a driver that began before it") {
+      SimClockFollower follower(bus, "SIM_CLOCK", "here pid 1", wall);
+      const std::int64_t since = processClockSince();
+      tick(1000, "here pid 1", since);
       CHECK(follower.now() == 1000);
-      CHECK(follower.otherSource().empty());
-      tick(9000, "there pid 2");
+      tick(9000, "later pid 2", since + 1);  // a newcomer: it is the one to stop
       CHECK(follower.now() == 1000);
-      CHECK(follower.otherSource() == "there pid 2");
-      std::this_thread::sleep_for(std::chrono::milliseconds(600));
-      tick(10000, "there pid 2");  // however long its own is silent
+      CHECK(follower.elderSource().empty());
+      tick(9000, "tied pid 3", since);  // began at the same microsecond: the name decides
+      CHECK(follower.elderSource().empty());
+      tick(9000, "elder pid 4", since - 1);
+      CHECK(follower.now() == 1000);
+      CHECK(follower.elderSource() == "elder pid 4");
+      wall_now += std::chrono::milliseconds(600);
+      tick(10000, "elder pid 4", since - 1);  // however long its own is silent
       CHECK(follower.now() == 1000);
     }
     SUBCASE("a follower: the first source heard, until it falls silent") {
-      SimClockFollower follower(bus, "SIM_CLOCK");
+      SimClockFollower follower(bus, "SIM_CLOCK", "", wall);
       CHECK(follower.now() < 0);
       tick(1000, "a pid 1");
       tick(9000, "b pid 2");
       tick(2000, "a pid 1");
       CHECK(follower.now() == 2000);
-      CHECK(follower.otherSource() == "b pid 2");
-      std::this_thread::sleep_for(std::chrono::milliseconds(600));
+      wall_now += std::chrono::milliseconds(600);
       tick(3000, "c pid 3");  // a respawned simulator: the old one has been silent
       CHECK(follower.now() == 3000);
       tick(4000, "a pid 1");

@@ -134,16 +134,20 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   // Followers only, on a clock that has not come: the wait is said, and --duration counts in
   // wall time until it comes, so a missing simulator does not hold the run for ever.
   const bool waits_for_clock = followers_on_sim && !drives_here;
-  Clock& run_clock = followers_on_sim ? static_cast<Clock&>(*sim_clock) : wall;
+  // A driver's --duration is the time it has published, not the wall time times the warp: its
+  // last tick can come after the wall clock's end (a busy machine), and the followers, which end
+  // on the ticks they hear, would otherwise wait for one that never comes.
+  Clock& run_clock = sim_clock ? static_cast<Clock&>(*sim_clock) : wall;
   std::atomic<bool>& stop = stopRequested();
   bool restart = false, ran_its_duration = false, no_clock = false;
   std::string other_clock;
-  // A driver listens before it ticks, so that of two on one network the newcomer is the one refused
-  // and the run already going is left alone.
+  // Of two drivers on one network the newcomer, the one that began later, stops and the run
+  // already going is left alone, whichever hears the other first. It listens before it ticks, so
+  // that the run going on mostly never hears a tick of the newcomer's.
   for (const auto listen_until = std::chrono::steady_clock::now() + kListenBeforeDriving;
        drives_here && other_clock.empty() && std::chrono::steady_clock::now() < listen_until;
        std::this_thread::sleep_for(std::chrono::milliseconds(20)))
-    other_clock = sim_clock->otherSource();
+    other_clock = sim_clock->elderSource();
   if (other_clock.empty()) {
     auto threads = startThreaded(members, stop);
     const TimeUs end = options.duration_s > 0 ? fromSeconds(options.duration_s) : 0;
@@ -165,7 +169,7 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
       }
       // Also drains the follower's inbox of the ticks this process publishes itself.
       if (drives_here && other_clock.empty()) {
-        other_clock = sim_clock->otherSource();
+        other_clock = sim_clock->elderSource();
         if (!other_clock.empty()) stop.store(true);
       }
       for (const auto& c : containers) restart |= c->processRestartRequested();
