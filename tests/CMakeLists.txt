@@ -11,8 +11,16 @@ add_executable(starfish_tests
   test_lcm_bridge.cpp test_sim_outside_operator.cpp test_log_set.cpp test_network_recorder.cpp test_messages.cpp test_dvl_loss.cpp)
 target_link_libraries(starfish_tests PRIVATE starfish_source_root starfish_sim_arguments starfish_headless starfish_vehicle starfish_sim starfish_ccl starfish_acoustic starfish_operator
   starfish_console starfish_common doctest::doctest nlohmann_json::nlohmann_json)
+# The LCM ports the tests use: 200 of this build's own (test::lcmUrl), from a hash of the build
+# directory, so that two checkouts testing on one host at once do not share a port (multicast
+# delivers to every socket on a port, whatever group it joined). STARFISH_TEST_PORT_BASE in the
+# environment overrides it at run time.
+string(MD5 build_hash "${CMAKE_BINARY_DIR}")
+string(SUBSTRING "${build_hash}" 0 4 build_hash)
+math(EXPR STARFISH_TEST_PORT_BASE "10000 + (0x${build_hash} % 250) * 200")
 target_compile_definitions(starfish_tests PRIVATE
-  STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STARFISH_BINARY="$<TARGET_FILE:starfish>")
+  STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STARFISH_BINARY="$<TARGET_FILE:starfish>"
+  STARFISH_TEST_PORT_BASE=${STARFISH_TEST_PORT_BASE})
 add_dependencies(starfish_tests starfish)
 include(${PROJECT_SOURCE_DIR}/cmake/doctest_ctest.cmake)
 starfish_add_doctests(starfish_tests)
@@ -34,10 +42,12 @@ add_test(NAME shared_data_absent_fails_in_ci
     -DEXPECT_CODE=1 "-DEXPECT_OUTPUT=CI=true but .*portsmouth_sh2007_1m.grid is absent" -P ${expect_run})
 
 # The multi-process mission commanded only through the acoustic link: launch + modem, started and
-# then aborted to the start from `starfish operator` (ports of its own: 7810 and 7811).
+# then aborted to the start from `starfish operator` (the build's ports, offsets 120 and 121).
+math(EXPR fly_vehicle_port "${STARFISH_TEST_PORT_BASE} + 120")
+math(EXPR fly_mothership_port "${STARFISH_TEST_PORT_BASE} + 121")
 add_test(NAME multiprocess_operator_start_abort
   COMMAND bash ${PROJECT_SOURCE_DIR}/tools/fly-over-modem.sh --starfish $<TARGET_FILE:starfish> --warp 20 --abort-after 5
-    --vehicle-url "udpm://239.255.76.67:7810?ttl=0" --mothership-url "udpm://239.255.76.67:7811?ttl=0"
+    --vehicle-url "udpm://239.255.76.67:${fly_vehicle_port}?ttl=0" --mothership-url "udpm://239.255.76.67:${fly_mothership_port}?ttl=0"
     --logs ${CMAKE_CURRENT_BINARY_DIR}/fly-over-modem --timeout 120)
 # Its command window in the build tree, not the user's state folder; each run's recordings (some
 # megabytes) replace the last run's.
@@ -49,13 +59,14 @@ set_tests_properties(multiprocess_operator_clean PROPERTIES FIXTURES_SETUP fly_o
 add_subdirectory(boundary)
 add_subdirectory(install)
 
-# The console under the offscreen platform, with QTest (docs/console.md): ports 7831 (a fake
-# vehicle), 7832 (a warp-mode sim's mothership network) and 7833 (its log replayed).
+# The console under the offscreen platform, with QTest (docs/console.md): the build's ports at
+# offsets 141 (a fake vehicle), 142 (a warp-mode sim's mothership network) and 143 (its log replayed).
 find_package(Qt5 REQUIRED COMPONENTS Test)
 add_executable(console_tests console/test_console.cpp)
 set_target_properties(console_tests PROPERTIES AUTOMOC ON)
 target_link_libraries(console_tests PRIVATE starfish_source_root starfish_console Qt5::Test)
-target_compile_definitions(console_tests PRIVATE STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STARFISH_BINARY="$<TARGET_FILE:starfish>")
+target_compile_definitions(console_tests PRIVATE STARFISH_SOURCE_DIR="${PROJECT_SOURCE_DIR}" STARFISH_BINARY="$<TARGET_FILE:starfish>"
+  STARFISH_TEST_PORT_BASE=${STARFISH_TEST_PORT_BASE})
 add_dependencies(console_tests starfish)
 add_test(NAME console_tests COMMAND console_tests)
 set_tests_properties(console_tests PROPERTIES TIMEOUT 300 ENVIRONMENT "QT_QPA_PLATFORM=offscreen")

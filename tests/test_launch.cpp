@@ -21,7 +21,7 @@ using namespace starfish;
 
 namespace {
 
-constexpr const char* kUrl = "udpm://239.255.76.67:7800?ttl=0";  // this test's own port
+const std::string kUrl = test::lcmUrl(110);  // this test's own port
 
 // Watches the bus of a launched vehicle from the test's side.
 struct Watcher {
@@ -63,48 +63,22 @@ struct Watcher {
 };
 
 
-// `starfish ARGS...` in a child process, its stderr to `errors`.
-pid_t startStarfish(const std::vector<std::string>& arguments, const std::string& errors) {
-  std::fflush(nullptr);  // or the child's freopen writes out this process's buffered output again
-  const pid_t child = fork();
-  if (child == 0) {
-    freopen(errors.c_str(), "w", stderr);
-    freopen("/dev/null", "w", stdout);
-    std::vector<std::string> args{"starfish"};
-    args.insert(args.end(), arguments.begin(), arguments.end());
-    std::vector<char*> argv;
-    for (auto& a : args) argv.push_back(a.data());
-    argv.push_back(nullptr);
-    execv(test::starfishBinary().c_str(), argv.data());
-    _exit(127);
-  }
-  return child;
-}
-
 // `starfish launch` of the simulated vehicle on `url` in a child process, its stderr to `errors`.
+// Each test ends it itself; the --duration (1000 s of wall time at warp 4) only backs that up.
 pid_t startLaunch(const std::string& url, const std::string& errors, const std::vector<std::string>& extra) {
   std::vector<std::string> args{"launch", "--config", test::sourcePath("vehicle/config/starfish-sim.xml"), "--warp", "4",
-                                "--lcm-url", url, "--duration", "120"};
+                                "--lcm-url", url, "--duration", "4000"};
   args.insert(args.end(), extra.begin(), extra.end());
-  return startStarfish(args, errors);
+  return test::startStarfish(args, errors);
 }
 
-// The exit status of `pid`, waited for at most `seconds`; nullopt (and the process killed) when it
-// had not ended by then.
-std::optional<int> exitWithin(pid_t pid, double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  int status = 0;
-  while (std::chrono::steady_clock::now() < end) {
-    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-    std::this_thread::sleep_for(std::chrono::milliseconds(50));
-  }
-  kill(pid, SIGKILL);
-  waitpid(pid, &status, 0);
-  return std::nullopt;
+// Waits until the container process `pid` has said it runs: its stop handlers are installed then.
+bool running(const std::string& errors, pid_t pid) {
+  return test::waitForText(errors, "starfish container: one container as pid " + std::to_string(pid) + " on ");
 }
 
 // The pid launch last reported for `container` ("... started, pid N" or "..., pid N"), once it has.
-pid_t reportedPid(const std::string& errors, const std::string& container, std::size_t nth, double seconds) {
+pid_t reportedPid(const std::string& errors, const std::string& container, std::size_t nth, double seconds = test::kEventCap_s) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < end) {
     std::istringstream log(test::fileText(errors));
@@ -120,10 +94,14 @@ pid_t reportedPid(const std::string& errors, const std::string& container, std::
   return -1;
 }
 
-bool gone(pid_t pid, double seconds) {
+// Whether `pid` has ended (within `seconds`): no such process, or a zombie that nobody reaps (an
+// orphan's new parent, PID 1 of a container, may not).
+bool gone(pid_t pid, double seconds = test::kEventCap_s) {
   const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
   while (std::chrono::steady_clock::now() < end) {
-    if (kill(pid, 0) != 0) return true;
+    const std::string stat = test::fileText("/proc/" + std::to_string(pid) + "/stat");
+    const auto state = stat.rfind(") ");  // after the command's name, which may hold spaces
+    if (kill(pid, 0) != 0 || (state != std::string::npos && stat.compare(state + 2, 1, "Z") == 0)) return true;
     std::this_thread::sleep_for(std::chrono::milliseconds(50));
   }
   return false;
@@ -135,19 +113,16 @@ TEST_SUITE("test_launch") {
   TEST_CASE("launch respawns a container killed with SIGKILL, within its budget; over it, stops everything and exits 1") {
     const test::TempDir dir("launch-respawn");
     const std::string errors = dir.file("launch.err");
-    const pid_t launch = startLaunch("udpm://239.255.76.67:7801?ttl=0", errors, {"--respawn-limit", "1"});
+    const pid_t launch = startLaunch(test::lcmUrl(111), errors, {"--respawn-limit", "1"});
     REQUIRE(launch > 0);
-    const pid_t first = reportedPid(errors, "pilot", 0, 20);
+    const pid_t first = reportedPid(errors, "pilot", 0);
     REQUIRE(first > 0);
     kill(first, SIGKILL);
-    const pid_t second = reportedPid(errors, "pilot", 1, 20);
+    const pid_t second = reportedPid(errors, "pilot", 1);
     REQUIRE(second > 0);
     CHECK(second != first);
     kill(second, SIGKILL);
-    int status = 0;
-    waitpid(launch, &status, 0);
-    CHECK(WIFEXITED(status));
-    CHECK(WEXITSTATUS(status) == 1);
+    CHECK(test::exitWithin(launch) == 1);
     const std::string log = test::fileText(errors);
     INFO(log);
     CHECK(log.find("starfish launch: container pilot (pid " + std::to_string(first) +
@@ -159,23 +134,21 @@ TEST_SUITE("test_launch") {
   TEST_CASE("a container stopped by SIGTERM from outside is respawned too; launch killed with SIGKILL takes its containers with it") {
     const test::TempDir dir("launch-orphans");
     const std::string errors = dir.file("launch.err");
-    const pid_t launch = startLaunch("udpm://239.255.76.67:7802?ttl=0", errors, {});
+    const pid_t launch = startLaunch(test::lcmUrl(112), errors, {});
     REQUIRE(launch > 0);
-    const pid_t health = reportedPid(errors, "health", 0, 20);
+    const pid_t health = reportedPid(errors, "health", 0);
     REQUIRE(health > 0);
-    std::this_thread::sleep_for(std::chrono::seconds(3));  // running, its own stop handler installed
+    REQUIRE(running(errors, health));
     kill(health, SIGTERM);  // from outside: it stops cleanly, but nobody asked launch
-    const pid_t respawned = reportedPid(errors, "health", 1, 20);
+    const pid_t respawned = reportedPid(errors, "health", 1);
     CHECK(respawned > 0);
-    const pid_t pilot = reportedPid(errors, "pilot", 0, 5);
+    const pid_t pilot = reportedPid(errors, "pilot", 0);
     REQUIRE(pilot > 0);
     kill(launch, SIGKILL);
-    int status = 0;
-    waitpid(launch, &status, 0);
-    // PR_SET_PDEATHSIG: the kernel sends each container SIGTERM, on which it stops (within a
-    // second when idle; the margin is for a loaded machine).
-    CHECK(gone(pilot, 5));
-    if (respawned > 0) CHECK(gone(respawned, 5));
+    CHECK(test::exitWithin(launch) == 128 + SIGKILL);
+    // PR_SET_PDEATHSIG: the kernel sends each container SIGTERM, on which it stops.
+    CHECK(gone(pilot));
+    if (respawned > 0) CHECK(gone(respawned));
     INFO(test::fileText(errors));
     CHECK(test::fileText(errors).find("starfish launch: container health (pid " + std::to_string(health) +
                                       ") exited with status 143: respawned (1 of 3 in 60 s)") != std::string::npos);
@@ -185,13 +158,13 @@ TEST_SUITE("test_launch") {
   TEST_CASE("a container that ends when launch did not ask, over its budget, is reported with its pid and stops launch (exit 1)") {
     const test::TempDir dir("launch-unasked");
     const std::string errors = dir.file("launch.err");
-    const pid_t launch = startLaunch("udpm://239.255.76.67:7860?ttl=0", errors, {"--respawn-limit", "0"});
+    const pid_t launch = startLaunch(test::lcmUrl(170), errors, {"--respawn-limit", "0"});
     REQUIRE(launch > 0);
-    const pid_t health = reportedPid(errors, "health", 0, 20);
+    const pid_t health = reportedPid(errors, "health", 0);
     REQUIRE(health > 0);
-    std::this_thread::sleep_for(std::chrono::seconds(3));  // running, its own stop handler installed
+    REQUIRE(running(errors, health));
     kill(health, SIGTERM);  // from outside: it stops cleanly (exit 143), but nobody asked launch
-    CHECK(exitWithin(launch, 30) == 1);
+    CHECK(test::exitWithin(launch) == 1);
     const std::string log = test::fileText(errors);
     INFO(log);
     CHECK(log.find("starfish launch: container health (pid " + std::to_string(health) +
@@ -202,28 +175,28 @@ TEST_SUITE("test_launch") {
     const test::TempDir dir("started");
     const std::string vehicle_errors = dir.file("vehicle.err"), launch_errors = dir.file("launch.err");
     const std::string config = test::sourcePath("vehicle/config/starfish-sim.xml");
-    const pid_t vehicle = startStarfish({"vehicle", "--config", config, "--warp", "4", "--duration", "8", "--lcm-url",
-                                         "udpm://239.255.76.67:7863?ttl=0"}, vehicle_errors);
+    const pid_t vehicle = test::startStarfish({"vehicle", "--config", config, "--warp", "4", "--duration", "8", "--lcm-url",
+                                         test::lcmUrl(173)}, vehicle_errors);
     REQUIRE(vehicle > 0);
-    CHECK(exitWithin(vehicle, 60) == 0);
+    CHECK(test::exitWithin(vehicle) == 0);
     const std::string from_vehicle = test::fileText(vehicle_errors);
     INFO(from_vehicle);
     CHECK(from_vehicle.find("info starfish vehicle: container sim (Simulator) at 50 Hz, driving the clock\n") != std::string::npos);
     CHECK(from_vehicle.find("info starfish vehicle: container pilot (Navigator, Path_Executor) at 10 Hz\n") != std::string::npos);
     CHECK(from_vehicle.find("info starfish vehicle: 9 containers as pid " + std::to_string(vehicle) +
-                            " on udpm://239.255.76.67:7863?ttl=0, the simulator's time\n") != std::string::npos);
+                            " on " + test::lcmUrl(173) + ", the simulator's time\n") != std::string::npos);
     CHECK(from_vehicle.find("Navigator: INIT -> STANDBY on INITIALISED") != std::string::npos);
 
-    const pid_t launch = startStarfish({"launch", "--config", config, "--warp", "4", "--duration", "8", "--lcm-url",
-                                        "udpm://239.255.76.67:7864?ttl=0"}, launch_errors);
+    const pid_t launch = test::startStarfish({"launch", "--config", config, "--warp", "4", "--duration", "8", "--lcm-url",
+                                        test::lcmUrl(174)}, launch_errors);
     REQUIRE(launch > 0);
-    const pid_t pilot = reportedPid(launch_errors, "pilot", 0, 20);
-    CHECK(exitWithin(launch, 60) == 0);
+    const pid_t pilot = reportedPid(launch_errors, "pilot", 0);
+    CHECK(test::exitWithin(launch) == 0);
     const std::string from_launch = test::fileText(launch_errors);
     INFO(from_launch);
     CHECK(from_launch.find("starfish launch: container pilot started, pid " + std::to_string(pilot) +
                            ": pilot (Navigator, Path_Executor) at 10 Hz\n") != std::string::npos);
-    CHECK(from_launch.find("starfish launch: 9 containers on udpm://239.255.76.67:7864?ttl=0 (launch pid " + std::to_string(launch) +
+    CHECK(from_launch.find("starfish launch: 9 containers on " + test::lcmUrl(174) + " (launch pid " + std::to_string(launch) +
                            ")\n") != std::string::npos);
     CHECK(from_launch.find("Navigator: INIT -> STANDBY on INITIALISED") != std::string::npos);
     CHECK(from_launch.find("starfish launch: container pilot (pid " + std::to_string(pilot) + ") ran its --duration\n") !=
@@ -232,20 +205,18 @@ TEST_SUITE("test_launch") {
 
   TEST_CASE("a second clock driver on one network hears the first's named SIM_CLOCK and stops (exit 1)") {
     const test::TempDir dir("two-clocks");
-    const std::string url = "udpm://239.255.76.67:7861?ttl=0";
+    const std::string url = test::lcmUrl(171);
     const std::vector<std::string> args{"vehicle", "--config", test::sourcePath("vehicle/config/starfish-sim.xml"), "--warp", "4",
                                         "--duration", "400", "--lcm-url", url};
     const std::string first_log = dir.file("first.err"), second_log = dir.file("second.err");
-    const pid_t first = startStarfish(args, first_log);
+    const pid_t first = test::startStarfish(args, first_log);
     REQUIRE(first > 0);
-    const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
-    while (test::fileText(first_log).find("Simulator: INIT -> STANDBY") == std::string::npos && std::chrono::steady_clock::now() < end)
-      std::this_thread::sleep_for(std::chrono::milliseconds(50));
-    const pid_t second = startStarfish(args, second_log);
+    REQUIRE(test::waitForText(first_log, "Simulator: INIT -> STANDBY"));
+    const pid_t second = test::startStarfish(args, second_log);
     REQUIRE(second > 0);
-    const auto second_exit = exitWithin(second, 60);
+    const auto second_exit = test::exitWithin(second);
     kill(first, SIGTERM);  // when it runs on: a vehicle stopped by SIGTERM exits 0
-    const auto first_exit = exitWithin(first, 30);
+    const auto first_exit = test::exitWithin(first);
     char host[256] = {};
     gethostname(host, sizeof host - 1);
     const auto heard = [&](const std::string& log, pid_t other) {
@@ -265,12 +236,12 @@ TEST_SUITE("test_launch") {
   TEST_CASE("vehicle --clock sim with no clock source says it waits, and ends at --duration in wall time (exit 1)") {
     const test::TempDir dir("no-clock");
     const std::string errors = dir.file("vehicle.err");
-    const std::string url = "udpm://239.255.76.67:7862?ttl=0";
+    const std::string url = test::lcmUrl(172);
     const auto started = std::chrono::steady_clock::now();
-    const pid_t vehicle = startStarfish({"vehicle", "--config", test::sourcePath("vehicle/config/starfish.xml"), "--clock", "sim",
+    const pid_t vehicle = test::startStarfish({"vehicle", "--config", test::sourcePath("vehicle/config/starfish.xml"), "--clock", "sim",
                                          "--duration", "4", "--lcm-url", url}, errors);
     REQUIRE(vehicle > 0);
-    CHECK(exitWithin(vehicle, 30) == 1);
+    CHECK(test::exitWithin(vehicle) == 1);
     CHECK(std::chrono::steady_clock::now() - started >= std::chrono::seconds(4));
     const std::string log = test::fileText(errors);
     INFO(log);
@@ -285,41 +256,30 @@ TEST_SUITE("test_launch") {
     const std::string errors = dir.file("launch.err");
     Watcher watcher;
     REQUIRE(watcher.lcm.good());
-    const pid_t launch = fork();
-    if (launch == 0) {
-      const std::string config = test::sourcePath("vehicle/config/starfish-sim.xml");
-      freopen(errors.c_str(), "w", stderr);
-      freopen("/dev/null", "w", stdout);
-      execl(test::starfishBinary().c_str(), "starfish", "launch", "--config", config.c_str(), "--warp", "4",
-            "--lcm-url", kUrl, "--duration", "120", static_cast<char*>(nullptr));
-      _exit(127);
-    }
+    const pid_t launch = startLaunch(kUrl, errors, {});
     REQUIRE(launch > 0);
     const auto standby = static_cast<std::int8_t>(State::Standby);
-    const bool ready = watcher.until([&] { return !watcher.navigator_states.empty() && watcher.navigator_states.back() == standby; }, 20);
+    const bool ready = watcher.until([&] { return !watcher.navigator_states.empty() && watcher.navigator_states.back() == standby; }, test::kEventCap_s);
     CHECK(ready);
     if (ready) {
       watcher.navigator_states.clear();
       watcher.order(Event::Stop);
       const bool stopped = watcher.until([&] {
         return !watcher.navigator_states.empty() && watcher.navigator_states.back() == static_cast<std::int8_t>(State::Stop);
-      }, 5);
+      }, test::kEventCap_s);
       CHECK(stopped);
       watcher.order(Event::Restart);
       // A new process's Navigator: its status sequence starts again, and it reaches STANDBY.
       const bool back = watcher.until([&] {
         return watcher.new_process && watcher.navigator_states.back() == standby;
-      }, 20);
+      }, test::kEventCap_s);
       std::string states;
       for (auto st : watcher.navigator_states) states += std::string(nameOf(static_cast<State>(st))) + " ";
       INFO("Navigator states: " << states);
       CHECK(back);
     }
     kill(launch, SIGTERM);
-    int status = 0;
-    waitpid(launch, &status, 0);
-    CHECK(WIFEXITED(status));
-    CHECK(WEXITSTATUS(status) == 0);
+    CHECK(test::exitWithin(launch) == 0);
     const std::string log = test::fileText(errors);
     INFO(log);
     CHECK(log.find("starfish launch: container pilot restarts (RESTART of one of its components)") != std::string::npos);

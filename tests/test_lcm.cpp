@@ -51,8 +51,9 @@ void pumpFor(LcmBus& bus, Inbox& inbox, double seconds) {
   pumpUntil(bus, inbox, [] { return false; }, seconds);
 }
 
-// Ports of their own: lanes use port .. port+3, so tests keep 10 apart (7700-7790).
-std::string urlOn(int port) { return "udpm://239.255.76.67:" + std::to_string(port) + "?ttl=0"; }
+// Ports of their own, the build's at these offsets: lanes use offset .. offset + 3, so tests keep 10
+// apart (offsets 10-100).
+std::string urlOn(int offset) { return test::lcmUrl(offset); }
 
 }  // namespace
 
@@ -63,7 +64,7 @@ TEST_SUITE("test_lcm") {
     std::vector<double> got;
     inbox.on<depth_t>("DEPTH", [&](const depth_t& d) { got.push_back(d.depth_m); });
     bus.send("DEPTH", depthOf(3.25));
-    CHECK(pumpUntil(bus, inbox, [&] { return !got.empty(); }, 2.0));
+    CHECK(pumpUntil(bus, inbox, [&] { return !got.empty(); }, test::kEventCap_s));
     REQUIRE(got.size() == 1);
     CHECK(got[0] == 3.25);
   }
@@ -75,7 +76,7 @@ TEST_SUITE("test_lcm") {
     inbox.on<depth_t>("DEPTH", [&](const depth_t&) { ++first; });
     inbox.on<depth_t>("DEPTH", [&](const depth_t&) { ++second; });
     bus.send("DEPTH", depthOf(1));
-    CHECK(pumpUntil(bus, inbox, [&] { return first > 0; }, 2.0));
+    CHECK(pumpUntil(bus, inbox, [&] { return first > 0; }, test::kEventCap_s));
     bus.handleFor(50);
     inbox.drain();
     CHECK(first == 1);
@@ -89,12 +90,12 @@ TEST_SUITE("test_lcm") {
     inbox.on<depth_t>("DEPTH", [&](const depth_t&) { ++handled; });
     const char garbage[] = "not an LCM message at all";
     bus.publish("DEPTH", AnyMessage::fromBytes(garbage, sizeof garbage, 0));
-    CHECK(pumpUntil(bus, inbox, [&] { return inbox.undecodableCount() > 0; }, 2.0));
+    CHECK(pumpUntil(bus, inbox, [&] { return inbox.undecodableCount() > 0; }, test::kEventCap_s));
     CHECK(handled == 0);
   }
 
   TEST_CASE("round trip over udpm:// between two processes, on a port of its own") {
-    const std::string url = "udpm://239.255.76.67:7730?ttl=0";
+    const std::string url = urlOn(40);
     const pid_t child = fork();
     REQUIRE(child >= 0);
     if (child == 0) {
@@ -104,7 +105,7 @@ TEST_SUITE("test_lcm") {
       LcmBus bus(url);
       Inbox inbox(bus);
       inbox.on<depth_t>("DEPTH", [&](const depth_t& d) { bus.send("ECHO", depthOf(d.depth_m + 1)); });
-      for (int i = 0; i < 500; ++i) {
+      for (int i = 0; i < static_cast<int>(test::kEventCap_s * 50); ++i) {
         bus.handleFor(20);
         inbox.drain();
       }
@@ -115,7 +116,8 @@ TEST_SUITE("test_lcm") {
     std::vector<double> echoes;
     inbox.on<depth_t>("ECHO", [&](const depth_t& d) { echoes.push_back(d.depth_m); });
     bool answered = false;
-    for (int attempt = 0; attempt < 50 && !answered; ++attempt) {
+    // Until the child answers (it may take a while to start on a busy machine), at most kEventCap_s.
+    for (int attempt = 0; attempt < static_cast<int>(test::kEventCap_s * 10) && !answered; ++attempt) {
       bus.send("DEPTH", depthOf(41.0));
       answered = pumpUntil(bus, inbox, [&] { return !echoes.empty(); }, 0.1);
     }
@@ -196,7 +198,7 @@ TEST_SUITE("test_lcm") {
 
   TEST_CASE("starfish launch runs each container as a process and stops them cleanly") {
     auto ok = test::runCommand(test::starfishBinary() + " launch --config " + test::sourcePath("vehicle/config/starfish.xml") +
-                               " --lcm-url 'udpm://239.255.76.67:7700?ttl=0' --duration 0.5");
+                               " --lcm-url '" + urlOn(10) + "' --duration 0.5");
     CHECK(ok.exit_code == 0);
 
     const test::TempDir dir("launch");
@@ -207,7 +209,7 @@ TEST_SUITE("test_lcm") {
     bad.close();
     // Found before any container starts: the configuration's error, not a container to respawn.
     auto refused = test::runCommand(test::starfishBinary() + " launch --config " + bad_config +
-                                    " --lcm-url 'udpm://239.255.76.67:7710?ttl=0' --duration 20");
+                                    " --lcm-url '" + urlOn(20) + "' --duration 20");
     CHECK(refused.exit_code == 2);
     CHECK(refused.output.rfind(bad_config + ":1: unknown component type 'NoSuchThing' (known: ", 0) == 0);
   }
@@ -268,7 +270,10 @@ TEST_SUITE("test_lcm") {
     const std::string path = dir.file("cut.lcm");
     const auto r = test::runCommand(test::starfishBinary() + " sim " + test::sourcePath("missions/default.xml") +
                                     " --mission 1 --chart " + test::sourcePath("missions/charts/terrain-15m.grid") +
-                                    " --warp 100 --log " + path + " >/dev/null 2>&1 & pid=$!; sleep 5; kill -TERM $pid; wait $pid");
+                                    " --warp 100 --log " + path + " >/dev/null 2>&1 & pid=$!; " +
+                                    // past the recorder's first write-out (1 MiB), however fast the run goes
+                                    "for i in $(seq 1200); do [ $(stat -c %s " + path + " 2>/dev/null || echo 0) -gt 1048576 ] && break; "
+                                    "sleep 0.1; done; kill -TERM $pid; wait $pid");
     CHECK(r.exit_code == 1);  // stopped mid-run, not at its end: the mission did not complete
     REQUIRE(std::filesystem::file_size(path) > (1u << 20));  // past the recorder's first write-out
     std::string error;
@@ -287,14 +292,19 @@ TEST_SUITE("test_lcm") {
   }
 
   TEST_CASE("starfish launch forwards SIGTERM to its children") {
+    const test::TempDir dir("launch-sigterm");
+    const std::string errors = dir.file("launch.txt");
+    // SIGTERM once launch has started its containers: its handlers are installed before that line.
     auto result = test::runCommand("( " + test::starfishBinary() + " launch --config " +
-                                   test::sourcePath("vehicle/config/starfish.xml") +
-                                   " --lcm-url 'udpm://239.255.76.67:7720?ttl=0' & pid=$!; sleep 1; kill -TERM $pid; wait $pid; echo exit=$? )");
+                                   test::sourcePath("vehicle/config/starfish.xml") + " --lcm-url '" + urlOn(30) + "' 2>" + errors +
+                                   " & pid=$!; " + test::shellWaitForText(errors, " containers on ") +
+                                   "; kill -TERM $pid; wait $pid; echo exit=$? )");
+    INFO(test::fileText(errors));
     CHECK(result.output.find("exit=0") != std::string::npos);
   }
 
   TEST_CASE("a publish reaches the inboxes of this process at once, typed, without a dispatch thread") {
-    LcmBus bus(urlOn(7740));
+    LcmBus bus(urlOn(50));
     Inbox inbox(bus);
     std::vector<double> got;
     inbox.on<depth_t>("DEPTH", [&](const depth_t& d) { got.push_back(d.depth_m); });
@@ -306,7 +316,7 @@ TEST_SUITE("test_lcm") {
   }
 
   TEST_CASE("own messages are delivered exactly once: the multicast echo is dropped") {
-    LcmBus bus(urlOn(7750));
+    LcmBus bus(urlOn(60));
     Inbox inbox(bus);
     std::vector<double> got;
     inbox.on<depth_t>("DEPTH", [&](const depth_t& d) { got.push_back(d.depth_m); });
@@ -315,28 +325,28 @@ TEST_SUITE("test_lcm") {
     CHECK(got.size() == 20);
     // Every echo comes back over loopback and is recognised.
     const auto echoed = [&] { return bus.stats().lanes[0].echoes_dropped == 20; };
-    CHECK(pumpUntil(bus, inbox, echoed, 3.0));
+    CHECK(pumpUntil(bus, inbox, echoed, test::kEventCap_s));
     pumpFor(bus, inbox, 0.2);
     CHECK(got.size() == 20);
     CHECK(bus.echoTableSize() == 0);
     // Two identical publishes are two messages, and both echoes are dropped.
     bus.send("DEPTH", depthOf(99));
     bus.send("DEPTH", depthOf(99));
-    CHECK(pumpUntil(bus, inbox, [&] { return bus.stats().lanes[0].echoes_dropped == 22; }, 3.0));
+    CHECK(pumpUntil(bus, inbox, [&] { return bus.stats().lanes[0].echoes_dropped == 22; }, test::kEventCap_s));
     pumpFor(bus, inbox, 0.2);
     CHECK(got.size() == 22);
   }
 
   TEST_CASE("a second LcmBus on the same URL (another process) still receives each message once") {
-    const std::string url = urlOn(7760);
+    const std::string url = urlOn(70);
     LcmBus first(url), second(url);
     Inbox mine(first), theirs(second);
     int in_first = 0, in_second = 0;
     mine.on<depth_t>("DEPTH", [&](const depth_t&) { ++in_first; });
     theirs.on<depth_t>("DEPTH", [&](const depth_t&) { ++in_second; });
     for (int i = 0; i < 20; ++i) first.send("DEPTH", depthOf(i));
-    CHECK(pumpUntil(second, theirs, [&] { return in_second == 20; }, 3.0));
-    CHECK(pumpUntil(first, mine, [&] { return first.stats().lanes[0].echoes_dropped == 20; }, 3.0));
+    CHECK(pumpUntil(second, theirs, [&] { return in_second == 20; }, test::kEventCap_s));
+    CHECK(pumpUntil(first, mine, [&] { return first.stats().lanes[0].echoes_dropped == 20; }, test::kEventCap_s));
     pumpFor(second, theirs, 0.2);
     pumpFor(first, mine, 0.2);
     CHECK(in_first == 20);
@@ -344,7 +354,7 @@ TEST_SUITE("test_lcm") {
     CHECK(second.stats().lanes[0].echoes_dropped == 0);
     // And the other way round.
     second.send("DEPTH", depthOf(1));
-    CHECK(pumpUntil(first, mine, [&] { return in_first == 21; }, 3.0));
+    CHECK(pumpUntil(first, mine, [&] { return in_first == 21; }, test::kEventCap_s));
     pumpFor(second, theirs, 0.2);
     CHECK(in_second == 21);
   }
@@ -352,7 +362,7 @@ TEST_SUITE("test_lcm") {
   TEST_CASE("the echo table stays bounded when echoes never arrive") {
     LcmBusOptions options;
     options.echo_capacity = 64;
-    LcmBus bus(urlOn(7770), options);
+    LcmBus bus(urlOn(80), options);
     Inbox inbox(bus);
     inbox.on<depth_t>("DEPTH", [](const depth_t&) {});
     // Nobody handles the bus, so no echo is ever matched.
@@ -401,7 +411,7 @@ TEST_SUITE("test_lcm") {
   }
 
   TEST_CASE("a process opens a lane only when it uses one, and hears only the lanes it subscribes to") {
-    const std::string url = urlOn(7780);
+    const std::string url = urlOn(90);
     LcmBusOptions options{.lane_of = stackLanes()};
     LcmBus sensors(url, options), control(url, options), pilot(url, options);
     Inbox control_inbox(control), pilot_inbox(pilot);
@@ -418,8 +428,8 @@ TEST_SUITE("test_lcm") {
     CHECK(sensors.stats().lanes[1].published == 10);
     nav_state_t nav{};
     sensors.send("NAV_STATE", nav);
-    CHECK(pumpUntil(pilot, pilot_inbox, [&] { return imu_in_pilot == 10; }, 3.0));
-    CHECK(pumpUntil(control, control_inbox, [&] { return nav_in_control == 1; }, 3.0));
+    CHECK(pumpUntil(pilot, pilot_inbox, [&] { return imu_in_pilot == 10; }, test::kEventCap_s));
+    CHECK(pumpUntil(control, control_inbox, [&] { return nav_in_control == 1; }, test::kEventCap_s));
     pumpFor(control, control_inbox, 0.2);
     // The control process never received a sensor datagram: it has no socket on lane 1.
     CHECK(control.stats().lanes[0].received == 1);

@@ -1,6 +1,7 @@
 #include <doctest/doctest.h>
 
 #include <chrono>
+#include <functional>
 #include <lcm/lcm-cpp.hpp>
 #include <starfish/modem_frame_t.hpp>
 #include <thread>
@@ -12,7 +13,7 @@ using namespace starfish;
 
 namespace {
 
-constexpr const char* kUrl = "udpm://239.255.76.67:7821?ttl=0";  // this test's own port
+const std::string kUrl = test::lcmUrl(131);  // this test's own port
 
 modem_frame_t frameFrom(int source) {
   modem_frame_t f{};
@@ -36,20 +37,28 @@ struct Outside {
     f.decode(buffer->data, 0, static_cast<int>(buffer->data_size));
     static_cast<Outside*>(user)->heard.emplace_back(channel, f);
   }
-  // Handles what arrives for `seconds`.
-  void listen(double seconds) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-    while (std::chrono::steady_clock::now() < end) lcm.handleTimeout(20);
+  // Handles what arrives until `count` messages have (at most test::kEventCap_s), then for
+  // `after` seconds more, for a copy that must not come.
+  void listenFor(std::size_t count, double after = 0.3) {
+    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(test::kEventCap_s);
+    while (heard.size() < count && std::chrono::steady_clock::now() < end) lcm.handleTimeout(20);
+    for (const auto quiet = std::chrono::steady_clock::now() + std::chrono::duration<double>(after);
+         std::chrono::steady_clock::now() < quiet;)
+      lcm.handleTimeout(20);
   }
 };
 
-// Ticks the bridge for `seconds` of wall time, at sim time `now`.
-void tickFor(LcmBridge& bridge, TimeUs now, double seconds) {
-  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
-  while (std::chrono::steady_clock::now() < end) {
-    bridge.tick(now);
-    std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  }
+// Ticks the bridge at sim time `now` until `done` (at most test::kEventCap_s), then for 0.3 s more,
+// for what must not come.
+void tickUntil(LcmBridge& bridge, TimeUs now, const std::function<bool()>& done) {
+  const auto tickFor = [&](std::chrono::steady_clock::time_point end, bool until_done) {
+    while (std::chrono::steady_clock::now() < end && !(until_done && done())) {
+      bridge.tick(now);
+      std::this_thread::sleep_for(std::chrono::milliseconds(5));
+    }
+  };
+  tickFor(std::chrono::steady_clock::now() + std::chrono::seconds(static_cast<int>(test::kEventCap_s)), true);
+  tickFor(std::chrono::steady_clock::now() + std::chrono::milliseconds(300), false);
 }
 
 }  // namespace
@@ -66,12 +75,12 @@ TEST_SUITE("test_lcm_bridge") {
     // In process -> LCM: the prefixed channel only.
     local.send("MOTHERSHIP_MODEM_RX", frameFrom(2));
     local.send("MODEM_RX", frameFrom(3));  // the vehicle's network: not the bridge's to carry
-    outside.listen(0.3);
+    outside.listenFor(1);
     REQUIRE(outside.heard.size() == 1);
     CHECK(outside.heard[0].first == "MOTHERSHIP_MODEM_RX");
     CHECK(outside.heard[0].second.source == 2);
     // Its own datagram comes back to the bridge, which drops it.
-    tickFor(bridge, 5'000'000, 0.3);
+    tickUntil(bridge, 5'000'000, [&] { return bridge.stats().echoes_dropped == 1; });
     CHECK(rx.messages().size() == 1);
     CHECK(bridge.stats().sent == 1);
     CHECK(bridge.stats().echoes_dropped == 1);
@@ -81,11 +90,11 @@ TEST_SUITE("test_lcm_bridge") {
     outside.heard.clear();
     const modem_frame_t command = frameFrom(7);
     outside.lcm.publish("MOTHERSHIP_MODEM_TX", &command);
-    tickFor(bridge, 6'000'000, 0.3);
+    tickUntil(bridge, 6'000'000, [&] { return bridge.stats().received == 1; });
     REQUIRE(tx.messages().size() == 1);
     CHECK(tx.messages()[0].source == 7);
     CHECK(published_locally.back() == std::pair<std::string, std::int64_t>{"MOTHERSHIP_MODEM_TX", 6'000'000});
-    outside.listen(0.3);
+    outside.listenFor(1);
     CHECK(outside.heard.size() == 1);  // LCM's loopback of its own publish, and no second copy from the bridge
     CHECK(bridge.stats().sent == 1);
     CHECK(bridge.stats().received == 1);

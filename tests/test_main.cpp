@@ -6,6 +6,7 @@
 #define DOCTEST_CONFIG_IMPLEMENT
 #include <doctest/doctest.h>
 
+#include <cstdlib>
 #include <iostream>
 
 #include "test_support.hpp"
@@ -55,6 +56,12 @@ void markSkipped() { g_run.current_skipped = true; }
 }  // namespace starfish::test
 
 int main(int argc, char** argv) {
+  // What the tests start sees this run's settings only: no lanes, data folder or bus statistics
+  // inherited from the shell, and a state folder (the command window) of the run's own, not the
+  // user's, which a second checkout testing at the same time would share.
+  for (const char* inherited : {"STARFISH_LCM_LANES", "STARFISH_DATA_DIR", "STARFISH_BUS_STATS"}) unsetenv(inherited);
+  const starfish::test::TempDir state("state");
+  setenv("STARFISH_STATE_DIR", state.path().c_str(), 1);
   doctest::Context context(argc, argv);
   const int result = context.run();
   if (context.shouldExit() || !g_run.ended || result != 0) return result;

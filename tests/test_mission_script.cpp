@@ -1,6 +1,5 @@
 #include <doctest/doctest.h>
 
-#include <chrono>
 #include <random>
 
 #include "common/mission_script.hpp"
@@ -276,8 +275,9 @@ TEST_SUITE("test_mission_script") {
     CHECK(d.all()[1].line == 5);
   }
 
-  TEST_CASE("hostile input returns quickly with an error or a result, never a crash") {
-    const auto start = std::chrono::steady_clock::now();
+  // A hang would be the suite's timeout (CTest's --timeout): no wall-clock bound here, which a busy
+  // machine would break.
+  TEST_CASE("hostile input ends with an error or a result, never a crash") {
     SUBCASE("entity expansion tricks") {
       const std::string laughs = R"(<?xml version="1.0"?>
 <!DOCTYPE lolz [<!ENTITY lol "lol"><!ENTITY lol2 "&lol;&lol;&lol;&lol;&lol;&lol;&lol;&lol;">
@@ -310,7 +310,6 @@ TEST_SUITE("test_mission_script") {
         parseMissionScript(junk, "m.xml", d);
       }
     }
-    CHECK(std::chrono::steady_clock::now() - start < std::chrono::seconds(20));
   }
 
   TEST_CASE("every number of a mission has a physical range; beyond it is an error at its line, word for word") {

@@ -2,13 +2,13 @@
 
 #include <Eigen/Core>
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <random>
 
 #include "vehicle/task_planner/particle_planner.hpp"
 #include "vehicle/task_planner/task_planner.hpp"
 #include "vehicle/task_planner/theta_star.hpp"
+#include "test_support.hpp"
 
 using namespace starfish;
 
@@ -169,9 +169,10 @@ TEST_SUITE("test_planners") {
     std::vector<float> one_shoal(static_cast<std::size_t>(big.rows()) * big.cols(), 40.0f);
     one_shoal[one_shoal.size() / 2] = 1.0f;
     const Chart wide(big.rows(), big.cols(), 10, -3000, -3000, one_shoal);
-    const auto start = std::chrono::steady_clock::now();
+    // Measured as memory, which a busy machine does not change: the disc would take gigabytes.
+    const long peak_before_kib = test::peakMemoryKiB();
     const PlanningGrid grid(wide, {5, 1, MissionRanges::kMaxSafetyDistanceM});
-    CHECK(std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() < 2.0);
+    CHECK(test::peakMemoryKiB() - peak_before_kib < 256 * 1024);
     CHECK(grid.blocked({990, 0}));
     CHECK_FALSE(grid.blocked({1010, 0}));
   }

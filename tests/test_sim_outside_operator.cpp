@@ -8,7 +8,7 @@ using namespace starfish;
 
 namespace {
 
-constexpr const char* kUrl = "'udpm://239.255.76.67:7820?ttl=0'";  // this test's own port
+const std::string kUrl = test::shellQuoted(test::lcmUrl(130));  // this test's own port
 
 std::string defaultMission() {
   return test::starfishBinary() + " sim " + test::sourcePath("missions/default.xml") + " --mission 1 --chart " +
@@ -27,10 +27,13 @@ TEST_SUITE("test_sim_outside_operator") {
   TEST_CASE("starfish sim --mothership-url: `starfish operator start 1` on that network starts the mission") {
     const test::TempDir dir("outside-operator");
     const std::string summary_file = dir.file("summary.json");
-    // The sim in the background; the operator's exit code is the command line's.
-    const auto r = test::runCommand("{ " + defaultMission() + " --warp 50 --max-time 200 --json --mothership-url " + kUrl +
+    // The sim in the background; the operator's exit code is the command line's. 600 s of sim time
+    // (12 s of wall time at warp 50) leave the operator, however late it starts, time to hear a
+    // status, start the mission and see it flown, and still end mid-mission.
+    const auto r = test::runCommand("{ " + defaultMission() + " --warp 50 --max-time 600 --json --mothership-url " + kUrl +
                                     " >" + summary_file + " 2>" + dir.file("sim.txt") + " & }; " + test::starfishBinary() +
-                                    " operator start 1 --wait 30 --lcm-url " + kUrl + "; code=$?; wait; exit $code");
+                                    " operator start 1 --wait " + std::to_string(static_cast<int>(test::kEventCap_s)) + " --lcm-url " +
+                                    kUrl + "; code=$?; wait; exit $code");
     INFO(r.output);
     CHECK(r.exit_code == 0);  // acknowledged
     CHECK(r.output.find("command 1 START: acknowledged") != std::string::npos);

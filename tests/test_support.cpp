@@ -4,16 +4,21 @@
 #include "sim/simulator_component.hpp"
 #include "vehicle/components.hpp"
 
+#include <signal.h>
 #include <stdlib.h>
+#include <sys/resource.h>
 #include <sys/wait.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <array>
+#include <chrono>
 #include <cstdio>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
 #include <system_error>
+#include <thread>
 
 namespace starfish::test {
 
@@ -75,6 +80,67 @@ CommandResult runCommand(const std::string& command_line) {
   const int status = pclose(pipe);
   result.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
   return result;
+}
+
+bool waitForText(const std::string& path, const std::string& text, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (fileText(path).find(text) == std::string::npos) {
+    if (std::chrono::steady_clock::now() >= end) return false;
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  return true;
+}
+
+std::string shellWaitForText(const std::string& path, const std::string& text, double seconds) {
+  return "for i in $(seq " + std::to_string(static_cast<int>(seconds * 10)) + "); do grep -qF -- '" + text + "' " + path +
+         " 2>/dev/null && break; sleep 0.1; done";
+}
+
+pid_t startStarfish(const std::vector<std::string>& arguments, const std::string& errors) {
+  std::fflush(nullptr);  // or the child's freopen writes out this process's buffered output again
+  const pid_t child = fork();
+  if (child == 0) {
+    if (!std::freopen(errors.c_str(), "w", stderr) || !std::freopen("/dev/null", "w", stdout)) _exit(127);
+    std::vector<std::string> args{"starfish"};
+    args.insert(args.end(), arguments.begin(), arguments.end());
+    std::vector<char*> argv;
+    for (auto& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv(starfishBinary().c_str(), argv.data());
+    _exit(127);
+  }
+  return child;
+}
+
+std::optional<int> exitWithin(pid_t pid, double seconds) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  int status = 0;
+  while (std::chrono::steady_clock::now() < end) {
+    if (waitpid(pid, &status, WNOHANG) == pid) return WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+    std::this_thread::sleep_for(std::chrono::milliseconds(50));
+  }
+  kill(pid, SIGKILL);
+  waitpid(pid, &status, 0);
+  return std::nullopt;
+}
+
+long peakMemoryKiB() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+std::string lcmUrl(int offset) {
+  const char* chosen = std::getenv("STARFISH_TEST_PORT_BASE");
+  const int base = chosen && *chosen ? std::atoi(chosen) : STARFISH_TEST_PORT_BASE;
+  return "udpm://239.255.76.67:" + std::to_string(base + offset) + "?ttl=0";
+}
+
+std::string shellQuoted(const std::string& text) {
+  std::string quoted = "'";  // appended, not a literal plus a string: GCC 12's false -Wrestrict (its bug 105651)
+  quoted += text;
+  quoted += "'";
+  return quoted;
 }
 
 TempDir::TempDir(const std::string& tag) {

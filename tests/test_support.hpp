@@ -1,6 +1,9 @@
 #pragma once
 #include <filesystem>
+#include <sys/types.h>
+
 #include <nlohmann/json.hpp>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -54,6 +57,31 @@ HeadlessOptions defaultMission();
 
 // The whole text of a file ("" when it cannot be read).
 std::string fileText(const std::string& path);
+
+// Tests on a machine that may be busy wait for what they need to have happened, never a fixed time:
+// the limits below are caps on a wait that ends as soon as its event comes (docs/robustness.md,
+// "Tests on a busy machine").
+constexpr double kEventCap_s = 120;
+// Waits (at most `seconds`) until `path` holds `text`; whether it came.
+bool waitForText(const std::string& path, const std::string& text, double seconds = kEventCap_s);
+// The same wait as a shell command for a runCommand line (`text` holds no single quote).
+std::string shellWaitForText(const std::string& path, const std::string& text, double seconds = kEventCap_s);
+// `starfish ARGUMENTS...` as a child process, its stderr to `errors` and its stdout to /dev/null.
+pid_t startStarfish(const std::vector<std::string>& arguments, const std::string& errors);
+// The exit status of a child `pid` (128 + N for signal N), waited for at most `seconds`; nullopt,
+// and the process killed, when it had not ended by then.
+std::optional<int> exitWithin(pid_t pid, double seconds = kEventCap_s);
+
+// The most memory this process has held so far (its peak resident set), in KiB.
+long peakMemoryKiB();
+
+// An LCM URL of this build's own: the port is the build's base plus `offset` (0..199; a test that
+// uses lanes takes offset .. offset + 3). The base comes from STARFISH_TEST_PORT_BASE when set, else
+// from the build directory's path (tests/CMakeLists.txt), so two checkouts testing on one host at
+// once do not hear each other.
+std::string lcmUrl(int offset);
+// `text` in single quotes, for a shell command line (`text` holds no single quote).
+std::string shellQuoted(const std::string& text);
 // Every diagnostic as its one-line text, `FILE:LINE: message`.
 std::vector<std::string> linesOf(const Diagnostics& diagnostics);
 // The containers of a vehicle configuration given as XML text (file name "v.xml"), built with

@@ -188,7 +188,7 @@ TEST_SUITE("test_vehicle_config") {
     std::ofstream(zero) << "<vehicle>\n<container name=\"a\" rate_hz=\"1\">\n<component type=\"Health_Monitor\" publish_period_s=\"0\"/>\n"
                            "</container>\n</vehicle>\n";
     const std::string zero_period = zero + ":3: Health_Monitor: publish_period_s=0 is out of range [0.05, 60] s\n";
-    const std::string url = " --lcm-url 'udpm://239.255.76.67:7869?ttl=0'";
+    const std::string url = " --lcm-url '" + test::lcmUrl(179) + "'";
     for (const std::string command : {"vehicle", "launch"}) {
       CAPTURE(command);
       auto r = test::runCommand(test::starfishBinary() + " " + command + " --config " + file + url + " --duration 5");
@@ -277,7 +277,7 @@ TEST_SUITE("test_vehicle_config") {
 
   TEST_CASE("the simulated vehicle runs as threads of one process on the simulator's clock") {
     auto run = test::runCommand(test::starfishBinary() + " vehicle --config " + test::sourcePath("vehicle/config/starfish-sim.xml") +
-                                " --lcm-url 'udpm://239.255.76.67:7695?ttl=0' --warp 20 --duration 10");
+                                 " --lcm-url '" + test::lcmUrl(5) + "' --warp 20 --duration 10");
     CHECK(run.exit_code == 0);
   }
 

@@ -7,10 +7,12 @@
 #include <QPushButton>
 #include <QtTest/QtTest>
 #include <cmath>
+#include <cstdlib>
 
 #include "ccl/status.hpp"
 #include "common/file_checksum.hpp"
 #include "common/lcm_bus.hpp"
+#include "common/log_set.hpp"
 #include "common/modem_frame.hpp"
 #include "operator/console/command_panel.hpp"
 #include "operator/console/console_window.hpp"
@@ -21,9 +23,25 @@ using namespace starfish;
 using Code = ccl::Command::Code;
 
 namespace {
-// Ports of this suite's own (tests/CMakeLists.txt lists every test's).
-const std::string kFakeVehicleUrl = "udpm://239.255.76.67:7831?ttl=0";
-const std::string kLiveUrl = "udpm://239.255.76.67:7832?ttl=0", kReplayUrl = "udpm://239.255.76.67:7833?ttl=0";
+// Ports of this suite's own, at the build's offsets 141-143 (tests/CMakeLists.txt, test::lcmUrl).
+std::string urlAt(int offset) {
+  const char* chosen = std::getenv("STARFISH_TEST_PORT_BASE");
+  const int base = chosen && *chosen ? std::atoi(chosen) : STARFISH_TEST_PORT_BASE;
+  return "udpm://239.255.76.67:" + std::to_string(base + offset) + "?ttl=0";
+}
+const std::string kFakeVehicleUrl = urlAt(141);
+const std::string kLiveUrl = urlAt(142), kReplayUrl = urlAt(143);
+// A cap on waits that end when their event comes: a busy machine only makes them longer.
+constexpr int kEventCapMs = 120'000;
+
+// The frames the mothership's modem passed up in a recording: what a console on it hears.
+int modemFramesIn(const QString& log) {
+  std::string error;
+  const auto set = LogSet::open(log.toStdString(), error);
+  int frames = 0;
+  for (RecordedEvent e; set && set->next(e);) frames += e.channel == kMothershipChannels(channel::kModemRx);
+  return frames;
+}
 const QString kSource = STARFISH_SOURCE_DIR;
 
 std::optional<MissionScript> defaultScript() {
@@ -109,7 +127,7 @@ void ConsoleTest::aCommandThatMakesNoSenseCannotBeSent() {
   FrameBytes bytes;
   std::copy(frame.begin(), frame.end(), bytes.begin());
   vehicle.send(kMothershipChannels(channel::kModemRx), modemFrame(bytes, 1'000'000, 1, 2));
-  QTRY_COMPARE_WITH_TIMEOUT(console.status().valueOf("mode"), QString("IDLE"), 5000);
+  QTRY_COMPARE_WITH_TIMEOUT(console.status().valueOf("mode"), QString("IDLE"), kEventCapMs);
   QVERIFY(start->isEnabled());
   QVERIFY(!keep_going->isEnabled());
   QCOMPARE(keep_going->toolTip(), QString("the vehicle is idle: continue only while keeping station"));
@@ -151,22 +169,23 @@ std::unique_ptr<ConsoleWindow> consoleOn(const std::string& url) {
 // see the status frames arrive, abort to the start, see the vehicle abort and surface; then replay
 // the run's log with stock lcm-logplayer into a second console, which ends where the live one did.
 void ConsoleTest::aMissionStartedAndAbortedFromTheConsoleThenReplayed() {
-  const QString log = QDir::temp().filePath("starfish-console-test.lcm");
-  QFile::remove(log);
+  QTemporaryDir folder;
+  QVERIFY(folder.isValid());
+  const QString log = folder.filePath("console-test.lcm");
   QProcess sim;
   sim.setProcessChannelMode(QProcess::ForwardedErrorChannel);
   sim.start(STARFISH_BINARY, {"sim", kSource + "/missions/default.xml", "--mission", "1", "--chart", kSource + "/missions/charts/terrain-15m.grid",
-                              "--warp", "40", "--mothership-url", QString::fromStdString(kLiveUrl), "--log", log, "--max-time", "1800"});
+                              "--warp", "40", "--mothership-url", QString::fromStdString(kLiveUrl), "--log", log, "--max-time", "3000"});
   QVERIFY(sim.waitForStarted());
   auto live = consoleOn(kLiveUrl);
   QPushButton* start = live->commands().button(Code::Start);
   QPushButton* abort = live->commands().button(Code::AbortToStart);
-  QTRY_VERIFY_WITH_TIMEOUT(start->isEnabled(), 20000);  // the vehicle's first status: idle
+  QTRY_VERIFY_WITH_TIMEOUT(start->isEnabled(), kEventCapMs);  // the vehicle's first status: idle
   QVERIFY(!abort->isEnabled());
   QTest::mouseClick(start, Qt::LeftButton);
-  QTRY_COMPARE_WITH_TIMEOUT(live->status().valueOf("mode"), QString("RUNNING"), 20000);
-  QTRY_VERIFY_WITH_TIMEOUT(live->findChild<QLabel*>("script_check")->text().startsWith("script check: the vehicle runs mission 1 of"), 20000);
-  QTRY_VERIFY_WITH_TIMEOUT(live->status().valueOf("depth") != "0.0 m", 20000);  // it dived: the frames keep coming
+  QTRY_COMPARE_WITH_TIMEOUT(live->status().valueOf("mode"), QString("RUNNING"), kEventCapMs);
+  QTRY_VERIFY_WITH_TIMEOUT(live->findChild<QLabel*>("script_check")->text().startsWith("script check: the vehicle runs mission 1 of"), kEventCapMs);
+  QTRY_VERIFY_WITH_TIMEOUT(live->status().valueOf("depth") != "0.0 m", kEventCapMs);  // it dived: the frames keep coming
   // Drag mission point 2 on the map 40 px east; the path editor opens with it moved; send it.
   live->map().fit();
   const QPoint point = live->map().view().toScreen(live->mapContent().mission.at(2)).toPoint();
@@ -186,15 +205,17 @@ void ConsoleTest::aMissionStartedAndAbortedFromTheConsoleThenReplayed() {
   QVERIFY(modify());
   QCOMPARE(modify()->command.first_index, 2);
   QVERIFY(modify()->command.waypoints.at(0).y > live->mapContent().mission.at(2).y + 20 * live->map().view().metresPerPixel());
-  QTRY_COMPARE_WITH_TIMEOUT(modify()->outcome, CommandQueue::Outcome::Acknowledged, 30000);
+  QTRY_COMPARE_WITH_TIMEOUT(modify()->outcome, CommandQueue::Outcome::Acknowledged, kEventCapMs);
   QTest::mouseClick(abort, Qt::LeftButton);
-  QTRY_COMPARE_WITH_TIMEOUT(live->status().valueOf("mode"), QString("ABORTING"), 20000);
+  QTRY_COMPARE_WITH_TIMEOUT(live->status().valueOf("mode"), QString("ABORTING"), kEventCapMs);
   QCOMPARE(live->status().valueOf("abort"), QString("start"));
-  QTRY_COMPARE_WITH_TIMEOUT(live->status().valueOf("mode"), QString("SURFACED"), 60000);
+  QTRY_COMPARE_WITH_TIMEOUT(live->status().valueOf("mode"), QString("SURFACED"), kEventCapMs);
   // The run ends a few seconds after the surfacing; the live console has heard its last frame.
   // (waitForFinished is false for a process already finished, which the event loop may have seen.)
-  QVERIFY(sim.state() == QProcess::NotRunning || sim.waitForFinished(60000));
-  QTest::qWait(500);
+  QVERIFY(sim.state() == QProcess::NotRunning || sim.waitForFinished(kEventCapMs));
+  const int frames = modemFramesIn(log);
+  QVERIFY(frames > 3);
+  QTRY_COMPARE_WITH_TIMEOUT(live->session().history().framesReceived(), frames, kEventCapMs);
   const auto final_live = statusFields(*live);
   const auto track_live = live->mapContent().track.size();
   QVERIFY(track_live > 3);
@@ -204,8 +225,8 @@ void ConsoleTest::aMissionStartedAndAbortedFromTheConsoleThenReplayed() {
   // The mothership network alone: what the console hears at sea.
   player.start("lcm-logplayer", {"-s", "50", "-e", "MOTHERSHIP_.*", "--lcm-url", QString::fromStdString(kReplayUrl), log});
   QVERIFY(player.waitForStarted());
-  QVERIFY(player.state() == QProcess::NotRunning || player.waitForFinished(120000));
-  QTest::qWait(500);
+  QVERIFY(player.state() == QProcess::NotRunning || player.waitForFinished(kEventCapMs));
+  QTRY_COMPARE_WITH_TIMEOUT(replayed->session().history().framesReceived(), frames, kEventCapMs);
   QCOMPARE(statusFields(*replayed), final_live);
   QCOMPARE(replayed->mapContent().track.size(), track_live);
 }
