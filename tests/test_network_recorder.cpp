@@ -148,7 +148,10 @@ TEST_SUITE("test_network_recorder") {
   TEST_CASE("a log write the logger cannot finish (a file-size limit for a full disk) fails launch, and the log is cut back to whole events") {
     const test::TempDir dir("recorder-full");
     const std::string stem = dir.file("full"), file = stem + "-vehicle.lcm";
-    // 200 blocks: lcm-logger dies of SIGXFSZ mid-event, as it would stop being able to write.
+    // 200 blocks of 512 bytes (sh's ulimit -f): lcm-logger dies of SIGXFSZ once its file has
+    // reached them, as it would stop being able to write; mid-event almost always, and on an
+    // event's end now and then (once in five CI runs), when there is nothing to cut.
+    constexpr std::uintmax_t kLimitBytes = 200 * 512;
     const auto r = test::runCommand("export STARFISH_STATE_DIR=" + dir.file("state") + "; ulimit -f 200; " +
                                     test::starfishBinary() + " launch --config " + test::sourcePath("vehicle/config/starfish-sim.xml") +
                                     " --lcm-url '" + test::lcmUrl(178) + "' --warp 10 --duration 60 --log " + stem);
@@ -156,8 +159,13 @@ TEST_SUITE("test_network_recorder") {
     CHECK(r.exit_code == 1);
     CHECK(std::regex_search(r.output, std::regex("starfish launch: lcm-logger \\(pid [0-9]+\\) recording " + regexEscaped(test::lcmUrl(178)) + " to " +
                                                  file + " killed by signal 25: stopping every container\n")));
-    CHECK(std::regex_search(r.output, std::regex("starfish launch: " + file +
-                                                 " ended on a cut event: cut back to its last whole one \\([0-9]+ of [0-9]+ bytes kept\\)\n")));
+    std::smatch cut;
+    const std::regex cut_line("starfish launch: " + regexEscaped(file) + " ended on a cut event: cut back to its last whole one \\(([0-9]+) of " +
+                              std::to_string(kLimitBytes) + " bytes kept\\)\n");
+    const std::uintmax_t size = std::filesystem::file_size(file);
+    if (std::regex_search(r.output, cut, cut_line)) CHECK(size == std::stoul(cut[1]));
+    else CHECK(size == kLimitBytes);  // it died on an event's end: the file is whole as it is (read below)
+    CHECK(size <= kLimitBytes);
     std::string error;
     const auto set = LogSet::open(file, error);
     REQUIRE_MESSAGE(set, error);
