@@ -5,6 +5,7 @@
 #include <thread>
 
 #include "commands.hpp"
+#include "stderr_line.hpp"
 #include "finite_range.hpp"
 #include "data_dir.hpp"
 #include "common/clock.hpp"
@@ -35,12 +36,12 @@ struct ModemOptions {
 int runModem(const ModemOptions& o) {
   Diagnostics diagnostics;
   auto config = loadVehicleConfig(o.config, diagnostics);
-  for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
+  for (const Diagnostic& d : diagnostics.all()) StderrLine() << d.str() << "\n";
   if (!config) return kExitBadInput;
   OperatorConfig mothership_config;
   if (!o.operator_config.empty()) {
     const auto loaded = loadOperatorConfig(o.operator_config, diagnostics);
-    for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
+    for (const Diagnostic& d : diagnostics.all()) StderrLine() << d.str() << "\n";
     if (!loaded) return kExitBadInput;
     mothership_config = *loaded;
   }
@@ -50,20 +51,20 @@ int runModem(const ModemOptions& o) {
   settings.mothership_y = mothership_config.y;
   bool mothership_given = false;
   if (const std::string problem = applyLinkOptions(o.link, settings, mothership_given); !problem.empty()) {
-    std::cerr << "starfish modem: " << problem << "\n";
+    StderrLine() << "starfish modem: " << problem << "\n";
     return kExitBadInput;
   }
   settings.vehicle_address = config->modem_address;
   settings.seed = o.seed;
   if (mothership_config.vehicle_address != config->modem_address) {
-    std::cerr << "starfish modem: " << o.operator_config << " names vehicle address " << mothership_config.vehicle_address
+    StderrLine() << "starfish modem: " << o.operator_config << " names vehicle address " << mothership_config.vehicle_address
               << ", but " << o.config << " has modem_address " << config->modem_address << "\n";
     return kExitBadInput;
   }
   const std::string vehicle_url = o.vehicle_url.empty() ? config->lcm_url : o.vehicle_url;
   const std::string mothership_url = o.mothership_url.empty() ? mothership_config.lcm_url : o.mothership_url;
   if (networkOf(vehicle_url) == networkOf(mothership_url)) {
-    std::cerr << "starfish modem: the vehicle's and the mothership's networks must differ (both " << networkOf(vehicle_url) << ")\n";
+    StderrLine() << "starfish modem: the vehicle's and the mothership's networks must differ (both " << networkOf(vehicle_url) << ")\n";
     return kExitBadInput;
   }
   // The recorder first, so that the log holds the whole run.
@@ -72,10 +73,10 @@ int runModem(const ModemOptions& o) {
     try {
       recorder = std::make_unique<NetworkRecorder>(mothership_url, o.log_stem, "mothership");
     } catch (const NetworkRecorder::BadStem& e) {
-      std::cerr << "starfish modem: " << e.what() << "\n";
+      StderrLine() << "starfish modem: " << e.what() << "\n";
       return kExitBadInput;
     } catch (const std::exception& e) {
-      std::cerr << "starfish modem: " << e.what() << "\n";
+      StderrLine() << "starfish modem: " << e.what() << "\n";
       return 1;
     }
     spdlog::info("modem: {}", recorder->description());
@@ -83,12 +84,12 @@ int runModem(const ModemOptions& o) {
   std::string error;
   std::unique_ptr<LcmBus> vehicle_bus = openLcmBus(vehicle_url, {}, error);
   if (!vehicle_bus) {
-    std::cerr << "starfish modem: " << error << " (" << (o.vehicle_url.empty() ? "the lcm_url of " + o.config : "--vehicle-url") << ")\n";
+    StderrLine() << "starfish modem: " << error << " (" << (o.vehicle_url.empty() ? "the lcm_url of " + o.config : "--vehicle-url") << ")\n";
     return kExitBadInput;
   }
   std::unique_ptr<LcmBus> mothership_bus = openLcmBus(mothership_url, {}, error);
   if (!mothership_bus) {
-    std::cerr << "starfish modem: " << error << " ("
+    StderrLine() << "starfish modem: " << error << " ("
               << (o.mothership_url.empty() ? "the lcm_url of " + o.operator_config : "--mothership-url") << ")\n";
     return kExitBadInput;
   }
@@ -114,8 +115,8 @@ int runModem(const ModemOptions& o) {
   while (!stop.load()) {
     std::this_thread::sleep_for(std::chrono::milliseconds(5));
     if (const auto end = recorder ? recorder->died() : std::nullopt) {
-      std::cerr << "starfish modem: " << recorder->description() << " " << *end << ": stopping\n";
-      if (const std::string cut = recorder->keepWholeEvents(); !cut.empty()) std::cerr << "starfish modem: " << cut << "\n";
+      StderrLine() << "starfish modem: " << recorder->description() << " " << *end << ": stopping\n";
+      if (const std::string cut = recorder->keepWholeEvents(); !cut.empty()) StderrLine() << "starfish modem: " << cut << "\n";
       exit_code = 1;
       recorder.reset();
       break;
@@ -139,9 +140,9 @@ int runModem(const ModemOptions& o) {
             << down.received << "/" << down.sent << " (" << down.lost << " lost)\n";
   if (recorder) {
     const std::string problem = recorder->stop();
-    if (!problem.empty()) std::cerr << "starfish modem: " << problem << "\n";
+    if (!problem.empty()) StderrLine() << "starfish modem: " << problem << "\n";
     const std::string cut = recorder->keepWholeEvents();
-    if (!cut.empty()) std::cerr << "starfish modem: " << cut << "\n";
+    if (!cut.empty()) StderrLine() << "starfish modem: " << cut << "\n";
     if (!problem.empty() || !cut.empty()) return 1;
     std::cout << "modem: recorded " << recorder->file() << "\n";
   }

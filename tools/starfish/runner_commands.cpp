@@ -11,6 +11,7 @@
 #include <thread>
 
 #include "child_process.hpp"
+#include "stderr_line.hpp"
 #include "commands.hpp"
 #include "finite_range.hpp"
 #include "common/channels.hpp"
@@ -45,7 +46,7 @@ struct RunnerOptions {
 std::optional<VehicleConfig> loadConfigOrReport(const RunnerOptions& options) {
   Diagnostics diagnostics;
   auto config = loadVehicleConfig(options.config, diagnostics);
-  for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
+  for (const Diagnostic& d : diagnostics.all()) StderrLine() << d.str() << "\n";
   if (config && !options.lcm_url.empty()) config->lcm_url = options.lcm_url;
   return config;
 }
@@ -59,7 +60,7 @@ std::optional<std::vector<std::unique_ptr<Container>>> buildOrReport(const Vehic
   sim::registerSimComponents(registry);
   Diagnostics diagnostics;
   auto containers = registry.build(config, bus, diagnostics, only);
-  for (const Diagnostic& d : diagnostics.all()) std::cerr << d.str() << "\n";
+  for (const Diagnostic& d : diagnostics.all()) StderrLine() << d.str() << "\n";
   if (diagnostics.hasErrors()) return std::nullopt;
   return containers;
 }
@@ -71,7 +72,7 @@ std::unique_ptr<LcmBus> openBusOrReport(const std::string& command, const Runner
   std::string error;
   auto bus = openLcmBus(config.lcm_url, bus_options, error);
   if (!bus)
-    std::cerr << "starfish " << command << ": " << error << " ("
+    StderrLine() << "starfish " << command << ": " << error << " ("
               << (options.lcm_url.empty() ? "the lcm_url of " + options.config : std::string("--lcm-url")) << ")\n";
   return bus;
 }
@@ -182,13 +183,13 @@ int runContainers(const RunnerOptions& options, const std::string& only) {
   spdlog::log(std::getenv("STARFISH_BUS_STATS") ? spdlog::level::warn : spdlog::level::info, "{}: bus {}",
               only.empty() ? config->name : only, bus.stats().str());
   if (!other_clock.empty()) {
-    std::cerr << "starfish " << command << ": " << clock_channel << " on " << config->lcm_url << " also comes from '" << other_clock
+    StderrLine() << "starfish " << command << ": " << clock_channel << " on " << config->lcm_url << " also comes from '" << other_clock
               << "', another clock source: two vehicles on one network share every channel (give each its own --lcm-url or "
                  "channel_prefix); stopped\n";
     return 1;
   }
   if (no_clock) {
-    std::cerr << "starfish " << command << ": no " << clock_channel << " came on " << config->lcm_url << " in the "
+    StderrLine() << "starfish " << command << ": no " << clock_channel << " came on " << config->lcm_url << " in the "
               << formatNumber(options.duration_s) << " s of --duration (wall time): nothing ran\n";
     return 1;
   }
@@ -228,17 +229,17 @@ int runLaunch(const RunnerOptions& options) {
   std::unique_ptr<NetworkRecorder> recorder;
   if (options.log) {
     if (std::getenv("STARFISH_LCM_LANES"))
-      std::cerr << "starfish launch: --log records " << config->lcm_url << " only, not the other lanes STARFISH_LCM_LANES opens\n";
+      StderrLine() << "starfish launch: --log records " << config->lcm_url << " only, not the other lanes STARFISH_LCM_LANES opens\n";
     try {
       recorder = std::make_unique<NetworkRecorder>(config->lcm_url, options.log_stem, "vehicle");
     } catch (const NetworkRecorder::BadStem& e) {
-      std::cerr << "starfish launch: " << e.what() << "\n";
+      StderrLine() << "starfish launch: " << e.what() << "\n";
       return kExitBadInput;
     } catch (const std::exception& e) {
-      std::cerr << "starfish launch: " << e.what() << "\n";
+      StderrLine() << "starfish launch: " << e.what() << "\n";
       return 1;
     }
-    std::cerr << "starfish launch: " << recorder->description() << "\n";
+    StderrLine() << "starfish launch: " << recorder->description() << "\n";
   }
   std::map<pid_t, std::string> children;
   std::map<std::string, std::vector<std::chrono::steady_clock::time_point>> respawns;
@@ -246,7 +247,7 @@ int runLaunch(const RunnerOptions& options) {
     std::string error;
     const pid_t pid = spawnChild({"/proc/self/exe", childArguments(options, name), {}, false}, error);
     if (pid > 0) children[pid] = name;
-    else std::cerr << "starfish launch: cannot start container " << name << ": " << error << "\n";
+    else StderrLine() << "starfish launch: cannot start container " << name << ": " << error << "\n";
     return pid;
   };
   for (const ContainerConfig& c : config->containers) {
@@ -256,9 +257,9 @@ int runLaunch(const RunnerOptions& options) {
     }
   }
   for (const auto& [pid, name] : children)
-    std::cerr << "starfish launch: container " << name << " started, pid " << pid << ": "
+    StderrLine() << "starfish launch: container " << name << " started, pid " << pid << ": "
               << describeContainer(*config->findContainer(name)) << "\n";
-  std::cerr << "starfish launch: " << children.size() << " containers on " << config->lcm_url << " (launch pid " << getpid() << ")\n";
+  StderrLine() << "starfish launch: " << children.size() << " containers on " << config->lcm_url << " (launch pid " << getpid() << ")\n";
   bool forwarded = false, logger_died = false;
   int exit_code = 0;
   while (!children.empty()) {
@@ -275,7 +276,7 @@ int runLaunch(const RunnerOptions& options) {
     if (recorder && recorder->reaped(pid, status)) {
       if (!stopRequested().load()) {
         logger_died = true;
-        std::cerr << "starfish launch: " << recorder->description() << " " << howEnded(status) << ": stopping every container\n";
+        StderrLine() << "starfish launch: " << recorder->description() << " " << howEnded(status) << ": stopping every container\n";
         exit_code = 1;
         stopRequested().store(true);
       }
@@ -288,7 +289,7 @@ int runLaunch(const RunnerOptions& options) {
     // Exit 0 is a container that ran the --duration it was given, the end of the run; without
     // one, or any other end, is an exit launch did not ask for.
     if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && options.duration_s > 0) {
-      std::cerr << "starfish launch: container " << name << " (pid " << pid << ") ran its --duration\n";
+      StderrLine() << "starfish launch: container " << name << " (pid " << pid << ") ran its --duration\n";
       continue;
     }
     std::string why = "restarts (RESTART of one of its components)";
@@ -297,7 +298,7 @@ int runLaunch(const RunnerOptions& options) {
       const auto now = std::chrono::steady_clock::now();
       std::erase_if(times, [&](auto t) { return std::chrono::duration<double>(now - t).count() > options.respawn_window_s; });
       if (static_cast<int>(times.size()) >= options.respawn_limit) {
-        std::cerr << "starfish launch: container " << name << " (pid " << pid << ") " << howEnded(status) << ", its respawn budget ("
+        StderrLine() << "starfish launch: container " << name << " (pid " << pid << ") " << howEnded(status) << ", its respawn budget ("
                   << options.respawn_limit << " in " << formatNumber(options.respawn_window_s) << " s) spent: stopping every container\n";
         exit_code = 1;
         stopRequested().store(true);
@@ -308,9 +309,9 @@ int runLaunch(const RunnerOptions& options) {
             std::to_string(options.respawn_limit) + " in " + formatNumber(options.respawn_window_s) + " s)";
     }
     if (const pid_t again = start(name); again > 0) {
-      std::cerr << "starfish launch: container " << name << " " << why << ", pid " << again << "\n";
+      StderrLine() << "starfish launch: container " << name << " " << why << ", pid " << again << "\n";
     } else {
-      std::cerr << "starfish launch: stopping every container\n";
+      StderrLine() << "starfish launch: stopping every container\n";
       exit_code = 1;
       stopRequested().store(true);
     }
@@ -318,10 +319,10 @@ int runLaunch(const RunnerOptions& options) {
   // Every container has gone: the log now holds all they sent.
   if (recorder) {
     const std::string problem = recorder->stop();
-    if (!problem.empty() && !logger_died) std::cerr << "starfish launch: " << problem << "\n";
+    if (!problem.empty() && !logger_died) StderrLine() << "starfish launch: " << problem << "\n";
     const std::string cut = recorder->keepWholeEvents();
-    if (!cut.empty()) std::cerr << "starfish launch: " << cut << "\n";
-    if (problem.empty() && cut.empty()) std::cerr << "starfish launch: recorded " << recorder->file() << "\n";
+    if (!cut.empty()) StderrLine() << "starfish launch: " << cut << "\n";
+    if (problem.empty() && cut.empty()) StderrLine() << "starfish launch: recorded " << recorder->file() << "\n";
     else exit_code = 1;
   }
   return exit_code;
