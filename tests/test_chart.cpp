@@ -80,7 +80,8 @@ TEST_SUITE("test_chart") {
   }
 
   TEST_CASE("a chart file is parsed once, and again when it changes") {
-    const auto path = std::filesystem::temp_directory_path() / "starfish-test-chart-reload.grid";
+    const test::TempDir dir("chart-reload");
+    const auto path = dir.path() / "reload.grid";
     auto write = [&](const std::string& text) {
       std::ofstream(path) << text;
     };
@@ -95,7 +96,6 @@ TEST_SUITE("test_chart") {
     const auto changed = Chart::load(path.string(), d);
     REQUIRE(changed);
     CHECK(changed->depthAt(5, 5) == doctest::Approx(20.5));
-    std::filesystem::remove(path);
   }
 
   TEST_CASE("every shipped chart loads") {

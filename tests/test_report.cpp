@@ -14,13 +14,6 @@ using starfish::test::runCommand;
 namespace {
 
 // A folder of its own under the build tree's temporary directory, emptied first.
-std::filesystem::path freshFolder(const std::string& name) {
-  const auto folder = std::filesystem::temp_directory_path() / ("starfish-test-report-" + name);
-  std::filesystem::remove_all(folder);
-  std::filesystem::create_directories(folder);
-  return folder;
-}
-
 nlohmann::json withoutWallClock(nlohmann::json summary) {
   summary.erase("wall_time_s");
   summary.erase("real_time_factor");
@@ -56,7 +49,8 @@ std::pair<int, int> pngSize(const std::filesystem::path& file) {
 
 TEST_SUITE("test_report") {
   TEST_CASE("the report of a run's log: its figures, and a summary equal to the live one but for the wall clock") {
-    const auto folder = freshFolder("equal");
+    const test::TempDir dir("report-equal");  // of this run's own: a second checkout's runs beside it
+    const std::filesystem::path& folder = dir.path();
     const std::string log = (folder / "run.lcm").string();
     const std::string chart = test::sourcePath("missions/charts/terrain-15m.grid");
     const auto live = runCommand(test::starfishBinary() + " sim " + test::sourcePath("missions/default.xml") + " --mission 1 --chart " + chart +
@@ -122,7 +116,8 @@ TEST_SUITE("test_report") {
   }
 
   TEST_CASE("a missing or foreign log is a one-line error and exit 2") {
-    const auto folder = freshFolder("bad");
+    const test::TempDir dir("report-bad");
+    const std::filesystem::path& folder = dir.path();
     const auto missing = runCommand(test::starfishBinary() + " report " + (folder / "none.lcm").string() + " --out " + (folder / "o").string());
     CHECK(missing.exit_code == 2);
     CHECK(missing.output == (folder / "none.lcm").string() + ": no such file\n");

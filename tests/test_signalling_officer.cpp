@@ -12,6 +12,7 @@
 #include "vehicle/signalling_officer/command_window.hpp"
 #include "vehicle/signalling_officer/frame_schedule.hpp"
 #include "vehicle/signalling_officer/signalling_officer.hpp"
+#include "test_support.hpp"
 
 using namespace starfish;
 
@@ -20,13 +21,11 @@ namespace {
 constexpr TimeUs kS = kMicrosPerSecond;
 constexpr int kVehicle = 1, kMothership = 2;
 
-// A fresh file name in a folder of its own, removed at the end of the test.
+// A fresh file name in a folder not yet made, inside a temporary directory of this run's own.
 struct TempFile {
-  std::filesystem::path folder = std::filesystem::temp_directory_path() /
-                                 ("starfish-test-so-" + std::to_string(reinterpret_cast<std::uintptr_t>(this)));
+  test::TempDir dir{"so"};
+  std::filesystem::path folder = dir.path() / "state";
   std::string path = (folder / "window").string();
-  TempFile() { std::filesystem::remove_all(folder); }
-  ~TempFile() { std::filesystem::remove_all(folder); }
 };
 
 modem_frame_t fromMothership(const ccl::Frame& frame, TimeUs at = 0) { return modemFrame(frame, at, kMothership, kVehicle); }
