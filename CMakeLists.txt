@@ -11,6 +11,15 @@ endif()
 
 option(STARFISH_WERROR "Treat compiler warnings as errors" OFF)
 add_compile_options(-Wall -Wextra)
+# LCM 1.3.1's generated code decodes a double through an int64_t pointer, which breaks C++'s
+# aliasing rule: at -O2 GCC 12 then returned 0 for every double of a message value-initialised
+# before its decode (docs/robustness.md, "LCM's doubles and the aliasing rule").
+add_compile_options(-fno-strict-aliasing)
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  # GCC 12's -Wrestrict misfires inside std::string at -O2 ("accessing 9223372036854775810 or more
+  # bytes at offsets -4611686018427387902"; GCC bugs 105329 and 105651), which -Werror in CI makes fatal.
+  add_compile_options(-Wno-restrict)
+endif()
 if(STARFISH_WERROR)
   add_compile_options(-Werror)
 endif()
