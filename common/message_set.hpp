@@ -10,8 +10,8 @@ namespace starfish {
 // The message set this build speaks. Changing any message type changes its LCM fingerprint and
 // so the set's fingerprint: bump kMessageSetVersion and pin the new fingerprint
 // (tests/test_message_set.cpp says so when they differ).
-constexpr std::int32_t kMessageSetVersion = 11;
-constexpr std::int64_t kMessageSetFingerprint = static_cast<std::int64_t>(0x65036ad3d331c983);  // pinned by tests/test_message_set.cpp
+constexpr std::int32_t kMessageSetVersion = 12;
+constexpr std::int64_t kMessageSetFingerprint = static_cast<std::int64_t>(0x176c2eacf20952e7);  // pinned by tests/test_message_set.cpp
 
 struct MessageType {
   std::string name;

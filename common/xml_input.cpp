@@ -131,6 +131,11 @@ void XmlElementReader::warnUnknownAttributes() {
     if (!asked_.contains(a->Name())) warning(std::string("unknown attribute '") + a->Name() + "' ignored");
 }
 
+void XmlElementReader::refuseUnknownAttributes() {
+  for (const tinyxml2::XMLAttribute* a = element_.FirstAttribute(); a != nullptr; a = a->Next())
+    if (!asked_.contains(a->Name())) error(std::string("unknown attribute '") + a->Name() + "'");
+}
+
 void XmlElementReader::error(const std::string& message) {
   out_.error(file_, line(), std::string("<") + element_.Name() + ">: " + message);
 }

@@ -30,6 +30,8 @@ class XmlElementReader {
   std::optional<double> optionalNonNegative(const char* name, const char* unit, bool& ok);
   // Warns about every attribute none of the readers above asked for.
   void warnUnknownAttributes();
+  // The same as errors, for inputs where an unknown name is a typo, not an extension.
+  void refuseUnknownAttributes();
   void error(const std::string& message);
   void warning(const std::string& message);
   int line() const { return element_.GetLineNum(); }

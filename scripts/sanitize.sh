@@ -13,7 +13,7 @@ export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1 UBSAN_OPTIONS=print_stacktra
 # The doctest suites, but for those that fly whole missions (their code runs in the unit suites too,
 # and under the sanitizers a mission takes minutes).
 ctest --test-dir build-sanitize --output-on-failure -j "$(nproc)" --timeout 900 -R '^test_' \
-  -E '^test_(scenarios|dvl_loss|report|sim_outside_operator|shared_data)$'
+  -E '^test_(scenarios|dvl_loss|report|sim_outside_operator|shared_data|batch_runs)$'
 for target in ccl_decode_fuzz mission_script_fuzz vehicle_config_fuzz chart_fuzz sim_arguments_fuzz; do
   log=build-sanitize/fuzz/$target.log
   if ! bash fuzz/run-fuzz.sh build-sanitize "$target" "$seconds" >"$log" 2>&1; then

@@ -5,7 +5,7 @@ packages=(
   build-essential cmake
   liblcm-dev liblcm-bin libeigen3-dev libode-dev libtinyxml2-dev qtbase5-dev doctest-dev
   libcli11-dev nlohmann-json3-dev libgeographiclib-dev libspdlog-dev zlib1g-dev libqt5charts5-dev fonts-dejavu-core
-  clang libclang-rt-14-dev xxd
+  clang libclang-rt-14-dev xxd parallel
 )
 missing=()
 for p in "${packages[@]}"; do

@@ -53,7 +53,9 @@ class MissionEvaluator {
   // Seabed targets in the world and the detections scored against them.
   TargetScorer& targets() { return targets_; }
   const TargetScorer& targets() const { return targets_; }
-  void onSafety(const safety_action_t& action) { safety_.push_back({toSeconds(action.utime), action.action, action.reason}); }
+  void onSafety(const safety_action_t& action) {
+    safety_.push_back({toSeconds(action.utime), action.action, action.cause, action.reason});
+  }
 
   double distance() const { return distance_; }
   // Those reached before the last path change and those of the path flown since.
@@ -64,7 +66,11 @@ class MissionEvaluator {
   double bearingErrorMeanDeg() const;
   // Most heading change while steering to any one waypoint: over 360 means a loop around it.
   double maxTurnPerWaypointDeg() const;
+  // Obstacle contacts and seabed contacts, each counted once while it lasts (docs/batch.md: a run
+  // with either is no success).
   int collisions() const { return last_ ? last_->collisions : 0; }
+  int seabedContacts() const { return last_ ? last_->seabed_contacts : 0; }
+  double energyUsedWh() const { return last_ ? last_->energy_used_wh : 0; }
   double minClearance() const { return min_clearance_; }
   double maxDepth() const { return max_depth_; }
   double minAltitude() const { return min_altitude_; }
@@ -82,6 +88,7 @@ class MissionEvaluator {
   struct SafetyAction {
     double t;
     std::int8_t action;  // safety_action_t::ABORT or EMERGENCY
+    std::string cause;   // the device or limit (safety_action_t.cause)
     std::string reason;
   };
   const std::vector<SafetyAction>& safetyActions() const { return safety_; }

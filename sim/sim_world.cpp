@@ -151,6 +151,7 @@ void SimWorld::stepPower(double dt) {
   propulsion_w_ = alive ? body_.thrustPowerW() / settings_.propulsive_efficiency : 0.0;
   power_w_ = alive ? settings_.hotel.total() + propulsion_w_ : 0.0;
   battery_wh_ = std::max(0.0, battery_wh_ - power_w_ * drain_factor_ * dt / 3600.0);
+  energy_used_wh_ += power_w_ * dt / 3600.0;
   if (battery_wh_ <= 0) beacon_.arm(now_);  // a flat battery leaves the vehicle as dark as a power cut
   const double target = kWaterTemperatureC + kHeatingCPerW * power_w_;
   temperature_c_ += (target - temperature_c_) * dt / kThermalTimeConstantS;
@@ -161,12 +162,16 @@ void SimWorld::integrate(double dt) {
   stepPower(dt);
   current_.step(dt);
   body_.step(dt, Actuation{thruster_, rudder_, elevator_}, current_.velocity());
-  if (body_.collisions() > reported_collisions_) {
-    reported_collisions_ = body_.collisions();
+  const auto report = [&](int count, int& reported, const char* what) {
+    if (count <= reported) return;
+    reported = count;
     const auto p = body_.state().position;
-    pending_events_.push_back("collision " + std::to_string(reported_collisions_) + " at x=" +
-                              formatRounded(p.x(), 0) + " y=" + formatRounded(p.y(), 0));
-  }
+    std::string text = what;  // appended: GCC 12's false -Wrestrict on a literal plus a string (its bug 105651)
+    text += std::to_string(count) + " at x=" + formatRounded(p.x(), 0) + " y=" + formatRounded(p.y(), 0) + " z=" + formatRounded(p.z(), 1);
+    pending_events_.push_back(std::move(text));
+  };
+  report(body_.collisions(), reported_collisions_, "collision ");
+  report(body_.seabedContacts(), reported_seabed_contacts_, "seabed contact ");
 }
 
 SensedWorld SimWorld::sensedWorld() const {
@@ -234,6 +239,8 @@ ground_truth_t SimWorld::truth() const {
   t.seabed_depth_m = environment_.chart().depthAt(s.position.x(), s.position.y());
   t.clearance_m = body_.clearance();
   t.collisions = body_.collisions();
+  t.seabed_contacts = body_.seabedContacts();
+  t.energy_used_wh = energy_used_wh_;
   t.powered = powered_ && battery_wh_ > 0;
   t.ballast_released = body_.ballastReleased();
   return t;

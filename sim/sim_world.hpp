@@ -87,7 +87,7 @@ class SimWorld {
   TimeUs now_ = 0;
   std::size_t next_fault_ = 0;
   std::vector<std::string> pending_events_;
-  int reported_collisions_ = 0;
+  int reported_collisions_ = 0, reported_seabed_contacts_ = 0;
   // Actuators and power
   double thruster_command_ = 0, thruster_ = 0;
   double rudder_command_ = 0, rudder_ = 0, elevator_command_ = 0, elevator_ = 0;
@@ -95,6 +95,7 @@ class SimWorld {
   double drain_factor_ = 1;
   double battery_wh_;
   double power_w_ = 0, propulsion_w_ = 0;
+  double energy_used_wh_ = 0;  // drawn by the loads: a battery_drain fault's extra loss is not in it
   double temperature_c_ = 28;
   std::set<std::string> leaks_;
   EmergencyBeacon beacon_;

@@ -19,6 +19,8 @@ constexpr double kGravity = 9.80665;
 constexpr int kMaxContacts = 8;
 constexpr double kRollDamping = 0.5;       // N m s: fin roll damping Prestero's table omits
 constexpr double kSurfaceHeaveDamping = 40; // N s/m: wave-making damping of a hull in the surface
+constexpr double kDivergedSpeedM_s = 50;    // ten times any speed a small AUV reaches, currents included
+constexpr double kDivergedRateRad_s = 50;   // eight turns a second
 
 std::once_flag ode_init;
 
@@ -98,7 +100,7 @@ struct VehicleBody::Ode {
   dHeightfieldDataID heights = nullptr;
   std::vector<dReal> height_samples;
   std::vector<dGeomID> obstacles;
-  int contact_count = 0;
+  int contact_count = 0, seabed_contact_count = 0;  // of the hull, in this step
 };
 
 VehicleBody::VehicleBody(const HullCoefficients& hull, const Environment& environment, const Eigen::Vector3d& position,
@@ -259,8 +261,10 @@ Vector6 VehicleBody::rigidBodyCoriolis(const Vector6& nu) const {
 
 void VehicleBody::handleContacts() {
   ode_->contact_count = 0;
+  ode_->seabed_contact_count = 0;
   auto near = [](void* data, dGeomID a, dGeomID b) {
     auto* self = static_cast<VehicleBody*>(data);
+    if (a != self->ode_->hull && b != self->ode_->hull) return;  // an obstacle standing on the seabed
     dContactGeom contacts[kMaxContacts];
     const int n = dCollide(a, b, kMaxContacts, contacts, sizeof(dContactGeom));
     for (int i = 0; i < n; ++i) {
@@ -274,18 +278,21 @@ void VehicleBody::handleContacts() {
       dJointAttach(joint, dGeomGetBody(contact.geom.g1), dGeomGetBody(contact.geom.g2));
     }
     self->ode_->contact_count += n;
+    if (a == self->ode_->seabed || b == self->ode_->seabed) self->ode_->seabed_contact_count += n;
   };
   dSpaceCollide(ode_->space, this, near);
-  const bool touching = ode_->contact_count > 0;
-  if (touching && !in_contact_) ++collisions_;
-  in_contact_ = touching;
+  const bool seabed = ode_->seabed_contact_count > 0, obstacle = ode_->contact_count > ode_->seabed_contact_count;
+  if (seabed && !touching_seabed_) ++seabed_contacts_;
+  if (obstacle && !touching_obstacle_) ++collisions_;
+  touching_seabed_ = seabed;
+  touching_obstacle_ = obstacle;
 }
 
 void VehicleBody::step(double dt, const Actuation& actuation, const Eigen::Vector2d& current_north_east) {
   applyForces(actuation, current_north_east);
   // Contact is only possible within a hull length of something; skip the collider otherwise.
   if (clearance() < hull_.length_m) handleContacts();
-  else in_contact_ = false;
+  else touching_seabed_ = touching_obstacle_ = false;
   checkState();
   dWorldStep(ode_->world, dt);
   dJointGroupEmpty(ode_->contacts);
@@ -306,6 +313,13 @@ void VehicleBody::checkState() const {
       !finite(dBodyGetAngularVel(ode_->body), 3) || !finite(dBodyGetForce(ode_->body), 3) ||
       !finite(dBodyGetTorque(ode_->body), 3) || !finite(q, 4) || std::abs(norm - 1) > 1e-3)
     throw PhysicsError("the hull's state is not finite or its rotation not a unit quaternion");
+  // A state that is finite but beyond any this hull can reach is ODE diverging (seen with the hull
+  // lying on the seabed's heightfield for long): stopped here, before its power reaches energy_wh.
+  const dReal* v = dBodyGetLinearVel(ode_->body);
+  const dReal* w = dBodyGetAngularVel(ode_->body);
+  const double speed = std::sqrt(v[0] * v[0] + v[1] * v[1] + v[2] * v[2]), rate = std::sqrt(w[0] * w[0] + w[1] * w[1] + w[2] * w[2]);
+  if (speed > kDivergedSpeedM_s || rate > kDivergedRateRad_s)
+    throw PhysicsError("the hull's state diverged: " + formatRounded(speed, 1) + " m/s, " + formatRounded(rate, 1) + " rad/s");
 }
 
 HullState VehicleBody::state() const {

@@ -64,7 +64,9 @@ class VehicleBody {
   void step(double dt, const Actuation& actuation, const Eigen::Vector2d& current_north_east);
   void releaseBallast();
   HullState state() const;
+  // Contacts begun so far, each counted once while it lasts: with an obstacle, and with the seabed.
   int collisions() const { return collisions_; }
+  int seabedContacts() const { return seabed_contacts_; }
   // Thrust times the hull's speed through the water in the last step: the useful propulsive power, W.
   double thrustPowerW() const { return thrust_power_w_; }
   bool ballastReleased() const { return ballast_released_; }
@@ -84,8 +86,8 @@ class VehicleBody {
   std::unique_ptr<Ode> ode_;
   double mass_kg_;
   bool ballast_released_ = false;
-  bool in_contact_ = false;
-  int collisions_ = 0;
+  bool touching_obstacle_ = false, touching_seabed_ = false;
+  int collisions_ = 0, seabed_contacts_ = 0;
   double thrust_power_w_ = 0;
   Eigen::Vector3d last_velocity_body_ = Eigen::Vector3d::Zero();
   Eigen::Vector3d acceleration_body_ = Eigen::Vector3d::Zero();

@@ -8,8 +8,8 @@ add_executable(starfish_tests
   test_message_set.cpp test_mission_evaluator.cpp test_chief_scientist.cpp test_side_scan.cpp test_emergency_beacon.cpp test_ccl_fields.cpp test_ccl_command.cpp test_ccl_text_and_path.cpp test_ccl_status.cpp test_ccl_reports.cpp test_ccl_state.cpp test_ccl_json.cpp
   test_ccl_published.cpp test_acoustic_physics.cpp test_acoustic_channel.cpp test_signalling_officer.cpp test_operator_link.cpp test_operator_config.cpp
   test_script_check.cpp test_command_records.cpp test_console_rules.cpp test_report.cpp
-  test_lcm_bridge.cpp test_sim_outside_operator.cpp test_log_set.cpp test_network_recorder.cpp test_messages.cpp test_dvl_loss.cpp)
-target_link_libraries(starfish_tests PRIVATE starfish_source_root starfish_sim_arguments starfish_headless starfish_vehicle starfish_sim starfish_ccl starfish_acoustic starfish_operator
+  test_lcm_bridge.cpp test_sim_outside_operator.cpp test_log_set.cpp test_network_recorder.cpp test_messages.cpp test_dvl_loss.cpp test_batch.cpp test_batch_runs.cpp)
+target_link_libraries(starfish_tests PRIVATE starfish_source_root starfish_sim_arguments starfish_batch starfish_headless starfish_vehicle starfish_sim starfish_ccl starfish_acoustic starfish_operator
   starfish_console starfish_common doctest::doctest nlohmann_json::nlohmann_json)
 # The LCM ports the tests use: 200 of this build's own (test::lcmUrl), from a hash of the build
 # directory, so that two checkouts testing on one host at once do not share a port (multicast

@@ -21,27 +21,36 @@ using namespace starfish;
 namespace {
 
 using test::Scenario;
-// The outcomes tests/scenarios/expected-outcomes allows the scenario (tools/run-scenario.sh's verdict).
-std::vector<std::string> expectedOutcomes(const std::string& name) {
+// What tests/scenarios/expected-outcomes allows the scenario: its outcomes (tools/run-scenario.sh's
+// verdict) and its abort causes, each a '|' list.
+struct Expected {
+  std::vector<std::string> outcomes, causes;
+};
+
+std::vector<std::string> alternatives(const std::string& list) {
+  std::vector<std::string> allowed;
+  std::istringstream words(list);
+  for (std::string word; std::getline(words, word, '|');) allowed.push_back(word);
+  return allowed;
+}
+
+Expected expected(const std::string& name) {
   std::istringstream table(test::fileText(test::sourcePath("tests/scenarios/expected-outcomes")));
   for (std::string line; std::getline(table, line);) {
     std::istringstream fields(line);
-    std::string scenario, outcomes;
-    if (fields >> scenario >> outcomes && scenario == name) {
-      std::vector<std::string> allowed;
-      std::istringstream alternatives(outcomes);
-      for (std::string outcome; std::getline(alternatives, outcome, '|');) allowed.push_back(outcome);
-      return allowed;
-    }
+    std::string scenario, outcomes, causes;
+    if (fields >> scenario >> outcomes >> causes && scenario == name) return {alternatives(outcomes), alternatives(causes)};
   }
   return {};
 }
 
 Scenario run(const std::string& name) {
   Scenario s = test::runScenario(name);
-  const std::vector<std::string> allowed = expectedOutcomes(name);
-  CHECK_MESSAGE(std::ranges::find(allowed, s.summary["outcome"].get<std::string>()) != allowed.end(),
+  const Expected allowed = expected(name);
+  CHECK_MESSAGE(std::ranges::find(allowed.outcomes, s.summary["outcome"].get<std::string>()) != allowed.outcomes.end(),
                 name << ": the outcome tests/scenarios/expected-outcomes gives it");
+  CHECK_MESSAGE(std::ranges::find(allowed.causes, s.summary["abort_cause"].get<std::string>()) != allowed.causes.end(),
+                name << ": the abort_cause tests/scenarios/expected-outcomes gives it, not " << s.summary["abort_cause"]);
   return s;
 }
 
@@ -72,6 +81,7 @@ TEST_SUITE("test_scenarios") {
     CHECK(path_rms * 3 < waypoint_rms);
     CHECK(path.summary["max_turn_per_waypoint_deg"].get<double>() < 360);  // no loop around any waypoint
     CHECK(path.summary["collisions"] == 0);
+    CHECK(path.summary["seabed_contacts"] == 0);
   }
 
   TEST_CASE("Fig. 5.5: 300 s of station keeping without current stays inside the radius and depth") {
@@ -105,6 +115,7 @@ TEST_SUITE("test_scenarios") {
     CHECK(s.summary["waypoints_reached"] == s.summary["waypoints_total"]);
     CHECK(s.summary["bearing_error_mean_deg"].get<double>() < 5);
     CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["seabed_contacts"] == 0);
     CHECK(s.summary["max_depth_m"].get<double>() < 15);
     CHECK(s.summary["min_altitude_m"].get<double>() > 1);
     CHECK(s.summary["distance_m"].get<double>() > 2000);
@@ -138,6 +149,7 @@ TEST_SUITE("test_scenarios") {
       const Scenario s = run(name);
       CHECK(s.summary["final_position"]["z"].get<double>() > -0.5);  // on the surface
       CHECK(s.summary["collisions"] == 0);
+      CHECK(s.summary["seabed_contacts"] == 0);
     }
   }
 
@@ -168,6 +180,7 @@ TEST_SUITE("test_scenarios") {
       CHECK(s.summary["waypoints_reached"] == s.summary["waypoints_total"]);
       CHECK(s.summary["waypoints_total"].get<int>() > 3);  // the planner had to bend the legs
       CHECK(s.summary["collisions"] == 0);
+      CHECK(s.summary["seabed_contacts"] == 0);
       CHECK(s.summary["min_altitude_m"].get<double>() > 3);  // MinimumAltitude held
     }
   }
@@ -177,6 +190,7 @@ TEST_SUITE("test_scenarios") {
     CHECK(s.exit_code == 0);
     CHECK(s.summary["outcome"] == "COMPLETED");
     CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["seabed_contacts"] == 0);
     CHECK(s.summary["min_altitude_m"].get<double>() >= 3);  // MinimumAltitude
     // The charted up-slopes ahead, 5 m below the sonar, are terrain: no obstacle, no avoidance.
     CHECK(s.summary["obstacles_detected"] == 0);
@@ -230,6 +244,7 @@ TEST_SUITE("test_scenarios") {
     const Scenario s = run("obstacle-first-leg");
     CHECK(s.summary["outcome"] == "COMPLETED");
     CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["seabed_contacts"] == 0);
     CHECK(s.summary["obstacles_detected"].get<int>() >= 1);
     CHECK(s.summary["avoidance_manoeuvres"]["depth"].get<int>() >= 1);
     int blind = 0;
@@ -241,6 +256,7 @@ TEST_SUITE("test_scenarios") {
     const Scenario s = run("fig-5-3-depth-mode");
     CHECK(s.summary["outcome"] == "COMPLETED");
     CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["seabed_contacts"] == 0);
     CHECK(s.summary["min_clearance_m"].get<double>() >= 5.0);  // the mission's SafetyDistance
     CHECK(s.summary["obstacles_detected"].get<int>() >= 2);     // both in the Chart Room afterwards
     CHECK(s.summary["avoidance_manoeuvres"]["depth"] == 2);
@@ -265,7 +281,7 @@ TEST_SUITE("test_scenarios") {
     const double centres[2][2] = {{150, 2}, {300, -3}};
     for (const lcm::LogEvent* e = file.readNextEvent(); e; e = file.readNextEvent()) {
       if (e->channel != "SIM_TRUTH") continue;
-      ground_truth_t truth;
+      ground_truth_t truth{};
       if (truth.decode(e->data, 0, e->datalen) < 0) continue;
       for (int c = 0; c < 2; ++c)
         if (std::hypot(truth.position_m[0] - centres[c][0], truth.position_m[1] - centres[c][1]) < 5)
@@ -277,6 +293,7 @@ TEST_SUITE("test_scenarios") {
     }
     CHECK(s.summary["outcome"] == "COMPLETED");
     CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["seabed_contacts"] == 0);
     CHECK(s.summary["min_clearance_m"].get<double>() >= 2.0);  // the mission's SafetyDistance
     CHECK(s.summary["obstacles_detected"].get<int>() >= 2);
     CHECK(s.summary["avoidance_manoeuvres"]["altitude"] == 2);
@@ -292,6 +309,7 @@ TEST_SUITE("test_scenarios") {
     // short, not drift onto it.
     const Scenario s = run("fig-5-4-following-current");
     CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["seabed_contacts"] == 0);
     if (s.summary["outcome"] != "COMPLETED") {
       CHECK(s.summary["outcome"] == "ABORTED");
       CHECK(s.summary["abort_reason"].get<std::string>().find("the obstacle at") != std::string::npos);
@@ -302,6 +320,7 @@ TEST_SUITE("test_scenarios") {
     const Scenario s = run("obstacle-ring-no-way");
     CHECK(s.summary["outcome"] == "ABORTED");
     CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["seabed_contacts"] == 0);
     CHECK(s.summary["replans"].get<int>() >= 1);
     CHECK(s.summary["abort_reason"].get<std::string>().starts_with("no way past the obstacle"));
   }
@@ -311,6 +330,7 @@ TEST_SUITE("test_scenarios") {
       CAPTURE(name);
       const Scenario s = run(name);
       CHECK(s.summary["collisions"] == 0);
+      CHECK(s.summary["seabed_contacts"] == 0);
       CHECK(s.summary["min_altitude_m"].get<double>() >= 3.0 - 0.5);
       CHECK(s.summary["outcome"] == "COMPLETED");
     }
@@ -424,6 +444,7 @@ TEST_SUITE("test_scenarios") {
     CHECK(reason.starts_with("safety: position x="));
     CHECK(reason.ends_with(" outside the mission's OperatingArea"));
     CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["seabed_contacts"] == 0);
     CHECK(-s.summary["final_position"]["z"].get<double>() < 0.5);
   }
 

@@ -61,6 +61,7 @@ TEST_SUITE("test_shared_data") {
     CHECK(s.exit_code == 0);
     CHECK(s.summary["outcome"] == "COMPLETED");
     CHECK(s.summary["collisions"] == 0);
+    CHECK(s.summary["seabed_contacts"] == 0);
     MESSAGE("min altitude " << s.summary["min_altitude_m"] << " m");
     CHECK(s.summary["min_altitude_m"].get<double>() >= 1);
   }
@@ -75,6 +76,7 @@ TEST_SUITE("test_shared_data") {
       const test::Scenario s = test::runScenario(name, " --world-chart " + path);
       CHECK(s.summary["outcome"] == "COMPLETED");
       CHECK(s.summary["collisions"] == 0);
+      CHECK(s.summary["seabed_contacts"] == 0);
       MESSAGE("min altitude " << s.summary["min_altitude_m"] << " m");
       CHECK(s.summary["min_altitude_m"].get<double>() >= 1 - 0.5);
     }

@@ -105,7 +105,7 @@ TEST_SUITE("test_sim_dynamics") {
     CHECK(*std::max_element(north.begin(), north.end()) - *std::min_element(north.begin(), north.end()) > 0.05);
   }
 
-  TEST_CASE("hitting the seabed is a collision, counted once per contact") {
+  TEST_CASE("hitting the seabed is a seabed contact, not a collision, counted once per contact") {
     SimSettings s;
     s.chart = Chart::flat(15, 500, 10);
     s.start = {0, 0, -5, 0};
@@ -114,7 +114,8 @@ TEST_SUITE("test_sim_dynamics") {
     sim.world.commandFins(0, -25 * kDeg);
     sim.runFor(40);
     const ground_truth_t t = sim.world.truth();
-    CHECK(t.collisions >= 1);
+    CHECK(t.seabed_contacts >= 1);
+    CHECK(t.collisions == 0);
     CHECK(t.position_m[2] > -15.2);  // the hull stays on top of the seabed
     CHECK_FALSE(sim.all<sim_event_t>("EVENTS").empty());
   }
@@ -122,13 +123,24 @@ TEST_SUITE("test_sim_dynamics") {
   TEST_CASE("an obstacle in the way is a collision") {
     SimSettings s;
     s.chart = Chart::flat(20, 500, 10);
-    s.start = {0, 0, -15, 0};
+    s.start = {28, 0, -15, 0};  // near enough to reach the cylinder before the unsteered hull sinks to the seabed
     s.obstacles = {{40, 0, 3, 15}};
     test::SimRecorder sim(std::move(s));
     sim.world.commandThruster(60);
-    sim.runFor(60);
+    double nearest_axis_m = INFINITY;  // the hull's centre from the cylinder's axis
+    for (int k = 0; k < 120; ++k) {
+      sim.runFor(0.5);
+      const ground_truth_t t = sim.world.truth();
+      nearest_axis_m = std::min(nearest_axis_m, std::hypot(t.position_m[0] - 40, t.position_m[1]));
+    }
     CHECK(sim.world.truth().collisions >= 1);
-    CHECK(sim.world.truth().position_m[0] < 40);
+    CHECK(sim.world.truth().seabed_contacts == 0);  // the cylinder standing on the seabed is no contact of the hull's
+    CHECK(nearest_axis_m > 3);  // pushed aside round it, never through it
+    // The energy the loads drew is what the battery lost (no battery_drain fault), to the second
+    // since the gauge's last 1 Hz reading (at most a few hundred watts: 0.1 Wh).
+    const battery_t gauge = sim.all<battery_t>("BATTERY").back();
+    CHECK(sim.world.truth().energy_used_wh > 0);
+    CHECK(std::abs(sim.world.truth().energy_used_wh - (gauge.capacity_wh - gauge.remaining_wh)) < 0.1);
   }
 
   TEST_CASE("a ray from above an obstacle's top sees the top, not the obstacle at range 0") {

@@ -102,14 +102,25 @@ void fillChart(QChart& chart, const PlotSpec& spec) {
 }
 
 QImage renderChart(const PlotSpec& spec, QSize size) {
+  auto* chart = new QChart;
+  fillChart(*chart, spec);
+  return renderChart(chart, size);
+}
+
+QImage renderChart(QChart* chart, QSize size) {
   // Through a view, as in the console: a chart alone in a scene is never laid out.
-  QChartView view(new QChart);
+  QChartView view(chart);
   view.setAttribute(Qt::WA_DontShowOnScreen);
   view.setRenderHint(QPainter::Antialiasing);
   view.resize(size);
-  fillChart(*view.chart(), spec);
+  // The offscreen platform warns on every shown window that it cannot pass on size hints: noise
+  // in a report's output, and nothing a figure needs.
+  const QtMessageHandler previous = qInstallMessageHandler([](QtMsgType type, const QMessageLogContext& context, const QString& text) {
+    if (!text.contains(QLatin1String("propagateSizeHints"))) qt_message_output(type, context, text);
+  });
   view.show();
   QApplication::processEvents();
+  qInstallMessageHandler(previous);
   return view.grab().toImage();
 }
 

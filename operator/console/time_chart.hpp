@@ -32,5 +32,7 @@ struct PlotSpec {
 void fillChart(QtCharts::QChart& chart, const PlotSpec& spec);
 // The chart alone, drawn into an image of `size` (needs a QApplication; offscreen will do).
 QImage renderChart(const PlotSpec& spec, QSize size);
+// Any chart, drawn the same way; the chart is freed with the view that draws it.
+QImage renderChart(QtCharts::QChart* chart, QSize size);
 
 }  // namespace starfish

@@ -436,6 +436,7 @@ std::optional<HeadlessResult> runHeadless(const HeadlessOptions& options, Diagno
     result.outcome = "FAILED";
     result.abort_mode = "none";
     result.abort_reason = *failure;
+    result.abort_cause = kPhysicsCause;
   }
   result.evaluation = observer.evaluation();
   result.link = observer.link();

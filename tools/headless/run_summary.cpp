@@ -25,6 +25,36 @@ const char* abortModeName(std::int8_t mode) {
 
 constexpr const char* kLimitPrefix = "simulation limit of ";
 
+// A Safety_Officer's action as a cause: a device found failed (its health records, a leak, a
+// sensor gone) is a fault; everything else it acts on is a limit (docs/batch.md).
+const char* safetyCause(const sim::MissionEvaluator::SafetyAction& action) {
+  const std::string& c = action.cause;
+  if (c == "operator") return "operator";  // the operator's EMERGENCY, which the Safety_Officer carries out
+  const bool device = c.starts_with("health.") || c.starts_with("leak.") || c == "no altitude" || c == "no health records";
+  return device ? "fault" : "safety_limit";
+}
+
+// The Captain's cause for leaving RUNNING (mission_state_t.cause) as a code of docs/batch.md.
+const char* captainCause(const sim::MissionEvaluator& e) {
+  const auto last_safety = [&]() -> const char* {
+    for (auto a = e.safetyActions().rbegin(); a != e.safetyActions().rend(); ++a)
+      if (a->action != safety_action_t::RESTART) return safetyCause(*a);
+    return "safety_limit";
+  };
+  switch (e.state().cause) {
+    case mission_state_t::CAUSE_OPERATOR: return "operator";
+    case mission_state_t::CAUSE_TIMEOUT: return "mission_timeout";
+    case mission_state_t::CAUSE_NO_PROGRESS: return "no_progress";
+    case mission_state_t::CAUSE_NO_PATH: return "no_path";
+    case mission_state_t::CAUSE_COMPONENT_FAILURE: return "component_failure";
+    case mission_state_t::CAUSE_START_REFUSED: return "start_refused";
+    case mission_state_t::CAUSE_SAFETY: return last_safety();
+    case mission_state_t::CAUSE_OBSTACLE: return "obstacle_blocked";
+    case mission_state_t::CAUSE_LINK_LOST: return "link_lost";
+    default: return "none";
+  }
+}
+
 }  // namespace
 
 RunObserver::RunObserver(MessageBus& vehicle, const Channels& ch, MessageBus& mothership) : vehicle_(vehicle), mothership_(mothership) {
@@ -111,6 +141,7 @@ void decideOutcome(const RunObserver& observer, HeadlessResult& result) {
   result.sim_time_s = toSeconds(observer.lastClock());
   result.abort_mode = abortModeName(state.abort_mode);
   result.abort_reason = state.mode == mission_state_t::COMPLETED ? "" : state.reason;
+  result.abort_cause = state.mode == mission_state_t::COMPLETED ? "none" : captainCause(evaluation);
   switch (state.mode) {
     case mission_state_t::COMPLETED: result.outcome = "COMPLETED"; break;
     case mission_state_t::EMERGENCY: result.outcome = "EMERGENCY"; break;
@@ -126,9 +157,11 @@ void decideOutcome(const RunObserver& observer, HeadlessResult& result) {
     result.outcome = "EMERGENCY";
     result.abort_mode = "none";
     result.abort_reason = "emergency: " + evaluation.safetyActions().back().reason + " (no word from the Captain)";
+    result.abort_cause = safetyCause(evaluation.safetyActions().back());
   } else if (const auto limit = observer.limitReached()) {
     result.outcome = "TIMEOUT";
     result.abort_reason = *limit;
+    result.abort_cause = "run_limit";
   }
 }
 

@@ -32,6 +32,7 @@ struct HeadlessResult {
   std::string outcome;      // COMPLETED, ABORTED, EMERGENCY, TIMEOUT, FAILED
   std::string abort_mode;   // none, immediate, next_point, start, destination, stop
   std::string abort_reason;
+  std::string abort_cause;  // a code of docs/batch.md's table: none, operator, safety_limit, fault, ...
   double sim_time_s = 0;
   double wall_time_s = 0;
   sim::MissionEvaluator evaluation;
@@ -72,8 +73,10 @@ class RunObserver final : public Tickable {
   std::string name_ = "evaluator";
 };
 
-// The outcome, abort mode and reason of a run from where its mission ended.
+// The outcome, abort mode, reason and cause of a run from where its mission ended.
 void decideOutcome(const RunObserver& observer, HeadlessResult& result);
+// The abort_cause of a run the physics engine ended (docs/batch.md).
+inline constexpr const char* kPhysicsCause = "physics";
 // The simulator's event when a run reaches its time limit.
 std::string limitEvent(double limit_s);
 

@@ -41,6 +41,10 @@ std::vector<char*> pointersTo(std::vector<std::string>& strings) {
 pid_t spawnChild(const ChildSpec& spec, std::string& error) {
   std::vector<std::string> args = spec.args, env = environmentOf(spec);
   std::vector<char*> argv = pointersTo(args), envp = pointersTo(env);
+  // Opened in the child (open and dup2 are async-signal-safe), from names made here.
+  std::vector<std::pair<const char*, int>> redirects;
+  if (!spec.stdout_file.empty()) redirects.emplace_back(spec.stdout_file.c_str(), STDOUT_FILENO);
+  if (!spec.stderr_file.empty()) redirects.emplace_back(spec.stderr_file.c_str(), STDERR_FILENO);
   // The child reports a failed exec through this pipe; a successful one closes it (O_CLOEXEC).
   int exec_failed[2];
   if (pipe2(exec_failed, O_CLOEXEC) != 0) {
@@ -62,6 +66,14 @@ pid_t spawnChild(const ChildSpec& spec, std::string& error) {
     std::signal(SIGTERM, SIG_DFL);
     sigprocmask(SIG_SETMASK, &before, nullptr);
     if (spec.own_process_group) setpgid(0, 0);
+    for (const auto& [file, fd] : redirects) {
+      const int opened = open(file, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0644);
+      if (opened < 0 || dup2(opened, fd) < 0) {
+        const int why = errno;  // reported as a failed start, like a failed exec
+        [[maybe_unused]] const auto written = write(exec_failed[1], &why, sizeof why);
+        _exit(127);
+      }
+    }
     if (prctl(PR_SET_PDEATHSIG, SIGTERM) != 0 || getppid() != parent) _exit(1);
     execvpe(spec.program.c_str(), argv.data(), envp.data());
     const int why = errno;

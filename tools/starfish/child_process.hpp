@@ -15,6 +15,8 @@ struct ChildSpec {
   // In a process group of its own, a terminal's ^C reaches only the parent, which stops the
   // child when it is ready to (a recorder after the processes it records).
   bool own_process_group = false;
+  // Where its standard output and error go ("": this process's): a file, created or emptied.
+  std::string stdout_file, stderr_file;
 };
 
 // Forks and executes the child. It dies with this process, even by SIGKILL (the kernel sends it

@@ -16,6 +16,7 @@ void addCclCommand(CLI::App& app, Runner& run);
 void addModemCommand(CLI::App& app, Runner& run);
 void addOperatorCommand(CLI::App& app, Runner& run);
 void addReportCommand(CLI::App& app, Runner& run);
+void addBatchCommand(CLI::App& app, Runner& run);
 
 
 constexpr int kExitBadInput = 2;

@@ -20,6 +20,7 @@ int main(int argc, char** argv) {
   starfish::cli::addModemCommand(app, run);
   starfish::cli::addOperatorCommand(app, run);
   starfish::cli::addReportCommand(app, run);
+  starfish::cli::addBatchCommand(app, run);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -38,7 +38,7 @@ NetworkRecorder::NetworkRecorder(const std::string& url, const std::string& stem
   if (error) throw BadStem("--log: cannot create the folder " + folder.string() + ": " + error.message());
   if (std::error_code error; fs::exists(file_, error)) throw BadStem("--log: " + file_ + " exists: give another stem");
   std::string why;
-  pid_ = spawnChild({"lcm-logger", {"lcm-logger", "-q", file_}, {{"LCM_DEFAULT_URL", url_}}, true}, why);
+  pid_ = spawnChild({"lcm-logger", {"lcm-logger", "-q", file_}, {{"LCM_DEFAULT_URL", url_}}, true, "", ""}, why);
   if (pid_ < 0) throw std::runtime_error("--log: " + why + " (lcm-logger comes with Debian's liblcm-bin)");
   for (auto waited = std::chrono::milliseconds(0); waited < kStartGrace; waited += std::chrono::milliseconds(20)) {
     std::this_thread::sleep_for(std::chrono::milliseconds(20));

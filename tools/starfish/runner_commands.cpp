@@ -245,7 +245,7 @@ int runLaunch(const RunnerOptions& options) {
   std::map<std::string, std::vector<std::chrono::steady_clock::time_point>> respawns;
   const auto start = [&](const std::string& name) {
     std::string error;
-    const pid_t pid = spawnChild({"/proc/self/exe", childArguments(options, name), {}, false}, error);
+    const pid_t pid = spawnChild({"/proc/self/exe", childArguments(options, name), {}, false, "", ""}, error);
     if (pid > 0) children[pid] = name;
     else StderrLine() << "starfish launch: cannot start container " << name << ": " << error << "\n";
     return pid;

@@ -37,7 +37,7 @@ void printSummary(const HeadlessResult& r) {
   const auto& e = r.evaluation;
   std::cout << std::fixed << std::setprecision(1);
   std::cout << "outcome: " << r.outcome;
-  if (!r.abort_reason.empty()) std::cout << " (" << r.abort_mode << ": " << r.abort_reason << ")";
+  if (!r.abort_reason.empty()) std::cout << " (" << r.abort_mode << ": " << r.abort_reason << "; cause " << r.abort_cause << ")";
   std::cout << "\nsim time " << r.sim_time_s << " s in " << std::setprecision(2) << r.wall_time_s << " s wall ("
             << std::setprecision(0) << (r.wall_time_s > 0 ? r.sim_time_s / r.wall_time_s : 0) << "x real time)\n"
             << std::setprecision(1) << "distance " << e.distance() << " m, waypoints " << e.waypointsReached() << "/"
@@ -49,7 +49,8 @@ void printSummary(const HeadlessResult& r) {
             << "obstacles detected " << e.obstaclesDetected() << ", avoidance manoeuvres "
             << e.avoidanceManoeuvres().depth << " in depth mode and " << e.avoidanceManoeuvres().altitude
             << " in altitude mode, replans " << e.replans() << "\n"
-            << "collisions " << e.collisions() << ", min clearance " << e.minClearance() << " m, max depth " << e.maxDepth()
+            << "collisions " << e.collisions() << ", seabed contacts " << e.seabedContacts() << ", energy used "
+            << e.energyUsedWh() << " Wh, min clearance " << e.minClearance() << " m, max depth " << e.maxDepth()
             << " m, min altitude " << e.minAltitude() << " m\n";
   for (const auto& d : e.targets().detections()) {
     std::cout << "target detected at x=" << d.x << " y=" << d.y << " (t=" << d.t << " s, confidence "
